@@ -1,0 +1,23 @@
+"""Every error the tool reports to a user: what is wrong, where, and how to fix it."""
+
+from __future__ import annotations
+
+
+class SgolamError(Exception):
+    """Base of the tool's own errors."""
+
+
+class InputError(SgolamError):
+    """Bad input from a user: a file, a field or an option. The CLI prints it on one line, exit 2.
+
+    Args:
+        source: the file (or option) at fault.
+        problem: what is wrong, with the bad value.
+        field: the field inside the file, as a dotted path (``episodes[3].goals[0].position``).
+        fix: what to do about it.
+    """
+
+    def __init__(self, source: str, problem: str, field: str | None = None, fix: str | None = None):
+        self.source, self.problem, self.field, self.fix = str(source), problem, field, fix
+        where = f"{self.source}: {field}: " if field else f"{self.source}: "
+        super().__init__(where + problem + (f" (fix: {fix})" if fix else ""))

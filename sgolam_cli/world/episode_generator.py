@@ -1,0 +1,125 @@
+"""MultiON episode generation with the challenge's rules.
+
+Per episode (its own seed): a start on the largest navigable component, k goal colours drawn
+without replacement from the 8, and all 8 cylinders placed at least 1 m apart, clear of walls,
+away from doors and never cutting the navigable space in two. Every leg (start -> g1, g1 -> g2,
+...) must measure 2 to 20 m of geodesic distance with the other cylinders as obstacles, the
+goal's own cylinder (and the previous goal's, where the leg starts) not counted; otherwise the
+episode is drawn again.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+from shapely.geometry import Point
+
+from sgolam_cli.world.episodes import CATEGORIES, CYLINDER_RADIUS, Episode, Goal
+from sgolam_cli.world.layout import Layout
+from sgolam_cli.world.navigation import Disc, NavigationMap
+
+
+@dataclass(frozen=True)
+class EpisodeRules:
+    """The generation rules; defaults are MultiON's."""
+
+    min_leg: float = 2.0  # [m] geodesic
+    max_leg: float = 20.0  # [m] geodesic
+    min_cylinder_spacing: float = 1.0  # [m] between cylinder centres
+    wall_clearance: float = 0.05  # [m] free floor around a cylinder's footprint
+    door_clearance: float = 0.9  # [m] from a door's centre to a cylinder centre
+    max_attempts: int = 400
+
+
+class SceneSampler:
+    """Everything one scene needs to draw episodes: navigation, cylinder placement region."""
+
+    def __init__(self, scene_id: str, layout: Layout, rules: EpisodeRules = EpisodeRules()):
+        self.scene_id, self.layout, self.rules = scene_id, layout, rules
+        self.nav = NavigationMap(layout.free_floor())
+        if self.nav.region.is_empty:
+            raise ValueError(f"scene {scene_id}: no navigable floor")
+        main = self.nav.components[0]
+        place = main.intersection(layout.free_floor().buffer(-(CYLINDER_RADIUS + rules.wall_clearance)))
+        doors = [Point((np.add(*map(np.asarray, gap)) / 2)) for w in layout.walls for gap in w.door_gaps()]
+        if doors:
+            place = place.difference(shapely.union_all([d.buffer(rules.door_clearance) for d in doors]))
+        self.place_region = place
+        self._significant = self._pieces(self.nav.region)
+
+    @staticmethod
+    def _pieces(region) -> int:
+        return sum(1 for g in getattr(region, "geoms", [region]) if g.area > 0.25)
+
+    def _splits_space(self, discs: tuple[Disc, ...]) -> bool:
+        """Would these cylinders cut a navigable piece in two (a blocked door or corridor)?"""
+        r = self.nav.agent_radius
+        blocked = shapely.union_all([Point(d.x, d.y).buffer(d.radius + r, quad_segs=8) for d in discs])
+        return self._pieces(self.nav.region.difference(blocked)) != self._significant
+
+    def draw(self, episode_id: str, num_goals: int, seed: int) -> Episode:
+        """One episode, deterministic in seed. Raises RuntimeError when the rules cannot be met."""
+        rng = np.random.default_rng(seed)
+        rules = self.rules
+        for _ in range(rules.max_attempts):
+            start = self.nav.sample_points(rng, 1)
+            spots = self.nav.sample_points(rng, 64, self.place_region)
+            if len(start) == 0 or len(spots) < 8:
+                continue
+            start = start[0]
+            chosen = self._spread(spots, start)
+            if chosen is None:
+                continue
+            order = rng.permutation(len(CATEGORIES))
+            cyl = [Goal(CATEGORIES[c], (float(p[0]), float(p[1]), 0.0)) for c, p in zip(order, chosen)]
+            goals, distractors = cyl[:num_goals], cyl[num_goals:]
+            discs = tuple(Disc(g.position[0], g.position[1], g.radius) for g in cyl)
+            if not self.nav.is_navigable(start[None], discs)[0] or self._splits_space(discs):
+                continue
+            legs = self.legs(start, goals, distractors)
+            if all(rules.min_leg <= d <= rules.max_leg for d in legs):
+                chain = [start] + [np.array(g.position[:2]) for g in goals]
+                euclid = sum(math.dist(a, b) for a, b in zip(chain, chain[1:]))
+                return Episode(episode_id, self.scene_id, (float(start[0]), float(start[1]), 0.0),
+                               float(rng.uniform(-math.pi, math.pi)), tuple(goals), tuple(distractors),
+                               tuple(legs), euclid, seed)
+        raise RuntimeError(f"scene {self.scene_id}: no valid episode in {rules.max_attempts} attempts "
+                           f"(legs {rules.min_leg}-{rules.max_leg} m); the house may be too small or cluttered")
+
+    def _spread(self, spots: np.ndarray, start: np.ndarray) -> list[np.ndarray] | None:
+        """Greedily keep 8 spots at least the spacing apart and away from the start."""
+        spacing = self.rules.min_cylinder_spacing
+        chosen: list[np.ndarray] = []
+        for p in spots:
+            if math.dist(p, start) >= spacing and all(math.dist(p, q) >= spacing for q in chosen):
+                chosen.append(p)
+                if len(chosen) == len(CATEGORIES):
+                    return chosen
+        return None
+
+    def legs(self, start, goals, distractors) -> list[float]:
+        """Geodesic length of every leg, with the legs' own end cylinders not counted."""
+        legs, here, prev = [], np.asarray(start[:2], float), None
+        for g in goals:
+            others = tuple(Disc(c.position[0], c.position[1], c.radius) for c in goals + distractors
+                           if c is not g and c is not prev)
+            legs.append(self.nav.geodesic(here, g.position[:2], others))
+            here, prev = np.asarray(g.position[:2], float), g
+        return legs
+
+
+def episode_seed(base_seed: int, index: int) -> int:
+    """A per-episode seed from the set's seed and the episode's index (stable across versions)."""
+    return int(np.random.SeedSequence([base_seed, index]).generate_state(1)[0])
+
+
+def generate_episodes(samplers: list[SceneSampler], num_goals: int, count: int, seed: int,
+                      prefix: str) -> list[Episode]:
+    """count episodes spread round-robin over the scenes, ids ``<prefix>-0000``..."""
+    if not 1 <= num_goals <= len(CATEGORIES):
+        raise ValueError(f"num_goals must be 1..{len(CATEGORIES)}, got {num_goals}")
+    return [samplers[i % len(samplers)].draw(f"{prefix}-{i:04d}", num_goals, episode_seed(seed, i))
+            for i in range(count)]

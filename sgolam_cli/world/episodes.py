@@ -1,0 +1,258 @@
+"""MultiON episodes: the model, the file format (.json / .json.gz) with validation, and loading.
+
+The format follows the MultiON challenge at the top level (``episodes`` plus
+``category_to_task_category_id``), with z up and the floor at z = 0. Every field is checked on
+load, and a ``scene_id`` must stay inside the scenes folder.
+"""
+
+from __future__ import annotations
+
+import gzip
+import hashlib
+import json
+import math
+import re
+import zlib
+from dataclasses import dataclass
+from pathlib import Path, PurePosixPath
+from typing import Any
+
+from sgolam_cli.errors import InputError
+
+COLOURS = ("red", "green", "blue", "cyan", "magenta", "yellow", "black", "white")
+CATEGORIES = tuple(f"cylinder_{c}" for c in COLOURS)
+CATEGORY_IDS = {name: i for i, name in enumerate(CATEGORIES)}
+CYLINDER_RADIUS = 0.15
+_SCENE_ID = re.compile(r"^[A-Za-z0-9_\-]+(/[A-Za-z0-9_\-]+)*$")
+
+
+@dataclass(frozen=True)
+class Goal:
+    """A cylinder: category name, centre on the floor [m] and radius [m]."""
+
+    category: str
+    position: tuple[float, float, float]
+    radius: float = CYLINDER_RADIUS
+
+    @property
+    def category_id(self) -> int:
+        return CATEGORY_IDS[self.category]
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"object_category": self.category, "position": [round(v, 4) for v in self.position],
+                "radius": self.radius}
+
+
+@dataclass(frozen=True)
+class Episode:
+    episode_id: str
+    scene_id: str
+    start_position: tuple[float, float, float]
+    start_yaw: float  # [rad], counter-clockwise from +x
+    goals: tuple[Goal, ...]
+    distractors: tuple[Goal, ...]
+    geodesic_distances: tuple[float, ...]  # per leg: start -> g1, g1 -> g2, ... [m]
+    euclidean_distance: float  # straight-line length of the same chain [m]
+    seed: int
+
+    @property
+    def num_goals(self) -> int:
+        return len(self.goals)
+
+    @property
+    def geodesic_distance(self) -> float:
+        return float(sum(self.geodesic_distances))
+
+    @property
+    def cylinders(self) -> tuple[Goal, ...]:
+        return self.goals + self.distractors
+
+    @property
+    def start_rotation(self) -> tuple[float, float, float, float]:
+        """Quaternion [x, y, z, w] of the start yaw about z."""
+        return (0.0, 0.0, math.sin(self.start_yaw / 2), math.cos(self.start_yaw / 2))
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "episode_id": self.episode_id,
+            "scene_id": self.scene_id,
+            "start_position": [round(v, 4) for v in self.start_position],
+            "start_rotation": [round(v, 6) for v in self.start_rotation],
+            "goals": [g.to_dict() for g in self.goals],
+            "distractors": [g.to_dict() for g in self.distractors],
+            "info": {
+                "geodesic_distances": [round(d, 4) for d in self.geodesic_distances],
+                "geodesic_distance": round(self.geodesic_distance, 4),
+                "euclidean_distance": round(self.euclidean_distance, 4),
+                "seed": self.seed,
+            },
+        }
+
+
+@dataclass(frozen=True)
+class EpisodeSet:
+    """Episodes loaded from one file, with the file's content hash (for reproducible runs)."""
+
+    path: str
+    episodes: tuple[Episode, ...]
+    sha256: str
+
+
+def save_episodes(episodes: list[Episode], path: str | Path) -> None:
+    """Write episodes as JSON, gzip-compressed when the name ends in .gz (byte-stable)."""
+    doc = {"episodes": [e.to_dict() for e in episodes], "category_to_task_category_id": CATEGORY_IDS}
+    text = json.dumps(doc, indent=1) + "\n"
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    if path.name.endswith(".gz"):
+        with open(path, "wb") as raw, gzip.GzipFile(fileobj=raw, mode="wb", mtime=0, filename="") as f:
+            f.write(text.encode())
+    else:
+        path.write_text(text)
+
+
+def check_scene_id(scene_id: str, source: str, fld: str) -> str:
+    """Reject scene ids that are absolute or could leave the scenes folder."""
+    if scene_id.startswith(("/", "\\")) or re.match(r"^[A-Za-z]:", scene_id):
+        raise InputError(source, f"scene_id {scene_id!r} is absolute", field=fld,
+                         fix="give it relative to the scenes folder, e.g. 'val/house_0001'")
+    if ".." in PurePosixPath(scene_id.replace("\\", "/")).parts or not _SCENE_ID.match(scene_id):
+        raise InputError(source, f"scene_id {scene_id!r} is not a plain relative path", field=fld,
+                         fix="use names of letters, digits, '_' and '-' separated by '/', without '..'")
+    return scene_id
+
+
+def scene_dir(scenes_root: str | Path, scene_id: str) -> Path:
+    """The folder of a scene, guaranteed inside scenes_root."""
+    root = Path(scenes_root).resolve()
+    path = (root / scene_id).resolve()
+    if root != path and root not in path.parents:
+        raise InputError(scene_id, f"resolves outside the scenes folder {root}", field="scene_id",
+                         fix="remove links that point outside the scenes folder")
+    return path
+
+
+def load_episodes(path: str | Path, scenes_root: str | Path | None = None) -> EpisodeSet:
+    """Load and validate an episode file; with scenes_root, also check that every scene exists."""
+    path = Path(path)
+    try:
+        raw = path.read_bytes()
+    except FileNotFoundError:
+        raise InputError(path, "file not found", fix="check the path, e.g. episodes/val.json") from None
+    except IsADirectoryError:
+        raise InputError(path, "is a folder, not an episode file") from None
+    try:
+        text = gzip.decompress(raw) if raw[:2] == b"\x1f\x8b" else raw
+        doc = json.loads(text)
+    except (OSError, EOFError, zlib.error) as e:
+        raise InputError(path, f"truncated or corrupt gzip data ({e})", fix="regenerate or re-download it") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise InputError(path, f"not valid JSON ({e})", fix="regenerate it with `sgolam episodes generate`") from None
+    parser = _EpisodeParser(str(path))
+    episodes = parser.document(doc)
+    if scenes_root is not None:
+        for i, ep in enumerate(episodes):
+            xml = scene_dir(scenes_root, ep.scene_id) / "scene.xml"
+            if not xml.is_file():
+                raise InputError(path, f"scene {ep.scene_id!r} not found (no {xml})",
+                                 field=f"episodes[{i}].scene_id",
+                                 fix="generate it with `sgolam scenes generate` or pass --root")
+    return EpisodeSet(str(path), tuple(episodes), hashlib.sha256(raw).hexdigest())
+
+
+class _EpisodeParser:
+    """Validates an episode document field by field, naming the field of every problem."""
+
+    def __init__(self, source: str):
+        self.source = source
+
+    def fail(self, fld: str, problem: str, fix: str | None = None) -> InputError:
+        return InputError(self.source, problem, field=fld, fix=fix)
+
+    def get(self, obj: dict, key: str, fld: str, kind: type | tuple) -> Any:
+        name = f"{fld}.{key}"
+        if key not in obj:
+            raise self.fail(name, "missing field")
+        value = obj[key]
+        if isinstance(value, bool) and kind is not bool or not isinstance(value, kind):
+            want = "/".join(k.__name__ for k in kind) if isinstance(kind, tuple) else kind.__name__
+            raise self.fail(name, f"expected {want}, got {type(value).__name__} {value!r:.40}")
+        return value
+
+    def number(self, value: Any, fld: str) -> float:
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+            raise self.fail(fld, f"expected a finite number, got {value!r:.40}")
+        return float(value)
+
+    def vector(self, obj: dict, key: str, fld: str, size: int) -> tuple[float, ...]:
+        value = self.get(obj, key, fld, list)
+        if len(value) != size:
+            raise self.fail(f"{fld}.{key}", f"expected {size} numbers, got {len(value)}")
+        return tuple(self.number(v, f"{fld}.{key}[{i}]") for i, v in enumerate(value))
+
+    def cylinder(self, obj: Any, fld: str) -> Goal:
+        if not isinstance(obj, dict):
+            raise self.fail(fld, "expected an object with object_category and position")
+        cat = self.get(obj, "object_category", fld, str)
+        if cat not in CATEGORY_IDS:
+            raise self.fail(f"{fld}.object_category", f"unknown category {cat!r}",
+                            fix="use one of " + ", ".join(CATEGORIES))
+        pos = self.vector(obj, "position", fld, 3)
+        radius = self.number(obj.get("radius", CYLINDER_RADIUS), f"{fld}.radius")
+        if not 0.01 <= radius <= 1.0:
+            raise self.fail(f"{fld}.radius", f"{radius} m is outside [0.01, 1.0]")
+        return Goal(cat, pos, radius)
+
+    def document(self, doc: Any) -> list[Episode]:
+        if not isinstance(doc, dict) or "episodes" not in doc:
+            raise self.fail("episodes", "missing: the file must be an object with an 'episodes' list")
+        if not isinstance(doc["episodes"], list) or not doc["episodes"]:
+            raise self.fail("episodes", "expected a non-empty list of episodes")
+        mapping = doc.get("category_to_task_category_id", CATEGORY_IDS)
+        if mapping != CATEGORY_IDS:
+            raise self.fail("category_to_task_category_id", f"{mapping!r:.80} differs from the benchmark's",
+                            fix="use " + json.dumps(CATEGORY_IDS))
+        episodes, seen = [], {}
+        for i, e in enumerate(doc["episodes"]):
+            ep = self.episode(e, f"episodes[{i}]")
+            if ep.episode_id in seen:
+                raise self.fail(f"episodes[{i}].episode_id", f"duplicate id {ep.episode_id!r} "
+                                f"(also episodes[{seen[ep.episode_id]}])", fix="make episode ids unique")
+            seen[ep.episode_id] = i
+            episodes.append(ep)
+        return episodes
+
+    def episode(self, e: Any, fld: str) -> Episode:
+        if not isinstance(e, dict):
+            raise self.fail(fld, "expected an episode object")
+        episode_id = self.get(e, "episode_id", fld, (str, int))
+        scene_id = check_scene_id(self.get(e, "scene_id", fld, str), self.source, f"{fld}.scene_id")
+        start = self.vector(e, "start_position", fld, 3)
+        qx, qy, qz, qw = self.vector(e, "start_rotation", fld, 4)
+        norm = math.sqrt(qx * qx + qy * qy + qz * qz + qw * qw)
+        if abs(norm - 1) > 1e-3 or math.hypot(qx, qy) > 1e-3:
+            raise self.fail(f"{fld}.start_rotation", f"[{qx}, {qy}, {qz}, {qw}] is not a unit rotation about z",
+                            fix="give [0, 0, sin(yaw/2), cos(yaw/2)]")
+        goals = self.get(e, "goals", fld, list)
+        if not 1 <= len(goals) <= len(CATEGORIES):
+            raise self.fail(f"{fld}.goals", f"{len(goals)} goals; an episode has 1 to {len(CATEGORIES)}")
+        goals = tuple(self.cylinder(g, f"{fld}.goals[{j}]") for j, g in enumerate(goals))
+        distractors = tuple(self.cylinder(g, f"{fld}.distractors[{j}]")
+                            for j, g in enumerate(self.get(e, "distractors", fld, list)))
+        names = [c.category for c in goals + distractors]
+        dup = next((n for n in names if names.count(n) > 1), None)
+        if dup:
+            raise self.fail(f"{fld}.goals", f"category {dup!r} appears twice among goals and distractors",
+                            fix="each cylinder colour exists once per episode")
+        info = self.get(e, "info", fld, dict)
+        legs = self.get(info, "geodesic_distances", f"{fld}.info", list)
+        if len(legs) != len(goals):
+            raise self.fail(f"{fld}.info.geodesic_distances", f"{len(legs)} legs for {len(goals)} goals",
+                            fix="one distance per goal: start -> g1, g1 -> g2, ...")
+        legs = tuple(self.number(d, f"{fld}.info.geodesic_distances[{j}]") for j, d in enumerate(legs))
+        if any(d <= 0 for d in legs):
+            raise self.fail(f"{fld}.info.geodesic_distances", f"{list(legs)} has a non-positive leg")
+        seed = self.get(info, "seed", f"{fld}.info", int)
+        euclid = self.number(info.get("euclidean_distance", 0.0), f"{fld}.info.euclidean_distance")
+        return Episode(str(episode_id), scene_id, start, 2 * math.atan2(qz, qw), goals, distractors,
+                       legs, euclid, seed)

@@ -1,0 +1,283 @@
+"""The room layout: a house as 2D polygons in metres, the source of every scene.
+
+A layout's ``boundary`` is the floor: the region inside the outer walls. Outer walls are implied
+(a shell of ``wall_thickness`` around the boundary); ``walls`` are the interior walls, straight
+segments with door openings. Furniture stands on the floor as extruded footprints. Everything
+between 0 and 1.5 m above the floor blocks the agent, so navigation and rendering both derive
+from these fields alone.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import shapely
+from shapely.geometry import LineString, MultiPolygon, Polygon, box
+
+from sgolam_cli.errors import InputError
+
+LAYOUT_VERSION = 1
+ROOM_TYPES = (
+    "living_room", "kitchen", "dining_room", "bedroom", "bathroom", "office", "hallway",
+    "storage", "laundry", "garage", "balcony", "other",
+)
+
+
+@dataclass(frozen=True)
+class Door:
+    """An opening in a wall. center: distance from the wall's start [m]; width [m]."""
+
+    center: float
+    width: float
+
+
+@dataclass(frozen=True)
+class Wall:
+    """An interior wall from start to end (centre line) with door openings."""
+
+    start: tuple[float, float]
+    end: tuple[float, float]
+    thickness: float = 0.1
+    doors: tuple[Door, ...] = ()
+
+    @property
+    def length(self) -> float:
+        return math.dist(self.start, self.end)
+
+    def solid_pieces(self) -> list[tuple[tuple[float, float], tuple[float, float]]]:
+        """The wall's centre-line pieces between door openings, as (start, end) point pairs."""
+        length = self.length
+        cuts = sorted((d.center - d.width / 2, d.center + d.width / 2) for d in self.doors)
+        pieces, pos = [], 0.0
+        for lo, hi in cuts + [(length, length)]:
+            if lo > pos + 1e-9:
+                pieces.append((pos, lo))
+            pos = max(pos, hi)
+        a, b = np.asarray(self.start, float), np.asarray(self.end, float)
+        u = (b - a) / length
+        return [(tuple(a + u * s), tuple(a + u * e)) for s, e in pieces]
+
+    def door_gaps(self) -> list[tuple[tuple[float, float], tuple[float, float]]]:
+        """Each door opening as its (start, end) points along the centre line."""
+        a, b = np.asarray(self.start, float), np.asarray(self.end, float)
+        u = (b - a) / self.length
+        return [(tuple(a + u * (d.center - d.width / 2)), tuple(a + u * (d.center + d.width / 2)))
+                for d in self.doors]
+
+
+@dataclass(frozen=True)
+class Room:
+    type: str
+    polygon: tuple[tuple[float, float], ...]
+
+
+@dataclass(frozen=True)
+class Furniture:
+    """A piece of furniture: footprint polygon [m], height [m], RGB colour in [0, 1]."""
+
+    type: str
+    footprint: tuple[tuple[float, float], ...]
+    height: float
+    color: tuple[float, float, float]
+
+
+@dataclass(frozen=True)
+class Layout:
+    id: str
+    boundary: tuple[tuple[float, float], ...]
+    rooms: tuple[Room, ...] = ()
+    walls: tuple[Wall, ...] = ()
+    furniture: tuple[Furniture, ...] = ()
+    wall_height: float = 2.5
+    wall_thickness: float = 0.1
+    source: str = ""
+    _cache: dict = field(default_factory=dict, compare=False, repr=False, hash=False)
+
+    # --- geometry derived from the fields (cached: a layout is immutable) ---
+
+    def floor(self) -> Polygon:
+        """The region inside the outer walls."""
+        if "floor" not in self._cache:
+            self._cache["floor"] = Polygon(self.boundary)
+        return self._cache["floor"]
+
+    def wall_footprints(self) -> list[Polygon]:
+        """Interior wall pieces (doors cut out) as rectangles."""
+        return [LineString(p).buffer(w.thickness / 2, cap_style="flat")
+                for w in self.walls for p in w.solid_pieces()]
+
+    def outer_shell(self) -> Polygon | MultiPolygon:
+        """The outer walls: a band of wall_thickness around the floor."""
+        floor = self.floor()
+        outer = floor.buffer(self.wall_thickness, join_style="mitre", mitre_limit=10.0)
+        return outer.difference(floor)
+
+    def obstacles(self) -> list[Polygon]:
+        """Every static footprint inside the floor that blocks the agent: walls and furniture."""
+        return self.wall_footprints() + [Polygon(f.footprint) for f in self.furniture]
+
+    def free_floor(self) -> Polygon | MultiPolygon:
+        """Floor minus static obstacles (not yet inflated by the agent radius)."""
+        if "free" not in self._cache:
+            self._cache["free"] = self.floor().difference(shapely.union_all(self.obstacles()))
+        return self._cache["free"]
+
+    def bounds(self) -> tuple[float, float, float, float]:
+        return self.floor().buffer(self.wall_thickness).bounds
+
+    # --- JSON ---
+
+    def to_dict(self) -> dict[str, Any]:
+        r = lambda pts: [[round(float(x), 4), round(float(y), 4)] for x, y in pts]  # noqa: E731
+        return {
+            "version": LAYOUT_VERSION,
+            "id": self.id,
+            "source": self.source,
+            "wall_height": self.wall_height,
+            "wall_thickness": self.wall_thickness,
+            "boundary": r(self.boundary),
+            "rooms": [{"type": rm.type, "polygon": r(rm.polygon)} for rm in self.rooms],
+            "walls": [{"start": r([w.start])[0], "end": r([w.end])[0], "thickness": w.thickness,
+                       "doors": [{"center": round(d.center, 4), "width": round(d.width, 4)}
+                                 for d in w.doors]} for w in self.walls],
+            "furniture": [{"type": f.type, "footprint": r(f.footprint), "height": round(f.height, 4),
+                           "color": [round(c, 4) for c in f.color]} for f in self.furniture],
+        }
+
+    def save(self, path: str | Path) -> None:
+        Path(path).write_text(json.dumps(self.to_dict(), indent=1) + "\n")
+
+    @classmethod
+    def from_dict(cls, data: Any, source: str = "<layout>") -> Layout:
+        return _LayoutParser(source).layout(data)
+
+    @classmethod
+    def load(cls, path: str | Path) -> Layout:
+        path = Path(path)
+        try:
+            data = json.loads(path.read_text())
+        except FileNotFoundError:
+            raise InputError(path, "file not found", fix="check the path") from None
+        except (json.JSONDecodeError, UnicodeDecodeError) as e:
+            raise InputError(path, f"not valid JSON ({e})", fix="regenerate the layout") from None
+        return cls.from_dict(data, source=str(path))
+
+
+class _LayoutParser:
+    """Validates a layout document, naming the field of every problem."""
+
+    def __init__(self, source: str):
+        self.source = source
+
+    def fail(self, fld: str, problem: str, fix: str | None = None) -> InputError:
+        return InputError(self.source, problem, field=fld, fix=fix)
+
+    def get(self, obj: dict, key: str, fld: str, kind: type | tuple, default: Any = ...) -> Any:
+        if key not in obj:
+            if default is ...:
+                raise self.fail(f"{fld}.{key}" if fld else key, "missing field")
+            return default
+        value = obj[key]
+        if kind in (float, int) and isinstance(value, bool) or not isinstance(value, kind):
+            raise self.fail(f"{fld}.{key}" if fld else key,
+                            f"expected {getattr(kind, '__name__', kind)}, got {type(value).__name__}")
+        return value
+
+    def number(self, obj: dict, key: str, fld: str, lo: float, hi: float, default: Any = ...) -> float:
+        value = self.get(obj, key, fld, (int, float), default)
+        value = float(value)
+        name = f"{fld}.{key}" if fld else key
+        if not math.isfinite(value) or not lo <= value <= hi:
+            raise self.fail(name, f"{value} is outside [{lo}, {hi}]")
+        return value
+
+    def point(self, value: Any, fld: str) -> tuple[float, float]:
+        if (not isinstance(value, list) or len(value) != 2
+                or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)):
+            raise self.fail(fld, f"expected a point [x, y] in metres, got {value!r}")
+        x, y = float(value[0]), float(value[1])
+        if not (math.isfinite(x) and math.isfinite(y)) or max(abs(x), abs(y)) > 1e4:
+            raise self.fail(fld, f"coordinates {value!r} are not finite metres within 10 km")
+        return x, y
+
+    def polygon(self, value: Any, fld: str) -> tuple[tuple[float, float], ...]:
+        if not isinstance(value, list) or len(value) < 3:
+            raise self.fail(fld, "expected a polygon: a list of at least 3 points [x, y]")
+        pts = tuple(self.point(p, f"{fld}[{i}]") for i, p in enumerate(value))
+        poly = Polygon(pts)
+        if not poly.is_valid or poly.area <= 1e-6:
+            reason = shapely.is_valid_reason(poly) if not poly.is_valid else "zero area"
+            raise self.fail(fld, f"not a simple polygon ({reason})",
+                            fix="list the outline once, without crossing edges")
+        return pts
+
+    def layout(self, data: Any) -> Layout:
+        if not isinstance(data, dict):
+            raise self.fail("", "expected a JSON object (a layout)")
+        version = self.get(data, "version", "", int, LAYOUT_VERSION)
+        if version != LAYOUT_VERSION:
+            raise self.fail("version", f"unsupported layout version {version}",
+                            fix=f"this tool reads version {LAYOUT_VERSION}")
+        layout_id = self.get(data, "id", "", str)
+        boundary = self.polygon(self.get(data, "boundary", "", list), "boundary")
+        floor = Polygon(boundary)
+        thickness = self.number(data, "wall_thickness", "", 0.01, 1.0, 0.1)
+        rooms = []
+        for i, r in enumerate(self.get(data, "rooms", "", list, [])):
+            fld = f"rooms[{i}]"
+            if not isinstance(r, dict):
+                raise self.fail(fld, "expected an object with type and polygon")
+            rtype = self.get(r, "type", fld, str)
+            if rtype not in ROOM_TYPES:
+                raise self.fail(f"{fld}.type", f"unknown room type {rtype!r}",
+                                fix="use one of " + ", ".join(ROOM_TYPES))
+            rooms.append(Room(rtype, self.polygon(self.get(r, "polygon", fld, list), f"{fld}.polygon")))
+        walls = []
+        for i, w in enumerate(self.get(data, "walls", "", list, [])):
+            fld = f"walls[{i}]"
+            if not isinstance(w, dict):
+                raise self.fail(fld, "expected an object with start, end, thickness, doors")
+            start = self.point(self.get(w, "start", fld, list), f"{fld}.start")
+            end = self.point(self.get(w, "end", fld, list), f"{fld}.end")
+            length = math.dist(start, end)
+            if length < 0.05:
+                raise self.fail(fld, f"wall is {length:.3f} m long", fix="walls must be at least 5 cm")
+            doors = []
+            for j, d in enumerate(self.get(w, "doors", fld, list, [])):
+                dfld = f"{fld}.doors[{j}]"
+                if not isinstance(d, dict):
+                    raise self.fail(dfld, "expected an object with center and width")
+                width = self.number(d, "width", dfld, 0.3, 5.0)
+                center = self.number(d, "center", dfld, width / 2, length - width / 2)
+                doors.append(Door(center, width))
+            walls.append(Wall(start, end, self.number(w, "thickness", fld, 0.01, 1.0, 0.1), tuple(doors)))
+        furniture = []
+        for i, f in enumerate(self.get(data, "furniture", "", list, [])):
+            fld = f"furniture[{i}]"
+            if not isinstance(f, dict):
+                raise self.fail(fld, "expected an object with type, footprint, height, color")
+            footprint = self.polygon(self.get(f, "footprint", fld, list), f"{fld}.footprint")
+            if not floor.buffer(1e-6).contains(Polygon(footprint)):
+                raise self.fail(f"{fld}.footprint", "furniture reaches outside the boundary",
+                                fix="move it inside the floor")
+            color = self.get(f, "color", fld, list)
+            if len(color) != 3 or not all(isinstance(c, (int, float)) and 0 <= c <= 1 for c in color):
+                raise self.fail(f"{fld}.color", f"expected [r, g, b] in [0, 1], got {color!r}")
+            furniture.append(Furniture(self.get(f, "type", fld, str), footprint,
+                                       self.number(f, "height", fld, 0.01, 3.0),
+                                       tuple(float(c) for c in color)))
+        return Layout(
+            id=layout_id, boundary=boundary, rooms=tuple(rooms), walls=tuple(walls),
+            furniture=tuple(furniture), wall_height=self.number(data, "wall_height", "", 1.6, 10.0, 2.5),
+            wall_thickness=thickness, source=self.get(data, "source", "", str, ""),
+        )
+
+
+def rectangle(x0: float, y0: float, x1: float, y1: float) -> tuple[tuple[float, float], ...]:
+    """An axis-aligned rectangle as a counter-clockwise polygon."""
+    return tuple(tuple(p) for p in box(x0, y0, x1, y1).exterior.coords[:-1])

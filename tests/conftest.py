@@ -1,0 +1,23 @@
+"""Shared fixtures: small hand-made layouts whose geometry can be checked on paper."""
+
+from __future__ import annotations
+
+import pytest
+
+from sgolam_cli.world.layout import Door, Furniture, Layout, Room, Wall, rectangle
+
+
+def two_rooms() -> Layout:
+    """Two 5 x 4 m rooms side by side, a wall at x = 5 with a 1 m door centred at y = 2, a box."""
+    return Layout(
+        id="two_rooms",
+        boundary=rectangle(0, 0, 10, 4),
+        rooms=(Room("bedroom", rectangle(0, 0, 5, 4)), Room("kitchen", rectangle(5, 0, 10, 4))),
+        walls=(Wall((5, 0), (5, 4), 0.1, (Door(2.0, 1.0),)),),
+        furniture=(Furniture("table", rectangle(7, 1, 8, 3), 0.75, (0.55, 0.4, 0.3)),),
+    )
+
+
+@pytest.fixture
+def two_room_layout() -> Layout:
+    return two_rooms()
