@@ -1,0 +1,281 @@
+"""SGoLAM's thresholds, as one frozen configuration loaded from TOML.
+
+The values of every field default to the paper-faithful setting (Kim et al., "SGoLAM:
+Simultaneous Goal Localization and Mapping for Multi-Object Goal Navigation", 2021, and the
+authors' CVPR 2021 challenge entry as described in spec/sgolam.md). A TOML file has one table per
+section ([mapping], [goals], [planner], [policy]); a key left out keeps its default. Validation
+happens once, here, and names the bad key and the allowed ones.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from sgolam_cli.errors import InputError
+
+CONFIG_DIR = Path(__file__).parent / "configs"
+NAMED_CONFIGS = ("paper", "default")
+OCCUPANCY_UPDATES = ("sticky", "logodds")
+PLANNERS = ("dstar_lite", "astar")
+FRONTIER_RULES = ("largest", "nearest", "utility")
+
+
+@dataclass(frozen=True)
+class MappingConfig:
+    """Occupancy mapping from depth (paper, Mapping).
+
+    Args:
+        cell_size: side of a map cell [m].
+        map_size: cells per side of the square allocentric map (the agent starts at its centre).
+        obstacle_min_height: lowest point height that counts as an obstacle [m above floor].
+        obstacle_max_height: highest point height that counts as an obstacle [m above floor].
+        floor_max_height: points below this are floor and mark their cell free [m].
+        max_range: points and free rays farther than this ground distance are ignored [m].
+        carve_no_return: rays with no return (depth at max_depth) still carve free space up to
+            max_range, stopped by the nearest obstacle in their image column.
+        pixel_stride: use every n-th depth row and column (1 = all pixels).
+        occupancy_update: "sticky" (the entry: an occupied cell stays occupied) or "logodds"
+            (hits add logodds_hit, free rays subtract logodds_miss, so ghosts can clear).
+        logodds_hit: log-odds added to a cell with an obstacle point.
+        logodds_miss: log-odds subtracted from a cell a ray passed through.
+        logodds_limit: log-odds are clipped to [-limit, +limit].
+    """
+
+    cell_size: float = 0.1
+    map_size: int = 550
+    obstacle_min_height: float = 0.28
+    obstacle_max_height: float = 0.88
+    floor_max_height: float = 0.1
+    max_range: float = 5.0
+    carve_no_return: bool = True
+    pixel_stride: int = 1
+    occupancy_update: str = "sticky"
+    logodds_hit: float = 0.85
+    logodds_miss: float = 0.4
+    logodds_limit: float = 4.0
+
+
+@dataclass(frozen=True)
+class GoalConfig:
+    """Goal localization from colour (paper, Goal Localization).
+
+    Args:
+        epsilon: a pixel matches colour c when ||I - c|| < epsilon, both on [0, 1] RGB.
+        min_component: delta, the smallest 8-connected matching region kept [px].
+        cache_all_colours: map every colour seen (the paper); False maps only the current goal.
+    """
+
+    epsilon: float = 0.001
+    min_component: int = 50
+    cache_all_colours: bool = True
+
+
+@dataclass(frozen=True)
+class PlannerConfig:
+    """Path planning on a coarsened, inflated copy of the occupancy map.
+
+    Args:
+        planner: "dstar_lite" (incremental, Koenig and Likhachev 2002) or "astar" (from scratch).
+        downsample: planning cells are downsample x downsample map cells; a planning cell is
+            blocked when any of its map cells is (conservative).
+        obstacle_inflation: occupied map cells are dilated by this radius before coarsening [m].
+        unknown_cost: cost factor of an unknown cell relative to a free one (>= 1).
+        window_margin: the planner searches the known area's bounding box plus this margin [m].
+    """
+
+    planner: str = "dstar_lite"
+    downsample: int = 2
+    obstacle_inflation: float = 0.1
+    unknown_cost: float = 1.0
+    window_margin: float = 3.0
+
+
+@dataclass(frozen=True)
+class PolicyConfig:
+    """Decisions: start-up sweep, exploration, waypoint following, FOUND, collisions.
+
+    Args:
+        found_distance: call FOUND when the goal estimate is this close to the agent [m].
+        waypoint_lookahead: steer to the first path point at least this far away [m].
+        heading_tolerance_deg: move forward when the heading error is within this [deg].
+        startup_turns: TURN_LEFT actions before anything else (12 x 30 deg = a full turn).
+        collision_distance: a MOVE_FORWARD that moved less than this is a collision [m].
+        recovery_turns: turns (to a random side drawn once per episode) after a collision.
+        recovery_forwards: MOVE_FORWARD actions after those turns.
+        collision_marks_obstacle: mark the map cell just ahead as occupied after a collision
+            (catches obstacles outside the height band).
+        frontier_rule: "largest" (medoid of the largest cluster, the entry), "nearest" (closest
+            cluster by path, Yamauchi 1997) or "utility" (cluster size / path distance).
+        frontier_min_cluster: frontier clusters smaller than this are ignored [planning cells].
+        frontier_reached_distance: a frontier target this close to the agent is done [m].
+        wander_min_distance: with no frontier left, wander to a free cell at least this far [m].
+    """
+
+    found_distance: float = 0.7
+    waypoint_lookahead: float = 0.3
+    heading_tolerance_deg: float = 20.0
+    startup_turns: int = 12
+    collision_distance: float = 0.03
+    recovery_turns: int = 1
+    recovery_forwards: int = 1
+    collision_marks_obstacle: bool = False
+    frontier_rule: str = "largest"
+    frontier_min_cluster: int = 2
+    frontier_reached_distance: float = 0.5
+    wander_min_distance: float = 2.0
+
+
+@dataclass(frozen=True)
+class SGoLAMConfig:
+    """Every threshold of the SGoLAM agent, one section per module."""
+
+    mapping: MappingConfig = field(default_factory=MappingConfig)
+    goals: GoalConfig = field(default_factory=GoalConfig)
+    planner: PlannerConfig = field(default_factory=PlannerConfig)
+    policy: PolicyConfig = field(default_factory=PolicyConfig)
+
+    def to_dict(self) -> dict[str, dict[str, Any]]:
+        """Returns the configuration as nested plain values (for run records and hashes)."""
+        return dataclasses.asdict(self)
+
+
+# Ranges checked after types: (lower, upper, lower_inclusive); None means unbounded.
+_RANGES: dict[str, tuple[float | None, float | None, bool]] = {
+    "mapping.cell_size": (0.0, None, False),
+    "mapping.map_size": (16, None, True),
+    "mapping.obstacle_min_height": (0.0, None, True),
+    "mapping.obstacle_max_height": (0.0, None, False),
+    "mapping.floor_max_height": (0.0, None, True),
+    "mapping.max_range": (0.0, None, False),
+    "mapping.pixel_stride": (1, None, True),
+    "mapping.logodds_hit": (0.0, None, False),
+    "mapping.logodds_miss": (0.0, None, False),
+    "mapping.logodds_limit": (0.0, None, False),
+    "goals.epsilon": (0.0, 0.5, False),
+    "goals.min_component": (1, None, True),
+    "planner.downsample": (1, 8, True),
+    "planner.obstacle_inflation": (0.0, None, True),
+    "planner.unknown_cost": (1.0, None, True),
+    "planner.window_margin": (0.0, None, True),
+    "policy.found_distance": (0.0, None, False),
+    "policy.waypoint_lookahead": (0.0, None, False),
+    "policy.heading_tolerance_deg": (0.0, 180.0, False),
+    "policy.startup_turns": (0, None, True),
+    "policy.collision_distance": (0.0, None, True),
+    "policy.recovery_turns": (0, None, True),
+    "policy.recovery_forwards": (0, None, True),
+    "policy.frontier_min_cluster": (1, None, True),
+    "policy.frontier_reached_distance": (0.0, None, True),
+    "policy.wander_min_distance": (0.0, None, True),
+}
+_CHOICES: dict[str, tuple[str, ...]] = {
+    "mapping.occupancy_update": OCCUPANCY_UPDATES,
+    "planner.planner": PLANNERS,
+    "policy.frontier_rule": FRONTIER_RULES,
+}
+
+
+def config_from_dict(data: dict[str, Any], source: str = "<config>") -> SGoLAMConfig:
+    """Returns a validated configuration from nested tables; missing keys keep their defaults.
+
+    Raises:
+        InputError: an unknown section or key, a value of the wrong type, out of range or not
+            among the allowed choices; the message names the key and what is allowed.
+    """
+    defaults = SGoLAMConfig()
+    section_classes = {f.name: type(getattr(defaults, f.name)) for f in dataclasses.fields(SGoLAMConfig)}
+    for name in data:
+        if name not in section_classes:
+            raise InputError(source, f"unknown section '{name}'", field=name,
+                             fix=f"use one of: {', '.join(section_classes)}")
+    built = {}
+    for name, cls in section_classes.items():
+        table = data.get(name, {})
+        if not isinstance(table, dict):
+            raise InputError(source, f"'{name}' must be a table, got {type(table).__name__}",
+                             field=name, fix=f"write it as [{name}]")
+        built[name] = _section_from_table(cls, name, table, source)
+    config = SGoLAMConfig(**built)
+    _check_consistency(config, source)
+    return config
+
+
+def _section_from_table(cls: type, section: str, table: dict[str, Any], source: str) -> Any:
+    fields = {f.name: f for f in dataclasses.fields(cls)}
+    defaults = cls()
+    values = {}
+    for key, value in table.items():
+        dotted = f"{section}.{key}"
+        if key not in fields:
+            raise InputError(source, f"unknown key '{key}'", field=dotted,
+                             fix=f"use one of: {', '.join(fields)}")
+        values[key] = _checked_value(dotted, value, type(getattr(defaults, key)), source)
+    return cls(**values)
+
+
+def _checked_value(dotted: str, value: Any, kind: type, source: str) -> Any:
+    # bool is a subclass of int in Python, so test it first and strictly.
+    if kind is bool:
+        ok = isinstance(value, bool)
+    elif kind is int:
+        ok = isinstance(value, int) and not isinstance(value, bool)
+    elif kind is float:
+        ok = isinstance(value, (int, float)) and not isinstance(value, bool)
+        value = float(value) if ok else value
+    else:
+        ok = isinstance(value, kind)
+    if not ok:
+        raise InputError(source, f"expected {kind.__name__}, got {value!r}", field=dotted,
+                         fix=f"give a {kind.__name__} value")
+    if dotted in _CHOICES and value not in _CHOICES[dotted]:
+        raise InputError(source, f"unknown value {value!r}", field=dotted,
+                         fix=f"use one of: {', '.join(_CHOICES[dotted])}")
+    if dotted in _RANGES:
+        low, high, low_inclusive = _RANGES[dotted]
+        too_low = low is not None and (value < low if low_inclusive else value <= low)
+        too_high = high is not None and value > high
+        if too_low or too_high:
+            bound = f"{'>=' if low_inclusive else '>'} {low}" if low is not None else ""
+            bound += (" and " if bound and high is not None else "") + (f"<= {high}" if high is not None else "")
+            raise InputError(source, f"value {value!r} out of range", field=dotted, fix=f"use a value {bound}")
+    return value
+
+
+def _check_consistency(config: SGoLAMConfig, source: str) -> None:
+    mapping = config.mapping
+    if mapping.obstacle_min_height >= mapping.obstacle_max_height:
+        raise InputError(source, f"obstacle_min_height {mapping.obstacle_min_height} is not below "
+                         f"obstacle_max_height {mapping.obstacle_max_height}",
+                         field="mapping.obstacle_min_height", fix="make the height band non-empty")
+    if mapping.floor_max_height > mapping.obstacle_min_height:
+        raise InputError(source, f"floor_max_height {mapping.floor_max_height} is above "
+                         f"obstacle_min_height {mapping.obstacle_min_height}",
+                         field="mapping.floor_max_height", fix="keep the floor below the obstacle band")
+    if mapping.map_size % config.planner.downsample:
+        raise InputError(source, f"map_size {mapping.map_size} is not a multiple of "
+                         f"downsample {config.planner.downsample}", field="mapping.map_size",
+                         fix="pick a map_size divisible by planner.downsample")
+
+
+def load_config(name_or_path: str | Path) -> SGoLAMConfig:
+    """Returns the configuration named 'paper' or 'default', or read from a TOML file.
+
+    Raises:
+        InputError: the file is missing, is not TOML, or holds a bad section, key or value.
+    """
+    if str(name_or_path) in NAMED_CONFIGS:
+        path = CONFIG_DIR / f"{name_or_path}.toml"
+    else:
+        path = Path(name_or_path)
+    if not path.is_file():
+        raise InputError(str(path), "no such configuration file",
+                         fix=f"give a TOML file or one of: {', '.join(NAMED_CONFIGS)}")
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise InputError(str(path), f"not valid TOML: {exc}", fix="check the file's syntax") from exc
+    return config_from_dict(data, source=str(path))

@@ -1,0 +1,221 @@
+"""Occupancy mapping: depth back-projection, free-space carving and registration.
+
+SGoLAM's Mapping module (Kim et al. 2021): project the depth image to a top-down grid and overlay
+it on a global allocentric map O of M x M cells, registered with GPS and compass. Here the
+egocentric grid and its rotation into the global map are fused: every point and ray is
+transformed to the start frame and rasterised once, which is the same map without resampling
+blur.
+
+Per frame, in one image column all hits lie on one ground ray (the column's bearing is fixed for
+a level camera), so free space is carved per column, vectorised:
+  * a point is an obstacle when its height is within [obstacle_min_height, obstacle_max_height],
+    floor when below floor_max_height; other heights mark nothing by themselves;
+  * the column's free range runs from the camera to its farthest return, stopped at its nearest
+    obstacle point and at max_range, minus one cell so a wall's surface cell is never cleared by
+    its own rays; with carve_no_return, no-return pixels (depth at max_depth) reach max_depth;
+    depth 0 says nothing;
+  * the free ranges of all columns form a fan (a star-shaped polygon around the camera) filled
+    with cv2.fillPoly; floor points beyond a column's range (seen over an obstacle) mark their
+    own cells free; cells with an obstacle point this frame are never marked free in that frame.
+Each cell holds evidence: "sticky" (the challenge entry's element-wise max: occupied once,
+occupied forever) or "logodds" (occupancy-grid log-odds, Moravec and Elfes 1985, clipped so a
+ghost obstacle clears after a few free observations). A cell is unknown until a point or a ray
+touched it, then occupied when its evidence is positive, else free.
+
+Map frame: cell (row, col) has its centre at x = (col - M//2) * cell_size, y = (M//2 - row) *
+cell_size in the start frame, so the agent starts at the centre cell facing +col (+x), and +y
+(left) is up in an image of the map.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from sgolam_cli.agents.sgolam.camera import PinholeCamera, Pose
+from sgolam_cli.agents.sgolam.config import MappingConfig
+
+UNKNOWN, FREE, OCCUPIED = 0, 1, 2
+_POLY_SHIFT = 4  # fillPoly fixed-point bits: vertices at 1/16 cell precision
+
+
+@dataclass(frozen=True)
+class MapFrame:
+    """Start-frame metres <-> map cells. cell_size [m], size [cells per side]."""
+
+    cell_size: float
+    size: int
+
+    @property
+    def origin(self) -> int:
+        """The row and column of the start cell."""
+        return self.size // 2
+
+    def to_cell(self, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Returns fractional (row, col) of start-frame points [m]; cell centres are integers."""
+        return self.origin - np.asarray(y) / self.cell_size, self.origin + np.asarray(x) / self.cell_size
+
+    def to_index(self, x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Returns integer (row, col) of the cells holding start-frame points [m]."""
+        rows, cols = self.to_cell(x, y)
+        return np.rint(rows).astype(np.intp), np.rint(cols).astype(np.intp)
+
+    def to_world(self, rows: np.ndarray, cols: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Returns start-frame (x, y) [m] of cell centres."""
+        return ((np.asarray(cols) - self.origin) * self.cell_size,
+                (self.origin - np.asarray(rows)) * self.cell_size)
+
+    def inside(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
+        """Returns where integer (row, col) lie on the map."""
+        return (rows >= 0) & (rows < self.size) & (cols >= 0) & (cols < self.size)
+
+
+class OccupancyMap:
+    """The global M x M occupancy map, updated from one depth image per step.
+
+    Args:
+        config: the mapping section of the configuration.
+        camera: the depth camera.
+    """
+
+    def __init__(self, config: MappingConfig, camera: PinholeCamera):
+        self.config = config
+        self.camera = camera
+        self.frame = MapFrame(config.cell_size, config.map_size)
+        size = config.map_size
+        self.evidence = np.zeros((size, size), np.float32)
+        self.seen = np.zeros((size, size), bool)
+        # Observed cells' bounding box [row0, row1) x [col0, col1); empty until the first update.
+        self.bbox = (self.frame.origin, self.frame.origin + 1, self.frame.origin, self.frame.origin + 1)
+        stride = config.pixel_stride
+        self._right = camera.right_per_depth[::stride].astype(np.float32)
+        self._up = camera.up_per_depth[::stride, None].astype(np.float32)
+        self._ground_per_depth = np.sqrt(1 + self._right ** 2)  # ground distance per metre of z
+        self._z_limit = (config.max_range / self._ground_per_depth).astype(np.float32)
+        self._z_margin = (config.cell_size / self._ground_per_depth).astype(np.float32)
+        self._reach_cells = int(math.ceil(config.max_range / config.cell_size)) + 2
+
+    def occupied(self) -> np.ndarray:
+        """Returns the (M, M) mask of occupied cells (a fresh array)."""
+        return self.evidence > 0
+
+    def states(self, rows: slice = slice(None), cols: slice = slice(None)) -> np.ndarray:
+        """Returns UNKNOWN / FREE / OCCUPIED (uint8) for a window of the map (all by default)."""
+        states = self.seen[rows, cols].astype(np.uint8)  # FREE == 1 where seen
+        states[self.evidence[rows, cols] > 0] = OCCUPIED
+        return states
+
+    def window_around(self, x: float, y: float, reach_cells: int) -> tuple[slice, slice]:
+        """Returns the map window of reach_cells around a start-frame point, clipped to the map."""
+        row, col = self.frame.to_index(x, y)
+        size = self.frame.size
+        return (slice(max(int(row) - reach_cells, 0), min(int(row) + reach_cells + 1, size)),
+                slice(max(int(col) - reach_cells, 0), min(int(col) + reach_cells + 1, size)))
+
+    def integrate(self, depth: np.ndarray, pose: Pose) -> tuple[slice, slice]:
+        """Adds one depth image taken at pose; returns the map window that may have changed.
+
+        Args:
+            depth: (H, W) z-depth [m], 0 = invalid, max_depth = no return.
+            pose: the agent's pose in the start frame.
+        """
+        config, camera = self.config, self.camera
+        stride = config.pixel_stride
+        depth = np.asarray(depth, np.float32)[::stride, ::stride]
+        valid = (depth > 0) & (depth < camera.max_depth)
+        height = camera.camera_height + self._up * depth
+        in_band = valid & (height >= config.obstacle_min_height) & (height <= config.obstacle_max_height)
+        obstacle = in_band & (depth <= self._z_limit)
+
+        returned = valid | (depth >= camera.max_depth) if config.carve_no_return else valid
+        reach = np.where(returned, depth, 0).max(axis=0)
+        nearest_obstacle = np.where(in_band, depth, np.inf).min(axis=0)
+        z_free = np.minimum(np.minimum(reach, nearest_obstacle), self._z_limit) - self._z_margin
+        np.maximum(z_free, 0, out=z_free)
+        floor_beyond = valid & (height < config.floor_max_height) & (depth > z_free) & (depth <= self._z_limit)
+
+        rows, cols = self.window_around(pose.x, pose.y, self._reach_cells)
+        shape = (rows.stop - rows.start, cols.stop - cols.start)
+        hit = self._rasterise_points(depth, obstacle, pose, rows, cols, shape)
+        free = self._fan(z_free, pose, rows, cols, shape)
+        free |= self._rasterise_points(depth, floor_beyond, pose, rows, cols, shape)
+        free &= ~hit
+        self._apply(rows, cols, hit, free)
+        return rows, cols
+
+    def clear_disc(self, x: float, y: float, radius: float) -> None:
+        """Marks free the cells whose centres lie within radius of (x, y) [m], and the cell at it.
+
+        The agent's own footprint is free by construction; this keeps the planner's start open.
+        """
+        reach = int(math.ceil(radius / self.frame.cell_size)) + 1
+        rows, cols = self.window_around(x, y, reach)
+        r_idx, c_idx = np.mgrid[rows, cols]
+        cx, cy = self.frame.to_world(r_idx, c_idx)
+        disc = np.hypot(cx - x, cy - y) <= radius
+        row, col = self.frame.to_index(x, y)
+        disc[int(row) - rows.start, int(col) - cols.start] = True
+        window = self.evidence[rows, cols]
+        window[disc] = np.minimum(window[disc], 0)
+        self.seen[rows, cols] |= disc
+        self._grow_bbox(rows, cols, disc)
+
+    def mark_occupied(self, x: float, y: float) -> None:
+        """Marks the cell holding (x, y) [m] occupied (e.g. where a collision happened)."""
+        row, col = (int(v) for v in self.frame.to_index(x, y))
+        if not (0 <= row < self.frame.size and 0 <= col < self.frame.size):
+            return
+        hit = 1.0 if self.config.occupancy_update == "sticky" else self.config.logodds_hit
+        self.evidence[row, col] = max(self.evidence[row, col], hit)
+        self.seen[row, col] = True
+        self._grow_bbox(slice(row, row + 1), slice(col, col + 1), np.ones((1, 1), bool))
+
+    def _rasterise_points(self, depth: np.ndarray, mask: np.ndarray, pose: Pose,
+                          rows: slice, cols: slice, shape: tuple[int, int]) -> np.ndarray:
+        out = np.zeros(shape, bool)
+        pixel_rows, pixel_cols = np.nonzero(mask)
+        if pixel_rows.size == 0:
+            return out
+        forward = depth[pixel_rows, pixel_cols]
+        x, y = pose.to_start_frame(forward, -self._right[pixel_cols] * forward)
+        r, c = self.frame.to_index(x, y)
+        r -= rows.start
+        c -= cols.start
+        keep = (r >= 0) & (r < shape[0]) & (c >= 0) & (c < shape[1])
+        out[r[keep], c[keep]] = True
+        return out
+
+    def _fan(self, z_free: np.ndarray, pose: Pose, rows: slice, cols: slice,
+             shape: tuple[int, int]) -> np.ndarray:
+        """Fills the polygon camera -> each column's free end, in window cells."""
+        x, y = pose.to_start_frame(np.append(z_free, 0.0), np.append(-self._right * z_free, 0.0))
+        r, c = self.frame.to_cell(x, y)
+        scale = 1 << _POLY_SHIFT
+        vertices = np.stack([(c - cols.start) * scale, (r - rows.start) * scale], axis=1)
+        canvas = np.zeros(shape, np.uint8)
+        cv2.fillPoly(canvas, [np.rint(vertices).astype(np.int32)], 1, lineType=cv2.LINE_8, shift=_POLY_SHIFT)
+        return canvas.astype(bool)
+
+    def _apply(self, rows: slice, cols: slice, hit: np.ndarray, free: np.ndarray) -> None:
+        evidence = self.evidence[rows, cols]
+        if self.config.occupancy_update == "sticky":
+            evidence[hit] = 1.0
+        else:
+            evidence += self.config.logodds_hit * hit - self.config.logodds_miss * free
+            limit = self.config.logodds_limit
+            np.clip(evidence, -limit, limit, out=evidence)
+        touched = hit | free
+        self.seen[rows, cols] |= touched
+        self._grow_bbox(rows, cols, touched)
+
+    def _grow_bbox(self, rows: slice, cols: slice, touched: np.ndarray) -> None:
+        touched_rows = np.flatnonzero(touched.any(axis=1))
+        if touched_rows.size == 0:
+            return
+        touched_cols = np.flatnonzero(touched.any(axis=0))
+        r0, r1, c0, c1 = self.bbox
+        self.bbox = (min(r0, rows.start + int(touched_rows[0])), max(r1, rows.start + int(touched_rows[-1]) + 1),
+                     min(c0, cols.start + int(touched_cols[0])), max(c1, cols.start + int(touched_cols[-1]) + 1))

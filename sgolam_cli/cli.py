@@ -1,0 +1,281 @@
+"""The `sgolam` command line: scenes, episodes, eval, leaderboard, bench.
+
+Only parsing and printing live here; each command calls one function of the layers below.
+Heavy imports happen inside commands so that `--help` is instant and the GL backend can be
+chosen before anything imports mujoco.
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+from pathlib import Path
+
+import typer
+from rich.console import Console
+
+from sgolam_cli.errors import InputError, SgolamError
+
+app = typer.Typer(help="MultiON evaluation in MuJoCo-rendered houses, with the SGoLAM agent.",
+                  no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
+scenes_app = typer.Typer(help="Make, import and look at scenes.", no_args_is_help=True)
+episodes_app = typer.Typer(help="Generate and check MultiON episode files.", no_args_is_help=True)
+app.add_typer(scenes_app, name="scenes")
+app.add_typer(episodes_app, name="episodes")
+console = Console(stderr=True)
+out = Console()
+
+RootOption = typer.Option(Path("scenes"), "--root", help="The scenes folder.")
+
+
+@scenes_app.command("generate")
+def scenes_generate(
+    split: str = typer.Option(..., "--split", help="train, val, test or minival."),
+    count: int = typer.Option(..., "--count", min=1, help="How many houses."),
+    seed: int = typer.Option(0, "--seed", help="Seed of the split; house i gets its own seed from it."),
+    first: int = typer.Option(0, "--first", min=0, help="Index of the first house (house_<index>)."),
+    root: Path = RootOption,
+) -> None:
+    """Generate procedural houses into ROOT/SPLIT/house_NNNN.
+
+    Example: sgolam scenes generate --split train --count 20 --seed 1
+    """
+    from sgolam_cli.world.scene_store import check_split, save_scene
+
+    check_split(split)
+    from sgolam_cli.world.episode_generator import episode_seed
+    from sgolam_cli.world.generate import generate_house
+
+    for i in range(first, first + count):
+        scene_id = f"{split}/house_{i:04d}"
+        t = time.perf_counter()
+        layout = generate_house(episode_seed(seed, i), house_id=scene_id.split("/")[1])
+        folder = save_scene(layout, root, scene_id)
+        out.print(f"{scene_id}: {len(layout.rooms)} rooms, {layout.free_floor().area:.0f} m^2 free floor, "
+                  f"{len(layout.furniture)} furniture -> {folder} ({time.perf_counter() - t:.1f} s)")
+
+
+@scenes_app.command("import")
+def scenes_import(
+    plan: Path = typer.Argument(..., help="A floor-plan file."),
+    fmt: str = typer.Option("houseexpo", "--format", help="Plan format (houseexpo)."),
+    split: str = typer.Option(..., "--split", help="train, val, test or minival."),
+    scene_id: str = typer.Option(None, "--scene-id", help="Name inside the split (default: the plan's id)."),
+    furnish_seed: int = typer.Option(0, "--furnish-seed", help="Seed of the added furniture; -1 for none."),
+    root: Path = RootOption,
+) -> None:
+    """Import a real floor plan as a scene.
+
+    Example: sgolam scenes import house_expo_room_0000.json --format houseexpo --split val
+    """
+    from sgolam_cli.world.houseexpo import import_houseexpo
+    from sgolam_cli.world.scene_store import check_split, save_scene
+
+    check_split(split)
+    if fmt != "houseexpo":
+        raise InputError("--format", f"unknown plan format {fmt!r}", fix="use houseexpo")
+    name = scene_id or f"houseexpo_{plan.stem}"
+    full_id = f"{split}/{name}"
+    layout = import_houseexpo(plan, name, None if furnish_seed < 0 else furnish_seed)
+    folder = save_scene(layout, root, full_id)
+    out.print(f"{full_id}: {len(layout.rooms)} rooms, {layout.free_floor().area:.0f} m^2 free floor -> {folder}")
+
+
+@scenes_app.command("show")
+def scenes_show(
+    scene_id: str = typer.Argument(..., help="Scene id, e.g. val/house_0000."),
+    episode: str = typer.Option(None, "--episode", help="FILE:EPISODE_ID to draw start and goals."),
+    out_path: Path = typer.Option(..., "--out", help="PNG file to write."),
+    scale: float = typer.Option(40.0, "--scale", min=5, max=200, help="Pixels per metre."),
+    root: Path = RootOption,
+) -> None:
+    """Draw a scene from above: rooms, obstacles, navigable area, and an episode.
+
+    Example: sgolam scenes show val/house_0000 --episode episodes/val.json:val-0000 --out house.png
+    """
+    from sgolam_cli.world.navigation import NavigationMap
+    from sgolam_cli.world.scene_store import load_layout
+    from sgolam_cli.world.topdown import draw_episode, draw_layout, legend
+
+    layout = load_layout(root, scene_id)
+    nav = NavigationMap(layout.free_floor())
+    canvas = draw_layout(layout, nav.region, scale)
+    lines = [f"{scene_id}  {nav.area:.0f} m^2 navigable  {len(layout.rooms)} rooms"]
+    if episode:
+        ep = _find_episode(episode, root)
+        if ep.scene_id != scene_id:
+            raise InputError("--episode", f"episode {ep.episode_id} is in scene {ep.scene_id}, not {scene_id}")
+        draw_episode(canvas, ep)
+        legs = " + ".join(f"{d:.1f}" for d in ep.geodesic_distances)
+        lines.append(f"{ep.episode_id}: {ep.num_goals} goals, geodesic {legs} m")
+    legend(canvas, lines)
+    out.print(f"wrote {canvas.save(out_path)}")
+
+
+def _find_episode(spec: str, root: Path):
+    from sgolam_cli.world.episodes import load_episodes
+
+    path, sep, episode_id = spec.rpartition(":")
+    if not sep or not path:
+        raise InputError("--episode", f"{spec!r} is not FILE:EPISODE_ID", fix="e.g. episodes/val.json:val-0003")
+    for ep in load_episodes(path, root).episodes:
+        if ep.episode_id == episode_id:
+            return ep
+    raise InputError(path, f"no episode with id {episode_id!r}", field="episode_id")
+
+
+@episodes_app.command("generate")
+def episodes_generate(
+    split: str = typer.Option(..., "--split", help="The scenes split to draw from."),
+    goals: int = typer.Option(..., "--goals", min=1, max=8, help="Goals per episode (k of k-ON)."),
+    count: int = typer.Option(..., "--count", min=1, help="Number of episodes."),
+    seed: int = typer.Option(0, "--seed", help="Seed of the set; episode i gets its own seed from it."),
+    out_path: Path = typer.Option(..., "--out", help="Episode file (.json or .json.gz)."),
+    prefix: str = typer.Option(None, "--prefix", help="Episode id prefix (default: the split)."),
+    root: Path = RootOption,
+) -> None:
+    """Generate a MultiON episode set over every scene of a split.
+
+    Example: sgolam episodes generate --split val --goals 3 --count 100 --seed 3 --out episodes/val.json
+    """
+    from sgolam_cli.world.episode_generator import SceneSampler, generate_episodes
+    from sgolam_cli.world.episodes import save_episodes
+    from sgolam_cli.world.scene_store import list_scenes, load_layout
+
+    t = time.perf_counter()
+    samplers = [SceneSampler(sid, load_layout(root, sid)) for sid in list_scenes(root, split)]
+    try:
+        episodes = generate_episodes(samplers, goals, count, seed, prefix or split)
+    except RuntimeError as e:
+        raise InputError(root / split, str(e), fix="use larger houses or fewer goals") from None
+    save_episodes(episodes, out_path)
+    legs = [d for e in episodes for d in e.geodesic_distances]
+    out.print(f"wrote {len(episodes)} episodes over {len(samplers)} scenes to {out_path} "
+              f"(legs {min(legs):.1f}-{max(legs):.1f} m, mean {sum(legs) / len(legs):.1f} m; "
+              f"{time.perf_counter() - t:.1f} s)")
+
+
+@episodes_app.command("check")
+def episodes_check(
+    path: Path = typer.Argument(..., help="Episode file."),
+    root: Path = RootOption,
+) -> None:
+    """Check every episode against the rules: navigable points, legs 2-20 m, recorded distances.
+
+    Example: sgolam episodes check episodes/val.json
+    """
+    from sgolam_cli.world.episode_checks import episode_problems
+    from sgolam_cli.world.episode_generator import SceneSampler
+    from sgolam_cli.world.episodes import load_episodes
+    from sgolam_cli.world.scene_store import load_layout
+
+    episodes = load_episodes(path, root).episodes
+    samplers: dict[str, SceneSampler] = {}
+    bad = 0
+    for ep in episodes:
+        if ep.scene_id not in samplers:
+            samplers[ep.scene_id] = SceneSampler(ep.scene_id, load_layout(root, ep.scene_id))
+        problems = episode_problems(ep, samplers[ep.scene_id])
+        for p in problems:
+            console.print(f"{path}: {ep.episode_id}: {p}")
+        bad += bool(problems)
+    out.print(f"{path}: {len(episodes) - bad}/{len(episodes)} episodes valid over {len(samplers)} scenes")
+    if bad:
+        raise typer.Exit(2)
+
+
+@app.command("eval")
+def eval_command(
+    episodes: Path = typer.Argument(..., help="Episode file (.json or .json.gz)."),
+    agent: str = typer.Option("sgolam", "--agent", help="Built-in agent name or package.module:Class."),
+    agent_config: Path = typer.Option(None, "--agent-config", help="The agent's config file."),
+    out_dir: Path = typer.Option(None, "--out", help="Run folder (default: runs/<agent>-<episodes>)."),
+    limit: int = typer.Option(None, "--limit", min=1, help="Only the first N episodes."),
+    root: Path = RootOption,
+) -> None:
+    """Evaluate an agent on every episode; writes episodes.csv, summary.csv, run.json.
+
+    Example: sgolam eval episodes/val.json --agent oracle --out runs/oracle
+    """
+    from sgolam_cli.sim.gl_backend import configure
+
+    configure()
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+
+    from sgolam_cli.eval.evaluate import EvalRequest, evaluate
+    from sgolam_cli.eval.reports import METRICS
+
+    if out_dir is None:
+        out_dir = Path("runs") / f"{agent.replace(':', '.').replace('/', '.')}-{episodes.name.split('.')[0]}"
+    req = EvalRequest(episodes, agent, out_dir, root, agent_config, limit)
+    totals = {m: 0.0 for m in METRICS}
+    done = 0
+    with Progress(TextColumn("[bold]eval"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.description}"),
+                  TimeElapsedColumn(), TextColumn("eta"), TimeRemainingColumn(), console=console,
+                  transient=False) as bar:
+        job = bar.add_task("", total=None)
+
+        def on_done(row: dict) -> None:
+            nonlocal done
+            done += 1
+            for m in METRICS:
+                totals[m] += row[m]
+            means = "  ".join(f"{m.upper()} {totals[m] / done:.2f}" for m in ("success", "progress", "spl", "ppl"))
+            bar.update(job, advance=1, description=means)
+
+        summary = evaluate(req, on_done, on_start=lambda total: bar.update(job, total=total))
+    _print_summary(summary, out_dir)
+    errors = int(summary["ended_error"].sum())
+    if errors:
+        console.print(f"{errors} episode(s) ended in an error; tracebacks in {out_dir / 'errors.log'}")
+        raise typer.Exit(3)
+
+
+def _print_summary(summary, out_dir: Path) -> None:
+    from rich.table import Table
+
+    table = Table(title=f"summary ({out_dir})")
+    for col in ("k", "episodes", "Success", "Progress", "SPL", "PPL"):
+        table.add_column(col, justify="right")
+    for row in summary.itertuples(index=False):
+        cells = [f"{getattr(row, m):.3f} ± {getattr(row, m + '_ci'):.3f}" for m in ("success", "progress", "spl", "ppl")]
+        table.add_row(f"{row.num_goals}-ON", str(row.episodes), *cells)
+    out.print(table)
+
+
+@app.command("leaderboard")
+def leaderboard_command(
+    run_dirs: list[Path] = typer.Argument(..., help="Run folders written by sgolam eval."),
+    sort: str = typer.Option("PPL", "--sort", help="Metric to rank by: Progress, PPL, SPL, Success."),
+    fmt: str = typer.Option("text", "--format", help="text or markdown."),
+) -> None:
+    """Tabulate runs as the MultiON challenge did (metrics in %, with 95 % intervals).
+
+    Example: sgolam leaderboard runs/sgolam runs/oracle runs/random --format markdown
+    """
+    from sgolam_cli.eval.leaderboard import leaderboard
+
+    out.print(leaderboard(run_dirs, sort, fmt), markup=False, highlight=False, soft_wrap=True)
+
+
+def main() -> None:
+    """Entry point: bad input is one line and exit code 2; an internal fault is exit code 1."""
+    try:
+        app(standalone_mode=False)
+    except InputError as e:
+        print(f"error: {e}", file=sys.stderr)
+        sys.exit(2)
+    except SgolamError as e:
+        print(f"error: {e}", file=sys.stderr)
+        sys.exit(1)
+    except typer.Exit as e:
+        sys.exit(e.exit_code)
+    except typer.Abort:
+        sys.exit(130)
+    except typer.TyperException as e:  # usage errors carry their own message and exit code 2
+        e.show()
+        sys.exit(e.exit_code)
+
+
+if __name__ == "__main__":
+    main()

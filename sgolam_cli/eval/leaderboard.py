@@ -1,0 +1,56 @@
+"""The challenge-style table of several runs: Progress, PPL, SPL, Success per number of goals."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pandas as pd
+
+from sgolam_cli.errors import InputError
+from sgolam_cli.eval.reports import METRICS
+
+COLUMN_NAMES = {"progress": "Progress", "ppl": "PPL", "spl": "SPL", "success": "Success"}
+ORDER = ("progress", "ppl", "spl", "success")  # the challenge's column order
+
+
+def read_run(run_dir: Path) -> pd.DataFrame:
+    """A run's summary rows with the agent's name, checked for the columns this tool writes."""
+    summary, meta = run_dir / "summary.csv", run_dir / "run.json"
+    if not summary.is_file() or not meta.is_file():
+        raise InputError(run_dir, "not a finished run folder (no summary.csv or run.json)",
+                         fix="give a folder written by `sgolam eval --out`")
+    try:
+        df = pd.read_csv(summary)
+        agent = json.loads(meta.read_text()).get("agent", run_dir.name)
+    except (ValueError, OSError) as e:
+        raise InputError(run_dir, f"unreadable run files ({e})", fix="re-run the evaluation") from None
+    needed = ["num_goals", "episodes", *METRICS, *(f"{m}_ci" for m in METRICS)]
+    missing = [c for c in needed if c not in df.columns]
+    if missing:
+        raise InputError(summary, f"missing columns {', '.join(missing)} (written by an older sgolam?)",
+                         fix="re-run `sgolam eval` with this version")
+    df.insert(0, "run", run_dir.name)
+    df.insert(1, "agent", agent)
+    return df
+
+
+def leaderboard(run_dirs: list[Path], sort: str = "ppl", fmt: str = "text") -> str:
+    """The table as text or markdown, metrics in %, best first by the sort metric within each k."""
+    sort = sort.lower()
+    if sort not in METRICS:
+        raise InputError("--sort", f"unknown metric {sort!r}", fix="use one of " + ", ".join(COLUMN_NAMES.values()))
+    if fmt not in ("text", "markdown"):
+        raise InputError("--format", f"unknown format {fmt!r}", fix="use text or markdown")
+    df = pd.concat([read_run(Path(d)) for d in run_dirs], ignore_index=True)
+    df = df.sort_values(["num_goals", sort], ascending=[True, False], kind="stable")
+    table = pd.DataFrame({"Run": df["run"], "Agent": df["agent"], "k": df["num_goals"].map(lambda k: f"{k}-ON"),
+                          "Episodes": df["episodes"]})
+    for m in ORDER:
+        table[COLUMN_NAMES[m]] = [f"{100 * v:.1f} ± {100 * c:.1f}" for v, c in zip(df[m], df[f"{m}_ci"])]
+    if fmt == "markdown":
+        head = "| " + " | ".join(table.columns) + " |"
+        rule = "| " + " | ".join("---" for _ in table.columns) + " |"
+        body = ["| " + " | ".join(str(v) for v in row) + " |" for row in table.itertuples(index=False)]
+        return "\n".join([head, rule, *body])
+    return table.to_string(index=False)

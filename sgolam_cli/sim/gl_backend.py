@@ -1,0 +1,191 @@
+"""Choosing the OpenGL backend for offscreen MuJoCo rendering, before anything imports mujoco.
+
+MuJoCo reads ``MUJOCO_GL`` (and PyOpenGL reads ``PYOPENGL_PLATFORM``) once, when it is first
+imported, so the choice must be made first: :func:`configure` is the first thing the CLI calls.
+It keeps a ``MUJOCO_GL`` the user set; otherwise it tries EGL (Mesa's headless device platform),
+then OSMesa, each in a short subprocess that creates a context and renders one frame, so a broken
+backend cannot leave this process half-initialised. The answer is stored in the environment
+(``MUJOCO_GL``, ``PYOPENGL_PLATFORM`` and ``SGOLAM_GL_BACKEND``), so spawned worker processes
+inherit it without probing again.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import os
+import subprocess
+import sys
+from collections.abc import Mapping, MutableMapping, Sequence
+from dataclasses import dataclass
+
+from sgolam_cli.errors import SgolamError
+
+CHOSEN_VAR = "SGOLAM_GL_BACKEND"  # set once a backend was probed and works
+PROBE_TIMEOUT_S = 60.0
+
+
+class GLBackendError(SgolamError):
+    """No OpenGL backend can render offscreen: names the packages to install and the errors seen."""
+
+
+@dataclass(frozen=True)
+class Backend:
+    """A MUJOCO_GL value with the shared libraries it loads and the Debian packages that hold them.
+
+    libraries: ((alternative sonames...), Debian package) pairs; one soname of each must load.
+    """
+
+    name: str
+    libraries: tuple[tuple[tuple[str, ...], str], ...]
+
+    @property
+    def packages(self) -> tuple[str, ...]:
+        return tuple(dict.fromkeys(pkg for _, pkg in self.libraries))
+
+
+EGL = Backend("egl", (
+    (("libEGL.so.1",), "libegl1"),
+    (("libEGL_mesa.so.0",), "libgl1-mesa-dri"),  # the vendor library; the driver rides along
+    (("libOpenGL.so.0", "libGL.so.1"), "libopengl0"),
+))
+OSMESA = Backend("osmesa", ((("libOSMesa.so.8", "libOSMesa.so.6"), "libosmesa6"),))
+BACKENDS = {b.name: b for b in (EGL, OSMESA)}
+DEFAULT_ORDER = ("egl", "osmesa")
+
+# Creates a context and renders one frame of a one-box model: the failures seen on machines
+# without the libraries happen at import, at context creation or at the first GL call.
+_PROBE_SCRIPT = """
+import mujoco
+m = mujoco.MjModel.from_xml_string(
+    '<mujoco><visual><global offwidth="8" offheight="8"/></visual>'
+    '<worldbody><geom type="box" size="1 1 1"/></worldbody></mujoco>')
+d = mujoco.MjData(m)
+ctx = mujoco.GLContext(8, 8)
+ctx.make_current()
+con = mujoco.MjrContext(m, mujoco.mjtFontScale.mjFONTSCALE_150)
+mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, con)
+scn = mujoco.MjvScene(m, maxgeom=10)
+cam = mujoco.MjvCamera()
+mujoco.mjv_defaultFreeCamera(m, cam)
+mujoco.mjv_updateScene(m, d, mujoco.MjvOption(), None, cam, mujoco.mjtCatBit.mjCAT_ALL, scn)
+rect = mujoco.MjrRect(0, 0, 8, 8)
+mujoco.mjr_render(rect, scn, con)
+con.free()
+ctx.free()
+print("sgolam-gl-ok")
+"""
+
+
+def missing_libraries(backend: Backend, load=ctypes.CDLL) -> list[tuple[str, str]]:
+    """The (soname, package) pairs of a backend whose library cannot be loaded.
+
+    Args:
+        backend: the backend to check.
+        load: loads a shared library by soname, raising OSError when it cannot (ctypes.CDLL).
+    """
+    missing = []
+    for sonames, package in backend.libraries:
+        for soname in sonames:
+            try:
+                load(soname)
+                break
+            except OSError:
+                continue
+        else:
+            missing.append((" or ".join(sonames), package))
+    return missing
+
+
+def probe(backend: str, env: Mapping[str, str] | None = None,
+          timeout_s: float = PROBE_TIMEOUT_S) -> str | None:
+    """Tries one MUJOCO_GL value in a subprocess; returns None if it renders, else the error seen.
+
+    Args:
+        backend: a MUJOCO_GL value (egl, osmesa, glfw...).
+        env: the environment for the subprocess (default: this one); MUJOCO_GL and
+            PYOPENGL_PLATFORM are set from backend.
+        timeout_s: how long the probe may take [s].
+    """
+    child_env = dict(os.environ if env is None else env)
+    child_env["MUJOCO_GL"] = backend
+    if backend in BACKENDS:
+        child_env["PYOPENGL_PLATFORM"] = backend
+    else:
+        child_env.pop("PYOPENGL_PLATFORM", None)
+    try:
+        done = subprocess.run([sys.executable, "-c", _PROBE_SCRIPT], env=child_env,
+                              capture_output=True, text=True, timeout=timeout_s)
+    except subprocess.TimeoutExpired:
+        return f"the probe did not finish within {timeout_s:.0f} s"
+    if done.returncode == 0 and "sgolam-gl-ok" in done.stdout:
+        return None
+    return _last_error_line(done.stderr) or f"the probe exited with status {done.returncode}"
+
+
+def configure(environ: MutableMapping[str, str] | None = None,
+              order: Sequence[str] = DEFAULT_ORDER) -> str:
+    """Chooses the GL backend, sets MUJOCO_GL and PYOPENGL_PLATFORM, and returns its name.
+
+    Call it before anything imports mujoco (or OpenGL). A MUJOCO_GL the user set is kept, and
+    checked; otherwise the backends in ``order`` are probed and the first that renders is used.
+
+    Args:
+        environ: the environment to read and update (default: os.environ).
+        order: MUJOCO_GL values to try, in order, when the user set none.
+
+    Raises:
+        GLBackendError: if no backend works; the message names the packages to install.
+        RuntimeError: if mujoco was imported before, with no MUJOCO_GL set (a bug of the caller).
+    """
+    env = os.environ if environ is None else environ
+    user_choice = env.get("MUJOCO_GL", "").strip().lower()
+    if user_choice and env.get(CHOSEN_VAR) == user_choice:
+        return user_choice  # probed already, by this process or the parent
+    if "mujoco" in sys.modules and environ is None and not user_choice:
+        raise RuntimeError(
+            "mujoco was imported before the OpenGL backend was chosen: call "
+            "sgolam_cli.sim.gl_backend.configure() before importing it")
+    candidates = [user_choice] if user_choice else list(order)
+    failures = []
+    for name in candidates:
+        error = probe(name, env)
+        if error is None:
+            env["MUJOCO_GL"] = name
+            if name in BACKENDS:  # mujoco's egl/osmesa modules refuse any other value
+                env["PYOPENGL_PLATFORM"] = name
+            env[CHOSEN_VAR] = name
+            return name
+        failures.append((name, error))
+    raise GLBackendError(failure_message(failures, user_set=bool(user_choice)))
+
+
+def failure_message(failures: Sequence[tuple[str, str]], user_set: bool = False,
+                    load=ctypes.CDLL) -> str:
+    """One line for failed backends: each one's error and the apt-get line that fixes it."""
+    parts = []
+    for name, error in failures:
+        error = error.rstrip(". ")
+        backend = BACKENDS.get(name)
+        if backend is None:
+            parts.append(f"MUJOCO_GL={name} failed ({error})")
+            continue
+        missing = missing_libraries(backend, load)
+        packages = [pkg for _, pkg in missing] or list(backend.packages)
+        if missing:
+            error += f"; cannot load {', '.join(so for so, _ in missing)}"
+        label = {"egl": "EGL", "osmesa": "OSMesa"}[name]
+        parts.append(f"{label} failed ({error}), fix: apt-get install "
+                     + " ".join(dict.fromkeys(packages)))
+    message = "cannot render offscreen with OpenGL: " + "; ".join(parts)
+    if user_set:
+        message += "; or unset MUJOCO_GL to let sgolam choose between egl and osmesa"
+    return message
+
+
+def _last_error_line(stderr: str) -> str:
+    """The exception line of a traceback (or the last non-empty line)."""
+    lines = [ln.strip() for ln in stderr.strip().splitlines() if ln.strip()]
+    for line in reversed(lines):
+        if ":" in line and not line.startswith(("File ", "^", "~")):
+            return line
+    return lines[-1] if lines else ""

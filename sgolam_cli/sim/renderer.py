@@ -1,0 +1,208 @@
+"""Offscreen RGB-D rendering of a scene from the agent's camera: one render pass per frame.
+
+Each frame places the ``agent`` mocap body, updates kinematics and the camera, renders once and
+reads colour and depth from the same framebuffer (exact because anti-aliasing is off in our
+scenes). Depth is converted from the OpenGL buffer to metric z-depth along the camera axis the way
+``mujoco.Renderer`` does, then clipped to [0, MAX_DEPTH].
+
+Choose the GL backend (``sgolam_cli.sim.gl_backend.configure()``) before mujoco is imported, and
+create one renderer per process: a GL context does not survive ``fork``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+
+import mujoco
+import numpy as np
+
+from sgolam_cli.sim.gl_backend import GLBackendError
+from sgolam_cli.world.mjcf import (AGENT_BODY, AGENT_CAMERA, CYLINDER_NAMES, PARK_Z)
+
+MAX_DEPTH = 10.0  # [m] depth beyond this reads MAX_DEPTH
+
+
+class SceneRenderer:
+    """Renders RGB and depth images of one compiled scene from the agent's camera.
+
+    Args:
+        model: a model compiled from a scene.xml of ``sgolam_cli.world.mjcf``.
+        width, height: image size [px]; at most the model's offscreen buffer.
+
+    The GL context is created here (one per renderer); call :meth:`close` when done (OSMesa
+    prints an error at exit otherwise), or use the renderer as a context manager.
+    """
+
+    def __init__(self, model: mujoco.MjModel, width: int = 256, height: int = 256):
+        self._gl = None
+        self._con = None
+        buf_w, buf_h = model.vis.global_.offwidth, model.vis.global_.offheight
+        if width > buf_w or height > buf_h:
+            raise ValueError(f"image {width}x{height} exceeds the scene's offscreen buffer "
+                             f"{buf_w}x{buf_h}; rebuild the scene with image_size=({width}, {height})")
+        self.model, self.width, self.height = model, int(width), int(height)
+        self.data = mujoco.MjData(model)
+        self._agent_mocap = _mocap_id(model, AGENT_BODY)
+        self._cylinder_mocap = [_mocap_id(model, name) for name in CYLINDER_NAMES]
+        camera_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, AGENT_CAMERA)
+        if camera_id < 0:
+            raise ValueError(f"the model has no camera named {AGENT_CAMERA!r}")
+        self._camera = mujoco.MjvCamera()
+        self._camera.type = mujoco.mjtCamera.mjCAMERA_FIXED
+        self._camera.fixedcamid = camera_id
+        self._option = mujoco.MjvOption()
+        self._scene = mujoco.MjvScene(model, maxgeom=model.ngeom + 16)
+        for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION,
+                     mujoco.mjtRndFlag.mjRND_SKYBOX, mujoco.mjtRndFlag.mjRND_FOG,
+                     mujoco.mjtRndFlag.mjRND_HAZE):
+            self._scene.flags[flag] = False
+        self._rect = mujoco.MjrRect(0, 0, self.width, self.height)
+        self._rgb = np.empty((self.height, self.width, 3), np.uint8)
+        self._depth = np.empty((self.height, self.width), np.float32)
+        self._depth_coefs = _depth_coefficients(model)
+        self._open_context()
+        self.park_cylinders()
+
+    def _open_context(self) -> None:
+        try:
+            self._gl = mujoco.GLContext(self.width, self.height)
+            self._gl.make_current()
+            self._con = mujoco.MjrContext(self.model, mujoco.mjtFontScale.mjFONTSCALE_50)
+        except Exception as e:  # the GL stack reports missing pieces with many exception types
+            self.close()
+            raise GLBackendError(
+                f"cannot create an OpenGL context (MUJOCO_GL={_backend_in_use()!r}): {e}; call "
+                "sgolam_cli.sim.gl_backend.configure() before anything imports mujoco") from e
+        mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._con)
+        self._con.readDepthMap = mujoco.mjtDepthMap.mjDEPTH_ZEROFAR
+
+    # --- scene state ---
+
+    def place_agent(self, position_xy: tuple[float, float], yaw: float) -> None:
+        """Puts the agent's body at (x, y) on the floor [m], heading yaw [rad] (0 = +x, CCW)."""
+        self.data.mocap_pos[self._agent_mocap] = (position_xy[0], position_xy[1], 0.0)
+        self.data.mocap_quat[self._agent_mocap] = (math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2))
+
+    def place_cylinders(self, positions: Mapping[int | str, tuple[float, float]],
+                        park_others: bool = True) -> None:
+        """Stands cylinders on the floor at (x, y) [m], keyed by category id or body name.
+
+        Args:
+            positions: {category id (0..7) or name ("cylinder_red"): (x, y)}.
+            park_others: move every cylinder not in positions out of sight.
+        """
+        if park_others:
+            self.park_cylinders()
+        for key, (x, y) in positions.items():
+            self.data.mocap_pos[self._cylinder_mocap[_category_id(key)]] = (x, y, 0.0)
+
+    def park_cylinders(self) -> None:
+        """Moves every cylinder out of sight, below the floor."""
+        for k, mocap in enumerate(self._cylinder_mocap):
+            self.data.mocap_pos[mocap] = (k, 0.0, PARK_Z)
+
+    # --- rendering ---
+
+    def render(self, position_xy: tuple[float, float], yaw: float) -> tuple[np.ndarray, np.ndarray]:
+        """Returns (rgb uint8 HxWx3, depth float32 HxW [m], clipped to [0, 10]) seen from a pose.
+
+        Args:
+            position_xy: the agent's position on the floor [m].
+            yaw: the agent's heading [rad], counter-clockwise from +x.
+        """
+        self._draw(position_xy, yaw, segmentation=False)
+        mujoco.mjr_readPixels(self._rgb, self._depth, self._rect, self._con)
+        near_term, offset = self._depth_coefs
+        depth = near_term / (self._depth[::-1].astype(np.float64) + offset)
+        depth = np.clip(depth, 0.0, MAX_DEPTH).astype(np.float32)
+        return self._rgb[::-1].copy(), depth
+
+    def render_segmentation(self, position_xy: tuple[float, float], yaw: float) -> np.ndarray:
+        """Returns the geom id seen at each pixel (int32 HxW, -1 for none). For tests and oracles."""
+        self._draw(position_xy, yaw, segmentation=True)
+        mujoco.mjr_readPixels(self._rgb, None, self._rect, self._con)
+        seg = self._rgb[::-1].astype(np.int32)
+        seg = seg[..., 0] + (seg[..., 1] << 8) + (seg[..., 2] << 16)
+        n = self._scene.ngeom
+        lookup = np.full(n + 1, -1, np.int32)  # segid + 1 -> geom id; 0 is background
+        for g in self._scene.geoms[:n]:
+            if g.segid >= 0 and g.objtype == mujoco.mjtObj.mjOBJ_GEOM:
+                lookup[g.segid + 1] = g.objid
+        return lookup[np.minimum(seg, n)]
+
+    def _draw(self, position_xy: tuple[float, float], yaw: float, segmentation: bool) -> None:
+        if self._con is None:
+            raise RuntimeError("the renderer was closed")
+        self.place_agent(position_xy, yaw)
+        mujoco.mj_kinematics(self.model, self.data)
+        mujoco.mj_camlight(self.model, self.data)
+        mujoco.mjv_updateScene(self.model, self.data, self._option, None, self._camera,
+                               mujoco.mjtCatBit.mjCAT_ALL, self._scene)
+        self._scene.flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = segmentation
+        self._scene.flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = segmentation
+        self._gl.make_current()
+        mujoco.mjr_render(self._rect, self._scene, self._con)
+
+    # --- lifetime ---
+
+    def close(self) -> None:
+        """Frees the GL resources; the renderer cannot render afterwards."""
+        if self._con is not None:
+            if self._gl is not None:
+                self._gl.make_current()
+            self._con.free()
+            self._con = None
+        if self._gl is not None:
+            self._gl.free()
+            self._gl = None
+
+    def __enter__(self) -> SceneRenderer:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def __del__(self) -> None:
+        try:
+            self.close()
+        except Exception:  # interpreter shutdown may have torn down the GL modules
+            pass
+
+
+def _depth_coefficients(model: mujoco.MjModel) -> tuple[float, float]:
+    """(d, c) with metric z-depth = d / (buffer + c), as mujoco.Renderer computes them.
+
+    The buffer holds reversed-Z depth (mjDEPTH_ZEROFAR); near and far planes are
+    vis.map.znear/zfar times stat.extent. Coefficients in float32 like glFrustum's.
+    """
+    extent = model.stat.extent
+    znear = np.float32(model.vis.map.znear * extent)
+    zfar = np.float32(model.vis.map.zfar * extent)
+    c_coef = -(zfar + znear) / (zfar - znear)
+    d_coef = -(np.float32(2) * zfar * znear) / (zfar - znear)
+    c_coef = np.float32(-0.5) * c_coef - np.float32(0.5)
+    d_coef = np.float32(-0.5) * d_coef
+    return float(d_coef), float(c_coef)
+
+
+def _mocap_id(model: mujoco.MjModel, body_name: str) -> int:
+    body_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, body_name)
+    if body_id < 0 or model.body_mocapid[body_id] < 0:
+        raise ValueError(f"the model has no mocap body named {body_name!r}")
+    return int(model.body_mocapid[body_id])
+
+
+def _category_id(key: int | str) -> int:
+    if isinstance(key, str):
+        if key not in CYLINDER_NAMES:
+            raise ValueError(f"unknown cylinder {key!r}; available: {', '.join(CYLINDER_NAMES)}")
+        return CYLINDER_NAMES.index(key)
+    if not 0 <= int(key) < len(CYLINDER_NAMES):
+        raise ValueError(f"cylinder category id {key!r} is outside 0..{len(CYLINDER_NAMES) - 1}")
+    return int(key)
+
+
+def _backend_in_use() -> str:
+    from mujoco.rendering.classic import gl_context  # the value mujoco read at import
+    return getattr(gl_context, "_MUJOCO_GL", "")

@@ -1,0 +1,207 @@
+"""The MultiON task: reset(episode), step(action), the FOUND rule, and the episode's record.
+
+One class with a small contract, in the spirit of a dm_control suite task. It owns no rendering
+or geometry of its own: a ``LoadedScene`` brings the renderer, the kinematic body and the
+navigation map, and the task applies MultiON's rules on top of them.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from sgolam_cli.agents.base import FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT, TaskInfo
+from sgolam_cli.task.metrics import EpisodeMetrics, episode_metrics
+from sgolam_cli.task.scene import LoadedScene
+from sgolam_cli.world.episodes import Episode
+from sgolam_cli.world.navigation import Disc, GoalDistance
+
+
+@dataclass(frozen=True)
+class TaskConfig:
+    """MultiON challenge defaults."""
+
+    forward_step: float = 0.25  # [m]
+    turn_angle_deg: float = 30.0
+    success_distance: float = 1.5  # [m] geodesic, to the goal's centre
+    max_steps: int = 2500
+
+
+@dataclass
+class EpisodeRecord:
+    """What happened in one episode, enough to compute every metric and to draw it."""
+
+    episode_id: str
+    scene_id: str
+    num_goals: int
+    legs: tuple[float, ...]
+    euclidean_distance: float
+    steps: int = 0
+    path_length: float = 0.0
+    collisions: int = 0
+    found_at: list[float] = field(default_factory=list)  # path length at each correct FOUND
+    found_steps: list[int] = field(default_factory=list)
+    end_reason: str = ""
+    trajectory: list[tuple[float, float, float]] = field(default_factory=list)  # (x, y, yaw)
+    collision_points: list[tuple[float, float]] = field(default_factory=list)
+
+    @classmethod
+    def empty(cls, episode: Episode) -> EpisodeRecord:
+        """The record of an episode before its first step."""
+        return cls(episode.episode_id, episode.scene_id, episode.num_goals, episode.geodesic_distances,
+                   episode.euclidean_distance)
+
+    @property
+    def metrics(self) -> EpisodeMetrics:
+        return episode_metrics(self.legs, self.found_at, self.path_length)
+
+
+def wrap_angle(a: float) -> float:
+    """Angle in (-pi, pi]."""
+    a = math.fmod(a + math.pi, 2 * math.pi)
+    a = a + 2 * math.pi if a <= 0 else a
+    return a - math.pi
+
+
+class MultiONTask:
+    """MultiON on one loaded scene; reset it with each episode of that scene in turn."""
+
+    def __init__(self, scene: LoadedScene, config: TaskConfig = TaskConfig()):
+        self.scene, self.config = scene, config
+        self.episode: Episode | None = None
+
+    def task_info(self) -> TaskInfo:
+        ep, cfg, cam = self._episode(), self.config, self.scene.camera
+        return TaskInfo(
+            goals=tuple(g.category_id for g in ep.goals), image_size=(cam.height, cam.width),
+            hfov_deg=cam.hfov_deg, camera_height=cam.height_m, max_depth=cam.max_depth,
+            forward_step=cfg.forward_step, turn_angle_deg=cfg.turn_angle_deg,
+            success_distance=cfg.success_distance, max_steps=cfg.max_steps,
+            agent_radius=self.scene.nav.agent_radius, seed=ep.seed,
+        )
+
+    def _episode(self) -> Episode:
+        if self.episode is None:
+            raise RuntimeError("call reset(episode) first")
+        return self.episode
+
+    def reset(self, episode: Episode) -> dict:
+        """Place the cylinders and the agent; returns the first observations."""
+        self.episode = episode
+        self.record = EpisodeRecord.empty(episode)
+        self.scene.place_cylinders(episode.cylinders)
+        self.position = np.array(episode.start_position[:2], float)
+        self.start_yaw = episode.start_yaw
+        self.turns = 0  # yaw = start_yaw + turns * turn angle, kept exact
+        self.goal_index = 0
+        self._goal_fields: dict[int, GoalDistance] = {}
+        self.done = False
+        self.collided = False
+        self.record.trajectory.append((*self.position, self.yaw))
+        return self.observe()
+
+    @property
+    def yaw(self) -> float:
+        return wrap_angle(self.start_yaw + self.turns * math.radians(self.config.turn_angle_deg))
+
+    def observe(self) -> dict:
+        rgb, depth = self.scene.render(self.position, self.yaw)
+        ep = self._episode()
+        d = self.position - np.asarray(ep.start_position[:2])
+        c, s = math.cos(self.start_yaw), math.sin(self.start_yaw)
+        goal = ep.goals[min(self.goal_index, ep.num_goals - 1)]
+        return {
+            "rgb": rgb,
+            "depth": depth,
+            "gps": np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]], np.float32),
+            "compass": wrap_angle(self.turns * math.radians(self.config.turn_angle_deg)),
+            "objectgoal": goal.category_id,
+            "goals": tuple(g.category_id for g in ep.goals),
+            "collided": self.collided,
+        }
+
+    def goal_distance(self, index: int | None = None) -> float:
+        """Geodesic distance from the agent to a goal's centre, that goal's cylinder not counted."""
+        ep = self._episode()
+        index = self.goal_index if index is None else index
+        if index not in self._goal_fields:
+            goal = ep.goals[index]
+            others = tuple(Disc(c.position[0], c.position[1], c.radius) for c in ep.cylinders if c is not goal)
+            self._goal_fields[index] = self.scene.nav.distance_field(goal.position[:2], others)
+        return self._goal_fields[index](self.position)
+
+    def step(self, action: int) -> tuple[dict | None, bool]:
+        """Apply one action; returns (observations, done). Observations are None once done."""
+        if self.done:
+            raise RuntimeError("episode is over; call reset(episode)")
+        if action not in (FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT):
+            raise ValueError(f"invalid action {action!r}; expected 0 FOUND, 1 MOVE_FORWARD, 2 TURN_LEFT, 3 TURN_RIGHT")
+        rec = self.record
+        rec.steps += 1
+        self.collided = False
+        if action == FOUND:
+            if self.goal_distance() <= self.config.success_distance:
+                rec.found_at.append(rec.path_length)
+                rec.found_steps.append(rec.steps)
+                self.goal_index += 1
+                if self.goal_index == rec.num_goals:
+                    return self._end("success")
+            else:
+                return self._end("wrong_found")
+        elif action == MOVE_FORWARD:
+            new, moved, collided = self.scene.body.move_forward(self.position, self.yaw, self.config.forward_step)
+            self.position = np.asarray(new, float)
+            rec.path_length += moved
+            if collided:
+                self.collided = True
+                rec.collisions += 1
+                rec.collision_points.append((float(self.position[0]), float(self.position[1])))
+        else:
+            self.turns += 1 if action == TURN_LEFT else -1
+        rec.trajectory.append((float(self.position[0]), float(self.position[1]), self.yaw))
+        if rec.steps >= self.config.max_steps:
+            return self._end("max_steps")
+        return self.observe(), False
+
+    def _end(self, reason: str) -> tuple[None, bool]:
+        self.done = True
+        self.record.end_reason = reason
+        if reason != "success":
+            self.record.trajectory.append((float(self.position[0]), float(self.position[1]), self.yaw))
+        return None, True
+
+    def ground_truth(self) -> GroundTruth:
+        """Privileged state, for oracle agents only: pass it to them explicitly."""
+        return GroundTruth(self)
+
+
+class GroundTruth:
+    """The privileged channel: true pose and shortest paths to the current goal."""
+
+    def __init__(self, task: MultiONTask):
+        self._task = task
+
+    def pose(self) -> tuple[float, float, float]:
+        t = self._task
+        return float(t.position[0]), float(t.position[1]), t.yaw
+
+    def goal_index(self) -> int:
+        return self._task.goal_index
+
+    def goal_distance(self) -> float:
+        return self._task.goal_distance()
+
+    def path_to_goal(self, clearance: float = 0.0) -> np.ndarray:
+        """Waypoints (K, 2) of the shortest path from the agent to the current goal's centre,
+        planned with extra clearance from obstacles when it fits; empty when unreachable."""
+        t = self._task
+        ep = t._episode()
+        goal = ep.goals[t.goal_index]
+        others = tuple(Disc(c.position[0], c.position[1], c.radius) for c in ep.cylinders if c is not goal)
+        for nav in (t.scene.padded_nav(clearance), t.scene.nav) if clearance > 0 else (t.scene.nav,):
+            length, path = nav.shortest_path(t.position, goal.position[:2], others)
+            if math.isfinite(length):
+                return path
+        return np.zeros((0, 2))

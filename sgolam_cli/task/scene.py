@@ -1,0 +1,69 @@
+"""A scene ready for the task: layout, navigation map, renderer and kinematic body, loaded once."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from sgolam_cli.errors import InputError
+from sgolam_cli.sim.body import KinematicBody, layout_body
+from sgolam_cli.sim.renderer import SceneRenderer
+from sgolam_cli.world.episodes import CATEGORY_IDS, Goal
+from sgolam_cli.world.navigation import NavigationMap
+from sgolam_cli.world.scene_store import load_layout, scene_xml
+
+
+@dataclass(frozen=True)
+class CameraSpec:
+    """The RGB-D sensor: image size [px], horizontal FOV [deg], height [m], depth clip [m]."""
+
+    width: int = 256
+    height: int = 256
+    hfov_deg: float = 79.0
+    height_m: float = 0.88
+    max_depth: float = 10.0
+
+
+class LoadedScene:
+    """Everything the task needs of one scene. Create it inside the process that renders."""
+
+    def __init__(self, root: str | Path, scene_id: str, camera: CameraSpec = CameraSpec(), render: bool = True):
+        self.scene_id, self.camera = scene_id, camera
+        self.layout = load_layout(root, scene_id)
+        self.nav = NavigationMap(self.layout.free_floor())
+        self.body: KinematicBody = layout_body(self.layout, radius=self.nav.agent_radius)
+        self._padded: dict[float, NavigationMap] = {}
+        self.renderer: SceneRenderer | None = None
+        if render:
+            xml = scene_xml(root, scene_id)
+            try:
+                model = mujoco.MjModel.from_xml_path(str(xml))
+            except ValueError as e:
+                raise InputError(xml, f"MJCF does not compile: {e}",
+                                 fix=f"regenerate the scene {scene_id}") from None
+            self.renderer = SceneRenderer(model, camera.width, camera.height)
+
+    def padded_nav(self, clearance: float) -> NavigationMap:
+        """A navigation map for a body wider by clearance [m], for planners that keep off walls."""
+        key = round(clearance, 4)
+        if key not in self._padded:
+            self._padded[key] = NavigationMap(self.layout.free_floor(), self.nav.agent_radius + clearance)
+        return self._padded[key]
+
+    def place_cylinders(self, cylinders: tuple[Goal, ...]) -> None:
+        self.body.set_cylinders([(c.position[0], c.position[1], c.radius) for c in cylinders])
+        if self.renderer is not None:
+            self.renderer.place_cylinders({CATEGORY_IDS[c.category]: c.position[:2] for c in cylinders})
+
+    def render(self, position: np.ndarray, yaw: float) -> tuple[np.ndarray | None, np.ndarray | None]:
+        if self.renderer is None:
+            return None, None
+        return self.renderer.render(position, yaw)
+
+    def close(self) -> None:
+        if self.renderer is not None:
+            self.renderer.close()
+            self.renderer = None

@@ -1,0 +1,37 @@
+"""Checks that an episode obeys the benchmark's rules in its scene, with our own geometry."""
+
+from __future__ import annotations
+
+import math
+from itertools import combinations
+
+from sgolam_cli.world.episode_generator import EpisodeRules, SceneSampler
+from sgolam_cli.world.episodes import Episode
+from sgolam_cli.world.navigation import Disc
+
+
+def episode_problems(episode: Episode, sampler: SceneSampler, rules: EpisodeRules = EpisodeRules(),
+                     tolerance: float = 0.005) -> list[str]:
+    """Everything wrong with an episode: points off the floor, short or long legs, wrong distances."""
+    problems = []
+    nav = sampler.nav
+    discs = tuple(Disc(c.position[0], c.position[1], c.radius) for c in episode.cylinders)
+    if not nav.is_navigable([episode.start_position[:2]], discs)[0]:
+        problems.append("start is not navigable")
+    for g in episode.cylinders:
+        others = tuple(d for d in discs if (d.x, d.y) != g.position[:2])
+        if not nav.is_navigable([g.position[:2]], others)[0]:
+            problems.append(f"{g.category} is not on the navigable floor")
+    for a, b in combinations(episode.cylinders, 2):
+        if math.dist(a.position[:2], b.position[:2]) < rules.min_cylinder_spacing - 1e-6:
+            problems.append(f"{a.category} and {b.category} are closer than {rules.min_cylinder_spacing} m")
+    legs = sampler.legs(episode.start_position[:2], episode.goals, episode.distractors)
+    for i, (ours, recorded) in enumerate(zip(legs, episode.geodesic_distances)):
+        if not math.isfinite(ours):
+            problems.append(f"leg {i + 1} is unreachable")
+            continue
+        if not rules.min_leg <= ours <= rules.max_leg:
+            problems.append(f"leg {i + 1} is {ours:.2f} m, outside {rules.min_leg}-{rules.max_leg} m")
+        if abs(ours - recorded) > tolerance * ours:
+            problems.append(f"leg {i + 1}: recorded {recorded:.3f} m, recomputed {ours:.3f} m")
+    return problems

@@ -1,0 +1,431 @@
+"""Procedural multi-room houses at Matterport3D scale, by constrained growth on a grid.
+
+Method: R. Lopes, T. Tutenel, R. M. Smelik, K. J. de Kraker, R. Bidarra, "A Constrained Growth
+Method for Procedural Floor Plan Generation", GAME-ON 2010; the variant ProcTHOR (M. Deitke et
+al., "ProcTHOR: Large-Scale Embodied AI Using Procedural Generation", NeurIPS 2022) uses:
+
+1. an outer footprint on a grid of 0.5 m cells: a rectangle, or an L, T or U made of rectangles;
+2. a room program: 4..12 rooms with a type and a target area;
+3. one seed cell per room, then rectangular growth, then L-shaped growth, then the leftover
+   cells go to a neighbouring room;
+4. interior walls on the cell borders between rooms, and doors on a spanning tree of the room
+   adjacency graph plus a few extra, so every room is reachable.
+
+Everything is drawn from one ``numpy.random.Generator`` seeded once, so a seed fixes the house.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import defaultdict
+from dataclasses import dataclass
+
+import numpy as np
+import shapely
+from scipy import ndimage
+from shapely.geometry import Point, Polygon
+from shapely.geometry.polygon import orient
+
+from sgolam_cli.world.furnish import furnish
+from sgolam_cli.world.layout import Door, Layout, Room, Wall
+
+CELL = 0.5  # grid cell [m]
+WALL_THICKNESS = 0.1  # interior walls [m]
+DOOR_WIDTH = (0.8, 1.2)  # [m]
+DOOR_MARGIN = 0.2  # door edge to the end of the shared wall [m], keeps doors off wall junctions
+FLOOR_AREA = (50.0, 300.0)  # free floor of a finished house [m^2]
+FOOTPRINT_AREA = (70.0, 270.0)  # drawn before walls and furniture take their share [m^2]
+MIN_ROOM_CELLS = 12  # 3 m^2
+MAX_ATTEMPTS = 60
+
+FREE, OUTSIDE = -1, -2
+_STEPS = ((0, 1), (0, -1), (1, 0), (-1, 0))  # (dy, dx) on the grid owner[y, x]
+
+# Relative target areas (a living room is about four bathrooms).
+_AREA_WEIGHT = {
+    "living_room": 2.4, "kitchen": 1.2, "dining_room": 1.2, "bedroom": 1.4, "bathroom": 0.55,
+    "office": 0.9, "hallway": 0.9, "storage": 0.35, "laundry": 0.45, "garage": 1.8,
+    "balcony": 0.6, "other": 0.7,
+}
+# Rooms beyond the core four, and how often each is drawn.
+_EXTRA_ROOMS = {
+    "bedroom": 0.32, "bathroom": 0.16, "dining_room": 0.12, "office": 0.1, "storage": 0.08,
+    "laundry": 0.07, "other": 0.06, "garage": 0.045, "balcony": 0.045,
+}
+_SINGLE = ("dining_room", "office", "laundry", "garage", "balcony")  # at most one per house
+_ON_FACADE = ("garage", "balcony")  # seeded near the outer wall
+# Spanning-tree cost per room type: doors prefer public rooms, so private ones end up leaves.
+_DOOR_COST = {"living_room": 0.0, "hallway": 0.0, "kitchen": 0.3, "dining_room": 0.3}
+_PUBLIC = ("living_room", "hallway", "kitchen", "dining_room", "office")
+
+
+@dataclass
+class _Plan:
+    """One room of the program: its type, target area [cells], corridor width cap [cells]."""
+
+    type: str
+    target: int
+    max_width: int | None = None
+
+
+def generate_house(seed: int, house_id: str, *, furnished: bool = True) -> Layout:
+    """Returns a random house; the same seed gives the same layout, byte for byte.
+
+    Args:
+        seed: a non-negative integer; every random draw comes from it.
+        house_id: the layout's id (it does not change the house).
+        furnished: add furniture clutter (``furnish.furnish``).
+
+    Raises:
+        RuntimeError: no valid house within MAX_ATTEMPTS tries (a bug, never seen in practice).
+    """
+    rng = np.random.default_rng(seed)
+    for _ in range(MAX_ATTEMPTS):
+        layout = _attempt(rng, house_id, f"generated: constrained growth, seed {seed}")
+        if layout is None:
+            continue
+        if furnished:
+            layout = Layout(id=layout.id, boundary=layout.boundary, rooms=layout.rooms,
+                            walls=layout.walls, furniture=tuple(furnish(layout, rng)),
+                            source=layout.source)
+        if FLOOR_AREA[0] <= layout.free_floor().area <= FLOOR_AREA[1]:
+            return layout
+    raise RuntimeError(f"no valid house for seed {seed} in {MAX_ATTEMPTS} attempts")
+
+
+def _attempt(rng: np.random.Generator, house_id: str, source: str) -> Layout | None:
+    """One try at a house; None if the rooms came out unusable (too thin, holed, unreachable)."""
+    mask = _footprint(rng, rng.uniform(*FOOTPRINT_AREA))
+    plans = _program(rng, int(mask.sum()))
+    owner = np.where(mask, FREE, OUTSIDE)
+    rects = _place_seeds(rng, owner, plans)
+    _grow_rectangles(rng, owner, rects, plans)
+    _grow_l_shapes(rng, owner, plans)
+    _fill_leftovers(owner, plans)
+    _absorb_thin_cells(owner)
+    polygons = [_cells_polygon(owner == i) for i in range(len(plans))]
+    if any(p is None or p.area < MIN_ROOM_CELLS * CELL**2 for p in polygons):
+        return None
+    door_runs = _door_runs(owner)
+    pairs = _door_pairs(rng, door_runs, plans)
+    if pairs is None:
+        return None
+    floor = orient(_cells_polygon(mask), 1.0)
+    return Layout(
+        id=house_id,
+        boundary=tuple(floor.exterior.coords[:-1]),
+        rooms=tuple(Room(p.type, tuple(orient(poly, 1.0).exterior.coords[:-1]))
+                    for p, poly in zip(plans, polygons)),
+        walls=_walls(rng, owner, door_runs, pairs, floor),
+        source=source,
+    )
+
+
+# --- 1. footprint and program ---
+
+def _footprint(rng: np.random.Generator, area: float) -> np.ndarray:
+    """A boolean cell mask: a rectangle, or an L, T or U; every arm at least 4 cells (2 m) wide."""
+    shape = rng.choice(["rect", "L", "T", "U"], p=[0.3, 0.3, 0.2, 0.2])
+    cut = 0.0 if shape == "rect" else rng.uniform(0.15, 0.3)  # share of the bounding box removed
+    cells = area / CELL**2 / (1.0 - cut)
+    w = max(10, round(math.sqrt(cells * rng.uniform(1.0, 1.7))))
+    h = max(10, round(cells / w))
+    mask = np.ones((h, w), bool)
+    if shape == "L":
+        cw = round(w * rng.uniform(0.35, 0.6))
+        ch = int(np.clip(round(cut * w * h / cw), 4, h - 4))
+        mask[h - ch:, w - cw:] = False
+    elif shape == "U":
+        nw = int(np.clip(round(w * rng.uniform(0.3, 0.45)), 2, w - 8))
+        x0 = int(rng.integers(4, w - nw - 4 + 1))
+        mask[h - int(np.clip(round(cut * w * h / nw), 3, h - 4)):, x0:x0 + nw] = False
+    elif shape == "T":
+        sw = int(np.clip(round(w * rng.uniform(0.4, 0.6)), 4, w - 4))
+        x0 = int(rng.integers(2, w - sw - 2 + 1))
+        depth = int(np.clip(round(cut * w * h / (w - sw)), 3, h - 4))
+        mask[:depth, :x0] = False
+        mask[:depth, x0 + sw:] = False
+    mask = np.rot90(mask, int(rng.integers(4)))
+    return np.ascontiguousarray(mask[:, ::-1] if rng.random() < 0.5 else mask)
+
+
+def _program(rng: np.random.Generator, cells: int) -> list[_Plan]:
+    """Room types and target areas; more rooms in bigger houses, as in real ones."""
+    area = cells * CELL**2
+    n = int(rng.integers(max(4, math.ceil(area / 35)), min(12, int(area // 14)) + 1))
+    types = ["living_room", "kitchen", "bedroom", "bathroom"]
+    if n >= 6 and rng.random() < 0.5:
+        types.append("hallway")
+    names, weights = list(_EXTRA_ROOMS), np.array(list(_EXTRA_ROOMS.values()))
+    while len(types) < n:
+        t = str(rng.choice(names, p=weights / weights.sum()))
+        types.append("bedroom" if t in _SINGLE and t in types else t)
+    raw = np.array([_AREA_WEIGHT[t] * rng.uniform(0.8, 1.25) for t in types])
+    targets = np.maximum(MIN_ROOM_CELLS + 4, np.round(raw / raw.sum() * cells)).astype(int)
+    return [_Plan(t, int(a), int(rng.integers(3, 5)) if t == "hallway" else None)
+            for t, a in zip(types, targets)]
+
+
+# --- 2. seeds and growth (Lopes et al. 2010, sections 3.2-3.4) ---
+
+def _place_seeds(rng: np.random.Generator, owner: np.ndarray,
+                 plans: list[_Plan]) -> list[list[int]]:
+    """One seed cell per room, spread out; corridors central, garages and balconies on the facade.
+
+    Returns each room's rectangle [x0, y0, x1, y1) in cells.
+    """
+    depth = ndimage.distance_transform_cdt(owner != OUTSIDE, metric="chessboard")
+    order = sorted(range(len(plans)), key=lambda i: (plans[i].max_width is None, -plans[i].target))
+    seeds: dict[int, tuple[int, int]] = {}
+    for i in order:
+        free = np.argwhere(owner == FREE)
+        candidates = free[rng.choice(len(free), size=min(24, len(free)), replace=False)]
+        spread = np.array([min((max(abs(y - sy), abs(x - sx)) for sy, sx in seeds.values()),
+                               default=0) for y, x in candidates], float)
+        score = spread / math.sqrt(plans[i].target)
+        if plans[i].max_width is not None:
+            score += depth[candidates[:, 0], candidates[:, 1]] / 4
+        elif plans[i].type in _ON_FACADE:
+            score -= depth[candidates[:, 0], candidates[:, 1]]
+        y, x = candidates[int(np.argmax(score))]
+        seeds[i] = (int(y), int(x))
+        owner[y, x] = i
+    return [[seeds[i][1], seeds[i][0], seeds[i][1] + 1, seeds[i][0] + 1] for i in range(len(plans))]
+
+
+def _pick_room(rng: np.random.Generator, active: list[int], plans: list[_Plan]) -> int:
+    """Bigger rooms grow more often (Lopes et al.: selection proportional to the target size)."""
+    weights = np.array([plans[i].target for i in active], float)
+    return active[int(rng.choice(len(active), p=weights / weights.sum()))]
+
+
+def _grow_rectangles(rng: np.random.Generator, owner: np.ndarray, rects: list[list[int]],
+                     plans: list[_Plan]) -> None:
+    """Grows each room as a rectangle, one full free row or column at a time."""
+    h, w = owner.shape
+    active = list(range(len(plans)))
+    while active:
+        i = _pick_room(rng, active, plans)
+        x0, y0, x1, y1 = rects[i]
+        options = []  # (cells gained, new rectangle)
+        for new in ([x0, y0, x1 + 1, y1], [x0 - 1, y0, x1, y1], [x0, y0, x1, y1 + 1],
+                    [x0, y0 - 1, x1, y1]):
+            nx0, ny0, nx1, ny1 = new
+            if nx0 < 0 or ny0 < 0 or nx1 > w or ny1 > h:
+                continue
+            short, long_ = sorted((nx1 - nx0, ny1 - ny0))
+            cap = plans[i].max_width
+            if (short > cap) if cap is not None else (long_ > 2 * short):
+                continue
+            strip = owner[ny0:ny1, nx0:nx1] == FREE
+            strip[y0 - ny0:y1 - ny0, x0 - nx0:x1 - nx0] = True  # the room's own cells
+            if strip.all():
+                options.append(((nx1 - nx0) * (ny1 - ny0), new))
+        if not options:
+            active.remove(i)
+            continue
+        best = max(gain for gain, _ in options)
+        new = [rect for gain, rect in options if gain == best]
+        rects[i] = new[int(rng.integers(len(new)))]
+        owner[rects[i][1]:rects[i][3], rects[i][0]:rects[i][2]] = i
+        if (rects[i][2] - rects[i][0]) * (rects[i][3] - rects[i][1]) >= plans[i].target:
+            active.remove(i)
+
+
+def _grow_l_shapes(rng: np.random.Generator, owner: np.ndarray, plans: list[_Plan]) -> None:
+    """Lets rooms still short of their target grow by partial lines, which makes L shapes."""
+    active = [i for i, p in enumerate(plans)
+              if p.max_width is None and (owner == i).sum() < p.target]
+    while active:
+        i = _pick_room(rng, active, plans)
+        run = _longest_free_run(owner, i)
+        if run is None:
+            active.remove(i)
+            continue
+        owner[run] = i
+        if (owner == i).sum() >= plans[i].target:
+            active.remove(i)
+
+
+def _longest_free_run(owner: np.ndarray, room: int) -> tuple[np.ndarray, np.ndarray] | None:
+    """The longest straight run of free cells along one side of the room, as index arrays."""
+    mine = owner == room
+    best: tuple[np.ndarray, np.ndarray] | None = None
+    for dy, dx in _STEPS:
+        ahead = np.zeros_like(mine)  # free cells one step from the room in direction (dy, dx)
+        src = mine[max(0, -dy):mine.shape[0] - max(0, dy), max(0, -dx):mine.shape[1] - max(0, dx)]
+        ahead[max(0, dy):mine.shape[0] - max(0, -dy), max(0, dx):mine.shape[1] - max(0, -dx)] = src
+        ahead &= owner == FREE
+        scan = ahead.T if dy == 0 else ahead  # each row of `scan` is one line along that side
+        for k, line in enumerate(scan):
+            for start, stop in _runs(line):
+                if best is None or stop - start > len(best[0]):
+                    cells, fixed = np.arange(start, stop), np.full(stop - start, k)
+                    best = (cells, fixed) if dy == 0 else (fixed, cells)
+    return best
+
+
+def _runs(line: np.ndarray) -> list[tuple[int, int]]:
+    """Maximal runs of True in a 1D boolean array, as [start, stop)."""
+    edges = np.flatnonzero(np.diff(np.concatenate(([0], line.astype(np.int8), [0]))))
+    return list(zip(edges[::2].tolist(), edges[1::2].tolist()))
+
+
+def _fill_leftovers(owner: np.ndarray, plans: list[_Plan]) -> None:
+    """Gives every free cell to the neighbouring room it shares most sides with.
+
+    Corridors take leftovers only when no other room borders them, so they stay corridors.
+    """
+    corridor = {i for i, p in enumerate(plans) if p.max_width is not None}
+    while (owner == FREE).any():
+        for y, x in np.argwhere(owner == FREE):
+            room = _best_neighbour(owner, y, x, exclude=FREE, avoid=corridor)
+            if room is not None:
+                owner[y, x] = room
+
+
+def _best_neighbour(owner: np.ndarray, y: int, x: int, exclude: int,
+                    avoid: set[int] = frozenset()) -> int | None:
+    """The room sharing most sides with cell (y, x), other than `exclude`; ties: lowest index."""
+    counts: dict[int, int] = defaultdict(int)
+    for dy, dx in _STEPS:
+        ny, nx = y + dy, x + dx
+        if 0 <= ny < owner.shape[0] and 0 <= nx < owner.shape[1] and owner[ny, nx] >= 0:
+            counts[int(owner[ny, nx])] += 1
+    counts.pop(exclude, None)
+    if not counts:
+        return None
+    return min(counts, key=lambda r: (r in avoid, -counts[r], r))
+
+
+def _absorb_thin_cells(owner: np.ndarray, rounds: int = 6) -> None:
+    """Hands cells in one-cell-wide parts of a room to a neighbour (why: 0.5 m minus walls is too
+    narrow to walk or furnish). A cell is thin if no 2x2 block of its room covers it."""
+    for _ in range(rounds):
+        changed = False
+        for room in range(int(owner.max()) + 1):
+            mine = owner == room
+            block = mine[:-1, :-1] & mine[1:, :-1] & mine[:-1, 1:] & mine[1:, 1:]
+            covered = np.zeros_like(mine)
+            for dy in (0, 1):
+                for dx in (0, 1):
+                    covered[dy:dy + block.shape[0], dx:dx + block.shape[1]] |= block
+            for y, x in np.argwhere(mine & ~covered):
+                other = _best_neighbour(owner, y, x, exclude=room)
+                if other is not None:
+                    owner[y, x] = other
+                    changed = True
+        if not changed:
+            return
+
+
+def _cells_polygon(mask: np.ndarray) -> Polygon | None:
+    """The union of the mask's cells as one polygon without holes, or None if it is not one."""
+    ys, xs = np.nonzero(mask)
+    if len(ys) == 0:
+        return None
+    union = shapely.union_all(shapely.box(xs * CELL, ys * CELL, (xs + 1) * CELL, (ys + 1) * CELL))
+    if not isinstance(union, Polygon) or union.interiors:
+        return None
+    return shapely.simplify(union, 0.0)  # drops the collinear cell corners
+
+
+# --- 3. walls and doors ---
+
+Run = tuple[str, int, int, int]  # (axis "h" or "v", grid line, first cell, end cell) of a border
+
+
+def _border_edges(owner: np.ndarray) -> dict[tuple[int, int], list[tuple[str, int, int]]]:
+    """Unit cell borders between two different rooms, per room pair: (axis, grid line, cell)."""
+    edges: dict[tuple[int, int], list[tuple[str, int, int]]] = defaultdict(list)
+    for axis, a, b in (("h", owner[:-1, :], owner[1:, :]), ("v", owner[:, :-1].T, owner[:, 1:].T)):
+        lines, cells = np.nonzero((a >= 0) & (b >= 0) & (a != b))
+        for line, cell in zip(lines.tolist(), cells.tolist()):
+            ra, rb = int(a[line, cell]), int(b[line, cell])
+            edges[(min(ra, rb), max(ra, rb))].append((axis, line + 1, cell))
+    return edges
+
+
+def _merge_runs(edges: list[tuple[str, int, int]]) -> list[Run]:
+    """Joins unit borders that continue each other into straight runs."""
+    by_line: dict[tuple[str, int], list[int]] = defaultdict(list)
+    for axis, line, cell in edges:
+        by_line[(axis, line)].append(cell)
+    runs = []
+    for (axis, line), cells in sorted(by_line.items()):
+        line_mask = np.zeros(max(cells) + 1, bool)
+        line_mask[cells] = True
+        runs += [(axis, line, start, stop) for start, stop in _runs(line_mask)]
+    return runs
+
+
+def _door_runs(owner: np.ndarray) -> dict[tuple[int, int], list[Run]]:
+    """The straight shared borders of each adjacent room pair that are long enough for a door."""
+    shortest = DOOR_WIDTH[0] + 2 * DOOR_MARGIN
+    runs = {}
+    for pair, edges in sorted(_border_edges(owner).items()):
+        fit = [r for r in _merge_runs(edges) if (r[3] - r[2]) * CELL >= shortest]
+        if fit:
+            runs[pair] = fit
+    return runs
+
+
+def _door_pairs(rng: np.random.Generator, door_runs: dict[tuple[int, int], list[Run]],
+                plans: list[_Plan]) -> list[tuple[int, int]] | None:
+    """Room pairs that get a door: a cheapest random spanning tree (Kruskal) plus 1 or 2 extra
+    doors between public rooms. None if some room cannot be reached at all."""
+    def cost(pair: tuple[int, int]) -> float:
+        return sum(_DOOR_COST.get(plans[r].type, 1.0) for r in pair) + rng.random()
+
+    parent = list(range(len(plans)))
+
+    def root(r: int) -> int:
+        while parent[r] != r:
+            parent[r] = parent[parent[r]]
+            r = parent[r]
+        return r
+
+    tree, spare = [], []
+    for pair in sorted(door_runs, key=lambda p: (cost(p), p)):
+        ra, rb = root(pair[0]), root(pair[1])
+        if ra != rb:
+            parent[ra] = rb
+            tree.append(pair)
+        elif all(plans[r].type in _PUBLIC for r in pair):
+            spare.append(pair)
+    if len(tree) != len(plans) - 1:
+        return None
+    return tree + spare[:int(rng.integers(1, 3))]
+
+
+def _walls(rng: np.random.Generator, owner: np.ndarray, door_runs: dict[tuple[int, int], list[Run]],
+           pairs: list[tuple[int, int]], floor: Polygon) -> tuple[Wall, ...]:
+    """Interior walls: every room border merged into straight walls, with the chosen doors."""
+    all_edges = [e for edges in _border_edges(owner).values() for e in edges]
+    door_spans = []  # (axis, grid line, centre [m], width [m])
+    for pair in pairs:
+        axis, line, start, stop = max(door_runs[pair], key=lambda r: (r[3] - r[2], r))
+        length = (stop - start) * CELL
+        width = round(float(rng.uniform(DOOR_WIDTH[0], min(DOOR_WIDTH[1], length - 2 * DOOR_MARGIN))), 2)
+        lo = start * CELL + DOOR_MARGIN + width / 2
+        center = round(float(rng.uniform(lo, lo + length - 2 * DOOR_MARGIN - width)), 2)
+        door_spans.append((axis, line, center, width))
+    walls = []
+    for run in _merge_runs(all_edges):
+        axis, line, start, stop = run
+        a, b = np.array([start * CELL, line * CELL]), np.array([stop * CELL, line * CELL])
+        if axis == "v":
+            a, b = a[::-1], b[::-1]
+        # Extend ends that meet other walls by half a thickness, so L corners close; ends on
+        # the outer wall stay put.
+        ext_a = 0.0 if floor.exterior.distance(Point(a)) < 1e-9 else WALL_THICKNESS / 2
+        ext_b = 0.0 if floor.exterior.distance(Point(b)) < 1e-9 else WALL_THICKNESS / 2
+        u = (b - a) / np.linalg.norm(b - a)
+        a, b = a - u * ext_a, b + u * ext_b
+        wall_doors = tuple(Door(round(center - start * CELL + ext_a, 4), width)
+                           for d_axis, d_line, center, width in door_spans
+                           if (d_axis, d_line) == (axis, line)
+                           and start * CELL < center < stop * CELL)
+        walls.append(Wall(tuple(a.round(4).tolist()), tuple(b.round(4).tolist()),
+                          WALL_THICKNESS, tuple(sorted(wall_doors, key=lambda d: d.center))))
+    return tuple(walls)

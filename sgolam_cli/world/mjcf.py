@@ -1,0 +1,333 @@
+"""Layout -> MJCF: the MuJoCo scene that the renderer draws and that geo_check reads.
+
+Conventions (the contract with ``sgolam_cli.sim`` and ``/work/shared/tools/geo_check.py``):
+
+- World frame: metres, z up, floor at z = 0. Every static geom (floor, ceiling, outer wall shell,
+  interior wall pieces, door lintels, furniture) is a plain collidable geom in group 0, so an
+  independent reader of the compiled model sees exactly the layout's obstacles. The floor and
+  ceiling lie outside the agent's 0..1.5 m band; lintels span LINTEL_BOTTOM (2.0 m) to the wall top.
+- Rectangles (wall pieces, lintels, rectangular furniture) are boxes. The outer shell and
+  non-rectangular furniture are extruded polygons (prisms) written as small OBJ files beside
+  scene.xml, with texture coordinates and unshared side vertices (flat shading).
+- Textures are 2D (cheap in llvmpipe: cube textures cost about 1.4 ms more per 256 px frame).
+  A 2D texture is projected along a box's local z axis, so wall boxes are oriented with local x
+  along the wall, y up and z across it: their faces carry the texture undistorted.
+- Eight mocap bodies ``cylinder_<colour>`` (category ids 0..7 in ``GOAL_COLORS`` order), each
+  with one cylinder geom (radius 0.15 m, height 1 m, group 1) whose base is at the body origin.
+  They are parked at ``PARK_Z`` below the floor until an episode moves them via ``data.mocap_pos``.
+- A mocap body ``agent`` (no geom) carries the camera ``agent_camera`` 0.88 m above its origin,
+  looking level along the body's +x axis.
+- Goal materials are emissive and exact; every other material is lit and textured with colours
+  kept inside [SURFACE_MIN, SURFACE_MAX] so that no shaded pixel comes near a goal colour.
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import trimesh
+from shapely.geometry import MultiPolygon, Polygon
+from shapely.geometry.polygon import orient
+
+from sgolam_cli.world.layout import Layout
+
+GOAL_COLORS: dict[str, tuple[int, int, int]] = {
+    "red": (255, 0, 0),
+    "green": (0, 255, 0),
+    "blue": (0, 0, 255),
+    "cyan": (0, 255, 255),
+    "magenta": (255, 0, 255),
+    "yellow": (255, 255, 0),
+    "black": (0, 0, 0),
+    "white": (255, 255, 255),
+}
+CYLINDER_NAMES = tuple(f"cylinder_{c}" for c in GOAL_COLORS)  # index = category id
+CYLINDER_RADIUS = 0.15  # [m]
+CYLINDER_HEIGHT = 1.0  # [m]
+PARK_Z = -50.0  # [m] where cylinders wait, far below the floor
+AGENT_BODY = "agent"
+AGENT_CAMERA = "agent_camera"
+CAMERA_HEIGHT = 0.88  # [m]
+HFOV_DEG = 79.0
+LINTEL_BOTTOM = 2.0  # [m] door openings are free below this
+ZNEAR, ZFAR = 0.02, 20.0  # [m]
+SLAB = 0.1  # [m] thickness of floor and ceiling boxes
+# Lit surfaces use colour components in this range. With the lights below the total illumination
+# stays within about [0.45, 1.05], so a shaded channel lies in about [18, 215] of 255: far from
+# 0 and 255, the only values goal colours are made of.
+SURFACE_MIN, SURFACE_MAX = 0.2, 0.8
+MESH_DECIMALS = 4  # OBJ coordinates rounded to 0.1 mm
+
+_WALL_RGB = (0.74, 0.70, 0.62)
+_WALL_MARK = (0.60, 0.56, 0.49)
+_FLOOR_RGB1, _FLOOR_RGB2 = (0.52, 0.40, 0.29), (0.44, 0.33, 0.24)
+_CEILING_RGB, _CEILING_MARK = (0.72, 0.72, 0.69), (0.64, 0.64, 0.61)
+
+
+def safe_surface_color(rgb: tuple[float, float, float]) -> tuple[float, float, float]:
+    """Maps a layout colour in [0, 1] into [SURFACE_MIN, SURFACE_MAX], keeping its hue."""
+    lo, hi = SURFACE_MIN, SURFACE_MAX
+    return tuple(lo + (hi - lo) * min(max(float(c), 0.0), 1.0) for c in rgb)
+
+
+def camera_fovy(width: int, height: int, hfov_deg: float = HFOV_DEG) -> float:
+    """Vertical field of view [deg] for a horizontal one of hfov_deg on a width x height image."""
+    return math.degrees(2 * math.atan(math.tan(math.radians(hfov_deg) / 2) * height / width))
+
+
+def build_mjcf(layout: Layout, image_size: tuple[int, int] = (256, 256)) -> tuple[str, dict[str, bytes]]:
+    """Returns the MJCF text of a layout's scene and its mesh assets {file name: bytes}.
+
+    Args:
+        layout: the house.
+        image_size: (width, height) of the agent's images [px]; sizes the offscreen buffer and
+            sets the camera's vertical field of view for a 79 degree horizontal one.
+    """
+    return _SceneBuilder(layout, image_size).build()
+
+
+def write_scene(layout: Layout, scene_dir: str | Path, image_size: tuple[int, int] = (256, 256)) -> Path:
+    """Writes ``scene_dir/scene.xml`` and its mesh files; returns the scene.xml path.
+
+    Mesh files of an earlier write that the new scene does not use are removed.
+    """
+    scene_dir = Path(scene_dir)
+    scene_dir.mkdir(parents=True, exist_ok=True)
+    xml, assets = build_mjcf(layout, image_size)
+    for old in scene_dir.glob("mesh_*.obj"):
+        if old.name not in assets:
+            old.unlink()
+    for name, data in assets.items():
+        (scene_dir / name).write_bytes(data)
+    path = scene_dir / "scene.xml"
+    path.write_text(xml)
+    return path
+
+
+def _num(x: float) -> str:
+    x = float(x)
+    return "0" if abs(x) < 1e-12 else f"{x:.9g}"
+
+
+def _vec(*xs: float) -> str:
+    return " ".join(_num(x) for x in xs)
+
+
+def _yaw_quat(yaw: float) -> str:
+    return _vec(math.cos(yaw / 2), 0, 0, math.sin(yaw / 2))
+
+
+def _as_rectangle(poly: Polygon) -> tuple[tuple[float, float], float, float, float] | None:
+    """(centre, length, width, yaw) if the polygon is a rectangle (any orientation), else None."""
+    pts = np.asarray(poly.simplify(0).exterior.coords[:-1], float)
+    if len(pts) != 4:
+        return None
+    e = np.roll(pts, -1, axis=0) - pts
+    lengths = np.linalg.norm(e, axis=1)
+    if lengths.min() < 1e-9:
+        return None
+    u = e / lengths[:, None]
+    corner_cos = np.abs(np.einsum("ij,ij->i", u, np.roll(u, -1, axis=0)))
+    if corner_cos.max() > 1e-7:
+        return None
+    return (tuple(pts.mean(axis=0)), float(lengths[0]), float(lengths[1]),
+            math.atan2(e[0, 1], e[0, 0]))
+
+
+def _obj_bytes(vertices: np.ndarray, texcoords: np.ndarray, faces: np.ndarray) -> bytes:
+    """A compact Wavefront OBJ: rounded vertices, one texture coordinate per vertex, triangles."""
+    lines = [f"v {_vec(*np.round(v, MESH_DECIMALS))}" for v in vertices]
+    lines += [f"vt {_vec(*np.round(t, MESH_DECIMALS))}" for t in texcoords]
+    lines += [f"f {a}/{a} {b}/{b} {c}/{c}" for a, b, c in faces + 1]
+    return ("\n".join(lines) + "\n").encode()
+
+
+def _prism(poly: Polygon, z0: float, z1: float,
+           tex_scale: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A polygon (holes allowed) extruded from z0 to z1: (vertices, texcoords, faces).
+
+    The caps are triangulated with trimesh (earcut); every side quad has its own four vertices,
+    so normals stay flat. Texture coordinates are metres times tex_scale: (x, y) on the caps,
+    (distance along the ring, z) on the sides.
+    """
+    poly = orient(poly, 1.0)  # exterior counter-clockwise, holes clockwise: outward side normals
+    cap_v, cap_f = trimesh.creation.triangulate_polygon(poly)
+    n = len(cap_v)
+    verts = [np.column_stack([cap_v, np.full(n, z0)]), np.column_stack([cap_v, np.full(n, z1)])]
+    uvs = [cap_v, cap_v]
+    faces = [cap_f[:, ::-1], cap_f + n]  # bottom faces down, top faces up
+    count = 2 * n
+    for ring in [poly.exterior, *poly.interiors]:
+        pts = np.asarray(ring.coords, float)  # closed: last == first
+        a, b = pts[:-1], pts[1:]
+        s0 = np.concatenate([[0.0], np.cumsum(np.linalg.norm(b - a, axis=1))[:-1]])
+        s1 = s0 + np.linalg.norm(b - a, axis=1)
+        m = len(a)
+        quad = np.stack([np.column_stack([a, np.full(m, z0)]), np.column_stack([b, np.full(m, z0)]),
+                         np.column_stack([b, np.full(m, z1)]), np.column_stack([a, np.full(m, z1)])],
+                        axis=1).reshape(-1, 3)
+        quv = np.stack([np.column_stack([s0, np.full(m, z0)]), np.column_stack([s1, np.full(m, z0)]),
+                        np.column_stack([s1, np.full(m, z1)]), np.column_stack([s0, np.full(m, z1)])],
+                       axis=1).reshape(-1, 2)
+        base = count + 4 * np.arange(m)[:, None]
+        faces.append(np.concatenate([base + [0, 1, 2], base + [0, 2, 3]]))
+        verts.append(quad)
+        uvs.append(quv)
+        count += 4 * m
+    return (np.concatenate(verts), np.concatenate(uvs) * tex_scale,
+            np.concatenate(faces).astype(np.int64))
+
+
+class _SceneBuilder:
+    """Builds the MJCF tree of one layout."""
+
+    def __init__(self, layout: Layout, image_size: tuple[int, int]):
+        width, height = (int(v) for v in image_size)
+        if width < 1 or height < 1:
+            raise ValueError(f"image_size must be positive (width, height), got {image_size!r}")
+        self.layout, self.width, self.height = layout, width, height
+        self.assets: dict[str, bytes] = {}
+        self.root = ET.Element("mujoco", model=f"sgolam_{layout.id}")
+        self.asset = None
+        self.world = None
+
+    def build(self) -> tuple[str, dict[str, bytes]]:
+        lay = self.layout
+        x0, y0, x1, y1 = lay.bounds()
+        extent = max(1.0, 0.5 * math.hypot(x1 - x0, y1 - y0))
+        root = self.root
+        ET.SubElement(root, "compiler", angle="radian", autolimits="true")
+        option = ET.SubElement(root, "option", timestep="0.01")
+        ET.SubElement(option, "flag", contact="disable", gravity="disable", constraint="disable",
+                      equality="disable", actuation="disable")
+        ET.SubElement(root, "statistic", extent=_num(extent),
+                      center=_vec((x0 + x1) / 2, (y0 + y1) / 2, lay.wall_height / 2))
+        visual = ET.SubElement(root, "visual")
+        ET.SubElement(visual, "global", offwidth=str(self.width), offheight=str(self.height))
+        ET.SubElement(visual, "quality", offsamples="0", shadowsize="0")
+        ET.SubElement(visual, "map", znear=_num(ZNEAR / extent), zfar=_num(ZFAR / extent))
+        ET.SubElement(visual, "headlight", ambient=_vec(0.35, 0.35, 0.35),
+                      diffuse=_vec(0.3, 0.3, 0.3), specular=_vec(0, 0, 0), active="1")
+        self.asset = ET.SubElement(root, "asset")
+        self.world = ET.SubElement(root, "worldbody")
+        self._materials()
+        self._lights(extent)
+        self._floor_and_ceiling((x0, y0, x1, y1))
+        self._outer_shell()
+        self._interior_walls()
+        self._furniture()
+        self._cylinders()
+        self._agent()
+        ET.indent(root, space=" ")
+        return ET.tostring(root, encoding="unicode") + "\n", self.assets
+
+    # --- assets ---
+
+    def _materials(self) -> None:
+        a = self.asset
+        ET.SubElement(a, "texture", name="tex_wall", type="cube", builtin="flat", mark="random",
+                      random="0.03", width="64", height="64", rgb1=_vec(*_WALL_RGB),
+                      markrgb=_vec(*_WALL_MARK))
+        ET.SubElement(a, "texture", name="tex_floor", type="2d", builtin="checker", width="64",
+                      height="64", rgb1=_vec(*_FLOOR_RGB1), rgb2=_vec(*_FLOOR_RGB2))
+        ET.SubElement(a, "texture", name="tex_ceiling", type="cube", builtin="flat", mark="random",
+                      random="0.02", width="64", height="64", rgb1=_vec(*_CEILING_RGB),
+                      markrgb=_vec(*_CEILING_MARK))
+        # Furniture: a light grey pattern that the material's colour multiplies.
+        ET.SubElement(a, "texture", name="tex_furniture", type="cube", builtin="flat", mark="random",
+                      random="0.05", width="64", height="64", rgb1=_vec(1, 1, 1),
+                      markrgb=_vec(0.85, 0.85, 0.85))
+        lit = dict(specular="0", shininess="0", reflectance="0")
+        ET.SubElement(a, "material", name="mat_wall", texture="tex_wall", **lit)
+        ET.SubElement(a, "material", name="mat_floor", texture="tex_floor", texuniform="true",
+                      texrepeat="1 1", **lit)
+        ET.SubElement(a, "material", name="mat_ceiling", texture="tex_ceiling", **lit)
+        for colour, rgb in GOAL_COLORS.items():
+            ET.SubElement(a, "material", name=f"mat_goal_{colour}",
+                          rgba=_vec(*(c / 255 for c in rgb), 1), emission="1", specular="0",
+                          shininess="0", reflectance="0")
+
+    def _lights(self, extent: float) -> None:
+        for i, direction in enumerate([(0.5, 0.3, -1.0), (-0.4, -0.6, -1.0)]):
+            ET.SubElement(self.world, "light", name=f"light_{i}", type="directional",
+                          castshadow="false", pos=_vec(0, 0, self.layout.wall_height + extent),
+                          dir=_vec(*direction), ambient=_vec(0.05, 0.05, 0.05),
+                          diffuse=_vec(0.15, 0.15, 0.15), specular=_vec(0, 0, 0))
+
+    # --- static geometry ---
+
+    def _static_box(self, name: str, centre: tuple[float, float, float],
+                    half: tuple[float, float, float], yaw: float, material: str) -> None:
+        ET.SubElement(self.world, "geom", name=name, type="box", pos=_vec(*centre),
+                      quat=_yaw_quat(yaw), size=_vec(*half), material=material, group="0")
+
+    def _static_mesh(self, name: str, mesh: trimesh.Trimesh, material: str) -> None:
+        file = f"mesh_{name}.obj"
+        self.assets[file] = _obj_bytes(mesh)
+        ET.SubElement(self.asset, "mesh", name=f"mesh_{name}", file=file, inertia="shell")
+        ET.SubElement(self.world, "geom", name=name, type="mesh", mesh=f"mesh_{name}",
+                      material=material, group="0")
+
+    def _floor_and_ceiling(self, bounds: tuple[float, float, float, float]) -> None:
+        x0, y0, x1, y1 = bounds
+        cx, cy, hx, hy = (x0 + x1) / 2, (y0 + y1) / 2, (x1 - x0) / 2, (y1 - y0) / 2
+        h = self.layout.wall_height
+        self._static_box("floor", (cx, cy, -SLAB / 2), (hx, hy, SLAB / 2), 0.0, "mat_floor")
+        self._static_box("ceiling", (cx, cy, h + SLAB / 2), (hx, hy, SLAB / 2), 0.0, "mat_ceiling")
+
+    def _outer_shell(self) -> None:
+        shell = self.layout.outer_shell()
+        parts = list(shell.geoms) if isinstance(shell, MultiPolygon) else [shell]
+        meshes = [_extrude(p, 0.0, self.layout.wall_height) for p in parts if p.area > 1e-9]
+        self._static_mesh("outer_shell", trimesh.util.concatenate(meshes), "mat_wall")
+
+    def _interior_walls(self) -> None:
+        h = self.layout.wall_height
+        for i, wall in enumerate(self.layout.walls):
+            yaw = math.atan2(wall.end[1] - wall.start[1], wall.end[0] - wall.start[0])
+            half_t = wall.thickness / 2
+            for j, (a, b) in enumerate(wall.solid_pieces()):
+                centre = ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, h / 2)
+                self._static_box(f"wall_{i}_{j}", centre, (math.dist(a, b) / 2, half_t, h / 2),
+                                 yaw, "mat_wall")
+            if h <= LINTEL_BOTTOM + 1e-6:
+                continue
+            for j, (a, b) in enumerate(wall.door_gaps()):
+                centre = ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (LINTEL_BOTTOM + h) / 2)
+                half = (math.dist(a, b) / 2, half_t, (h - LINTEL_BOTTOM) / 2)
+                self._static_box(f"lintel_{i}_{j}", centre, half, yaw, "mat_wall")
+
+    def _furniture(self) -> None:
+        for i, item in enumerate(self.layout.furniture):
+            name = f"furniture_{i}"
+            ET.SubElement(self.asset, "material", name=f"mat_{name}", texture="tex_furniture",
+                          rgba=_vec(*safe_surface_color(item.color), 1), specular="0",
+                          shininess="0", reflectance="0")
+            poly = Polygon(item.footprint)
+            rect = _as_rectangle(poly)
+            if rect is not None:
+                (cx, cy), length, width, yaw = rect
+                self._static_box(name, (cx, cy, item.height / 2),
+                                 (length / 2, width / 2, item.height / 2), yaw, f"mat_{name}")
+            else:
+                self._static_mesh(name, _extrude(poly, 0.0, item.height), f"mat_{name}")
+
+    # --- movable bodies ---
+
+    def _cylinders(self) -> None:
+        for k, (colour, name) in enumerate(zip(GOAL_COLORS, CYLINDER_NAMES)):
+            body = ET.SubElement(self.world, "body", name=name, mocap="true",
+                                 pos=_vec(k, 0, PARK_Z))
+            ET.SubElement(body, "geom", name=name, type="cylinder",
+                          size=_vec(CYLINDER_RADIUS, CYLINDER_HEIGHT / 2),
+                          pos=_vec(0, 0, CYLINDER_HEIGHT / 2), material=f"mat_goal_{colour}",
+                          group="1")
+
+    def _agent(self) -> None:
+        body = ET.SubElement(self.world, "body", name=AGENT_BODY, mocap="true", pos="0 0 0")
+        # Camera axes: image right = body -y, image up = body +z, so it looks along body +x.
+        ET.SubElement(body, "camera", name=AGENT_CAMERA, pos=_vec(0, 0, CAMERA_HEIGHT),
+                      xyaxes="0 -1 0 0 0 1", fovy=_num(camera_fovy(self.width, self.height)))
