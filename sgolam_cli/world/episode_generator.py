@@ -17,7 +17,7 @@ import numpy as np
 import shapely
 from shapely.geometry import Point
 
-from sgolam_cli.world.episodes import CATEGORIES, CYLINDER_RADIUS, Episode, Goal
+from sgolam_cli.world.episodes import CATEGORIES, CYLINDER_RADIUS, Episode, Goal, yaw_rotation
 from sgolam_cli.world.layout import Layout
 from sgolam_cli.world.navigation import Disc, NavigationMap
 
@@ -69,12 +69,13 @@ class SceneSampler:
             spots = self.nav.sample_points(rng, 64, self.place_region)
             if len(start) == 0 or len(spots) < 8:
                 continue
-            start = start[0]
+            start = np.round(start[0], 4)  # as the file stores it, so recorded legs match the file
             chosen = self._spread(spots, start)
             if chosen is None:
                 continue
             order = rng.permutation(len(CATEGORIES))
-            cyl = [Goal(CATEGORIES[c], (float(p[0]), float(p[1]), 0.0)) for c, p in zip(order, chosen)]
+            cyl = [Goal(CATEGORIES[c], (round(float(p[0]), 4), round(float(p[1]), 4), 0.0))
+                   for c, p in zip(order, chosen)]
             goals, distractors = cyl[:num_goals], cyl[num_goals:]
             discs = tuple(Disc(g.position[0], g.position[1], g.radius) for g in cyl)
             if not self.nav.is_navigable(start[None], discs)[0] or self._splits_space(discs):
@@ -84,8 +85,8 @@ class SceneSampler:
                 chain = [start] + [np.array(g.position[:2]) for g in goals]
                 euclid = sum(math.dist(a, b) for a, b in zip(chain, chain[1:]))
                 return Episode(episode_id, self.scene_id, (float(start[0]), float(start[1]), 0.0),
-                               float(rng.uniform(-math.pi, math.pi)), tuple(goals), tuple(distractors),
-                               tuple(legs), euclid, seed)
+                               yaw_rotation(float(rng.uniform(-math.pi, math.pi))), tuple(goals), tuple(distractors),
+                               tuple(round(d, 4) for d in legs), round(euclid, 4), seed)
         raise RuntimeError(f"scene {self.scene_id}: no valid episode in {rules.max_attempts} attempts "
                            f"(legs {rules.min_leg}-{rules.max_leg} m); the house may be too small or cluttered")
 

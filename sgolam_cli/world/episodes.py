@@ -48,7 +48,7 @@ class Episode:
     episode_id: str
     scene_id: str
     start_position: tuple[float, float, float]
-    start_yaw: float  # [rad], counter-clockwise from +x
+    start_rotation: tuple[float, float, float, float]  # quaternion [x, y, z, w] about z
     goals: tuple[Goal, ...]
     distractors: tuple[Goal, ...]
     geodesic_distances: tuple[float, ...]  # per leg: start -> g1, g1 -> g2, ... [m]
@@ -68,9 +68,9 @@ class Episode:
         return self.goals + self.distractors
 
     @property
-    def start_rotation(self) -> tuple[float, float, float, float]:
-        """Quaternion [x, y, z, w] of the start yaw about z."""
-        return (0.0, 0.0, math.sin(self.start_yaw / 2), math.cos(self.start_yaw / 2))
+    def start_yaw(self) -> float:
+        """Start heading [rad], counter-clockwise from +x."""
+        return 2 * math.atan2(self.start_rotation[2], self.start_rotation[3])
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -96,6 +96,11 @@ class EpisodeSet:
     path: str
     episodes: tuple[Episode, ...]
     sha256: str
+
+
+def yaw_rotation(yaw: float) -> tuple[float, float, float, float]:
+    """The quaternion [x, y, z, w] of a yaw about z, rounded as files store it."""
+    return (0.0, 0.0, round(math.sin(yaw / 2), 6), round(math.cos(yaw / 2), 6))
 
 
 def save_episodes(episodes: list[Episode], path: str | Path) -> None:
@@ -254,5 +259,5 @@ class _EpisodeParser:
             raise self.fail(f"{fld}.info.geodesic_distances", f"{list(legs)} has a non-positive leg")
         seed = self.get(info, "seed", f"{fld}.info", int)
         euclid = self.number(info.get("euclidean_distance", 0.0), f"{fld}.info.euclidean_distance")
-        return Episode(str(episode_id), scene_id, start, 2 * math.atan2(qz, qw), goals, distractors,
+        return Episode(str(episode_id), scene_id, start, (qx, qy, qz, qw), goals, distractors,
                        legs, euclid, seed)

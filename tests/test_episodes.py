@@ -1,0 +1,123 @@
+"""Episode files: round trips, the generation rules, and every kind of bad file."""
+
+from __future__ import annotations
+
+import copy
+import gzip
+import json
+import math
+from itertools import combinations
+
+import pytest
+
+from sgolam_cli.errors import InputError
+from sgolam_cli.world.episode_checks import episode_problems
+from sgolam_cli.world.episode_generator import SceneSampler, generate_episodes
+from sgolam_cli.world.episodes import CATEGORIES, load_episodes, save_episodes
+from tests.conftest import two_rooms
+
+
+@pytest.fixture(scope="module")
+def sampler() -> SceneSampler:
+    return SceneSampler("minival/two_rooms", two_rooms())
+
+
+@pytest.fixture(scope="module")
+def episodes(sampler):
+    return generate_episodes([sampler], 3, 6, seed=11, prefix="t")
+
+
+def test_generated_episodes_follow_the_rules(sampler, episodes):
+    for ep in episodes:
+        assert ep.num_goals == 3 and len(ep.distractors) == 5
+        assert sorted(c.category for c in ep.cylinders) == sorted(CATEGORIES)
+        assert all(2.0 <= d <= 20.0 for d in ep.geodesic_distances)
+        for a, b in combinations(ep.cylinders, 2):
+            assert math.dist(a.position[:2], b.position[:2]) >= 1.0
+        # No cylinder within 0.9 m of the door's centre (5, 2).
+        assert all(math.dist(c.position[:2], (5.0, 2.0)) >= 0.9 for c in ep.cylinders)
+        assert episode_problems(ep, sampler) == []
+
+
+def test_generation_is_deterministic_per_seed(sampler, episodes, tmp_path):
+    again = generate_episodes([sampler], 3, 6, seed=11, prefix="t")
+    save_episodes(episodes, tmp_path / "a.json.gz")
+    save_episodes(again, tmp_path / "b.json.gz")
+    assert (tmp_path / "a.json.gz").read_bytes() == (tmp_path / "b.json.gz").read_bytes()
+    other = generate_episodes([sampler], 3, 6, seed=12, prefix="t")
+    assert [e.to_dict() for e in other] != [e.to_dict() for e in episodes]
+    assert len({e.seed for e in episodes}) == len(episodes)
+
+
+@pytest.mark.parametrize("name", ["eps.json", "eps.json.gz"])
+def test_round_trip(episodes, tmp_path, name):
+    save_episodes(episodes, tmp_path / name)
+    loaded = load_episodes(tmp_path / name).episodes
+    assert [e.to_dict() for e in loaded] == [e.to_dict() for e in episodes]
+    assert loaded[0].start_yaw == pytest.approx(episodes[0].start_yaw, abs=1e-5)
+
+
+def test_problems_are_reported(sampler, episodes, tmp_path):
+    doc = episodes[0].to_dict()
+    doc["info"]["geodesic_distances"][0] *= 1.1
+    doc["goals"][1]["position"] = [5.0, 3.0, 0.0]  # inside the wall at x = 5
+    (tmp_path / "e.json").write_text(json.dumps({"episodes": [doc]}))
+    bad = load_episodes(tmp_path / "e.json").episodes[0]
+    problems = episode_problems(bad, sampler)
+    assert any("not on the navigable floor" in p for p in problems)
+    assert any("leg 1: recorded" in p for p in problems)
+
+
+def mutate(episodes, change):
+    doc = {"episodes": [copy.deepcopy(episodes[0].to_dict())]}
+    change(doc)
+    return doc
+
+
+BAD = [
+    (lambda d: d["episodes"][0].pop("scene_id"), r"episodes\[0\]\.scene_id: missing field"),
+    (lambda d: d["episodes"][0].update(scene_id="/etc/val"), "is absolute"),
+    (lambda d: d["episodes"][0].update(scene_id="val/../../etc"), "not a plain relative path"),
+    (lambda d: d["episodes"][0].update(start_position=[1, "x", 0]), r"start_position\[1\]: expected a finite number"),
+    (lambda d: d["episodes"][0].update(start_position=[1, float("nan"), 0]), r"start_position\[1\]: expected a finite"),
+    (lambda d: d["episodes"][0].update(start_position=[1, 2]), "expected 3 numbers"),
+    (lambda d: d["episodes"][0].update(start_rotation=[0.5, 0, 0, 0.5]), "not a unit rotation about z"),
+    (lambda d: d["episodes"][0]["goals"][0].update(object_category="cylinder_pink"), "unknown category"),
+    (lambda d: d["episodes"][0]["goals"][1].update(object_category="cylinder_" + d["episodes"][0]["goals"][0]["object_category"][9:]),
+     "appears twice"),
+    (lambda d: d["episodes"][0].update(goals=[]), "0 goals; an episode has 1 to 8"),
+    (lambda d: d["episodes"][0]["goals"].extend([d["episodes"][0]["goals"][0]] * 6), "9 goals"),
+    (lambda d: d["episodes"][0]["info"].update(geodesic_distances=[1.0]), "1 legs for 3 goals"),
+    (lambda d: d["episodes"][0].update(info="x"), r"info: expected dict"),
+    (lambda d: d.update(episodes=[]), "non-empty list"),
+    (lambda d: d["episodes"].append(copy.deepcopy(d["episodes"][0])), "duplicate id"),
+    (lambda d: d.update(category_to_task_category_id={"cylinder_red": 3}), "differs from the benchmark"),
+]
+
+
+@pytest.mark.parametrize("change, message", BAD)
+def test_bad_episode_files_name_the_field(episodes, tmp_path, change, message):
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(mutate(episodes, change)))
+    with pytest.raises(InputError, match=message) as err:
+        load_episodes(path)
+    assert str(path) in str(err.value)
+
+
+def test_truncated_and_corrupt_files(episodes, tmp_path):
+    save_episodes(episodes, tmp_path / "e.json.gz")
+    raw = (tmp_path / "e.json.gz").read_bytes()
+    (tmp_path / "cut.json.gz").write_bytes(raw[: len(raw) // 2])
+    with pytest.raises(InputError, match="truncated or corrupt gzip"):
+        load_episodes(tmp_path / "cut.json.gz")
+    (tmp_path / "cut.json").write_text(gzip.decompress(raw).decode()[:300])
+    with pytest.raises(InputError, match="not valid JSON"):
+        load_episodes(tmp_path / "cut.json")
+    with pytest.raises(InputError, match="file not found"):
+        load_episodes(tmp_path / "missing.json")
+
+
+def test_missing_scene_folder_is_reported(episodes, tmp_path):
+    save_episodes(episodes, tmp_path / "e.json")
+    with pytest.raises(InputError, match="scene 'minival/two_rooms' not found"):
+        load_episodes(tmp_path / "e.json", scenes_root=tmp_path / "scenes")
