@@ -98,3 +98,12 @@ def test_sampled_points_are_navigable(two_room_layout):
     pts = nav.sample_points(np.random.default_rng(1), 500)
     assert len(pts) == 500 and nav.is_navigable(pts).all()
     assert nav.area == pytest.approx(two_room_layout.free_floor().buffer(-R).area, rel=1e-3)
+
+
+def test_segments_through_corners_are_blocked_and_grazing_ones_are_not():
+    # With no inflation the region is the square room minus the box (4, 4)-(6, 6) exactly.
+    nav = NavigationMap(box(0, 0, 10, 10).difference(box(4, 4, 6, 6)), agent_radius=0.0)
+    a = np.array([[2.0, 2.0], [4.0, 2.0], [3.0, 4.0], [2.0, 3.0]])
+    b = np.array([[8.0, 8.0], [4.0, 8.0], [7.0, 4.0], [8.0, 5.0]])
+    # corner to corner through the box; along its left side; along its bottom; straight through
+    assert nav.covers_segments(a, b).tolist() == [False, True, True, False]

@@ -191,6 +191,10 @@ class NavigationMap:
         shapely.prepare(self.region)
         self.components = sorted(getattr(self.region, "geoms", [self.region]), key=lambda g: -g.area)
         self.nodes, self.node_prev, self.node_next = _reflex_vertices(self.region)
+        rings = _rings(self.region)
+        self._edges = (np.concatenate([np.stack([r, np.roll(r, -1, axis=0)], 1) for r in rings])
+                       if rings else np.zeros((0, 2, 2)))
+        self._edge_tree = shapely.STRtree(shapely.linestrings(self._edges)) if len(self._edges) else None
         self.edge_i, self.edge_j = self._static_edges()
         self._graphs: OrderedDict[tuple[Disc, ...], _Graph] = OrderedDict()
 
@@ -200,9 +204,40 @@ class NavigationMap:
         return float(self.region.area)
 
     def covers_segments(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        if not len(a):
+        """Which segments a -> b (N, 2) lie in the region (touching its boundary is allowed).
+
+        A segment is inside when it crosses no boundary edge properly and every piece between
+        the boundary vertices it touches has its midpoint inside: this also gets the degenerate
+        cases right (a segment entering an obstacle exactly at one corner and leaving at
+        another), which axis-aligned houses make common."""
+        n = len(a)
+        if not n:
             return np.zeros(0, bool)
-        return shapely.covers(self.region, shapely.linestrings(np.stack([a, b], 1)))
+        si, ei = self._edge_tree.query(shapely.linestrings(np.stack([a, b], 1)))
+        p, q = a[si], b[si]
+        c, d = self._edges[ei, 0], self._edges[ei, 1]
+        length = np.hypot(*(q - p).T)
+        tol = 1e-7 * np.maximum(length, 1e-9)  # 0.1 um from the line counts as on it
+        o1, o2 = _side(p, q, c), _side(p, q, d)
+        o3, o4 = _side(c, d, p), _side(c, d, q)
+        crossing = (o1 * o2 < 0) & (np.abs(o1) > tol) & (np.abs(o2) > tol) & (o3 * o4 < 0)
+        blocked = np.bincount(si[crossing], minlength=n) > 0
+        # Boundary vertices lying on a segment cut it into pieces; test each piece's midpoint.
+        events_s, events_t = [np.arange(n), np.arange(n)], [np.zeros(n), np.ones(n)]
+        denom = np.maximum(length * length, 1e-18)
+        for o, v in ((o1, c), (o2, d)):
+            t = ((v - p) * (q - p)).sum(1) / denom
+            on = (np.abs(o) <= tol) & (t > 1e-9) & (t < 1 - 1e-9)
+            events_s.append(si[on]), events_t.append(t[on])
+        es, et = np.concatenate(events_s), np.concatenate(events_t)
+        order = np.lexsort((et, es))
+        es, et = es[order], et[order]
+        same = es[1:] == es[:-1]
+        seg, mid_t = es[1:][same], (et[1:][same] + et[:-1][same]) / 2
+        mid = a[seg] + mid_t[:, None] * (b[seg] - a[seg])
+        outside = ~shapely.dwithin(self.region, shapely.points(mid), 1e-9)
+        blocked |= np.bincount(seg[outside], minlength=n) > 0
+        return ~blocked
 
     def covers_points(self, pts: np.ndarray) -> np.ndarray:
         return shapely.covers(self.region, shapely.points(pts))
