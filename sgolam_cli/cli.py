@@ -202,18 +202,18 @@ def eval_command(
     configure()
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
-    from sgolam_cli.eval.evaluate import EvalRequest, evaluate
+    from sgolam_cli.eval.evaluate import EvalRequest, execute, prepare
     from sgolam_cli.eval.reports import METRICS
 
     if out_dir is None:
         out_dir = Path("runs") / f"{agent.replace(':', '.').replace('/', '.')}-{episodes.name.split('.')[0]}"
-    req = EvalRequest(episodes, agent, out_dir, root, agent_config, limit)
+    run = prepare(EvalRequest(episodes, agent, out_dir, root, agent_config, limit))
     totals = {m: 0.0 for m in METRICS}
     done = 0
     with Progress(TextColumn("[bold]eval"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.description}"),
                   TimeElapsedColumn(), TextColumn("eta"), TimeRemainingColumn(), console=console,
                   transient=False) as bar:
-        job = bar.add_task("", total=None)
+        job = bar.add_task("", total=run.total)
 
         def on_done(row: dict) -> None:
             nonlocal done
@@ -223,7 +223,7 @@ def eval_command(
             means = "  ".join(f"{m.upper()} {totals[m] / done:.2f}" for m in ("success", "progress", "spl", "ppl"))
             bar.update(job, advance=1, description=means)
 
-        summary = evaluate(req, on_done, on_start=lambda total: bar.update(job, total=total))
+        summary = execute(run, on_done)
     _print_summary(summary, out_dir)
     errors = int(summary["ended_error"].sum())
     if errors:

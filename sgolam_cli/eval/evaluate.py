@@ -89,27 +89,42 @@ def prepare_out_dir(out_dir: Path) -> None:
         raise InputError(out_dir, "already holds a run", fix="choose another --out or delete it")
 
 
-def evaluate(req: EvalRequest, on_done: Callable[[dict[str, Any]], None] = lambda row: None,
-             on_start: Callable[[int], None] = lambda total: None) -> pd.DataFrame:
-    """Run every selected episode and write the run folder; returns the summary table.
+@dataclass
+class PreparedRun:
+    """A run whose inputs are checked and whose folder is ready: nothing left to fail on input."""
 
-    on_start gets the number of selected episodes once inputs are checked; on_done gets each
-    finished episode's row."""
+    req: EvalRequest
+    episode_set: EpisodeSet
+    selected: list
+
+    @property
+    def total(self) -> int:
+        return len(self.selected)
+
+
+def prepare(req: EvalRequest) -> PreparedRun:
+    """Check every input (episodes, scenes, agent, run folder) before any work starts."""
     from sgolam_cli.agents.registry import load_agent
 
     episode_set = load_episodes(req.episodes, req.root)
-    load_agent(req.agent, req.agent_config)  # fail on a bad agent before any scene loads
+    load_agent(req.agent, req.agent_config)
     selected = list(enumerate(episode_set.episodes))[: req.limit]
     prepare_out_dir(req.out_dir)
-    (req.out_dir / "run.json").write_text(json.dumps(run_metadata(req, episode_set, len(selected)), indent=1) + "\n")
+    meta = run_metadata(req, episode_set, len(selected))
+    (req.out_dir / "run.json").write_text(json.dumps(meta, indent=1) + "\n")
+    return PreparedRun(req, episode_set, selected)
+
+
+def execute(run: PreparedRun, on_done: Callable[[dict[str, Any]], None] = lambda row: None) -> pd.DataFrame:
+    """Run every selected episode, appending each to the log; returns the summary table."""
+    req = run.req
     log = ResultsLog(req.out_dir)
-    on_start(len(selected))
 
     def finished(outcome: EpisodeOutcome) -> None:
         row = outcome_row(outcome, req.agent)
         log.append(row, outcome.error)
         on_done(row)
 
-    for scene_id, items in by_scene(selected).items():
+    for scene_id, items in by_scene(run.selected).items():
         run_scene(req.root, scene_id, items, req.agent, req.agent_config, finished)
     return write_tables(req.out_dir, log.rows())

@@ -56,7 +56,7 @@ def run_scene(root: str | Path, scene_id: str, items: list[tuple[int, Episode]],
               agent_config: Path | None, on_done: Callable[[EpisodeOutcome], None],
               task_config: TaskConfig = TaskConfig()) -> None:
     """Run a scene's episodes with a fresh agent, calling on_done after each one."""
-    scene = LoadedScene(root, scene_id)
+    scene = LoadedScene.from_disk(root, scene_id)
     try:
         task = MultiONTask(scene, task_config)
         agent = load_agent(agent_spec, agent_config)

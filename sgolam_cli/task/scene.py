@@ -12,6 +12,7 @@ from sgolam_cli.errors import InputError
 from sgolam_cli.sim.body import KinematicBody, layout_body
 from sgolam_cli.sim.renderer import SceneRenderer
 from sgolam_cli.world.episodes import CATEGORY_IDS, Goal
+from sgolam_cli.world.layout import Layout
 from sgolam_cli.world.navigation import NavigationMap
 from sgolam_cli.world.scene_store import load_layout, scene_xml
 
@@ -30,21 +31,27 @@ class CameraSpec:
 class LoadedScene:
     """Everything the task needs of one scene. Create it inside the process that renders."""
 
-    def __init__(self, root: str | Path, scene_id: str, camera: CameraSpec = CameraSpec(), render: bool = True):
-        self.scene_id, self.camera = scene_id, camera
-        self.layout = load_layout(root, scene_id)
-        self.nav = NavigationMap(self.layout.free_floor())
-        self.body: KinematicBody = layout_body(self.layout, radius=self.nav.agent_radius)
+    def __init__(self, scene_id: str, layout: Layout, model: mujoco.MjModel | None = None,
+                 camera: CameraSpec = CameraSpec()):
+        self.scene_id, self.layout, self.camera = scene_id, layout, camera
+        self.nav = NavigationMap(layout.free_floor())
+        self.body: KinematicBody = layout_body(layout, radius=self.nav.agent_radius)
         self._padded: dict[float, NavigationMap] = {}
-        self.renderer: SceneRenderer | None = None
+        self.renderer = SceneRenderer(model, camera.width, camera.height) if model is not None else None
+
+    @classmethod
+    def from_disk(cls, root: str | Path, scene_id: str, camera: CameraSpec = CameraSpec(),
+                  render: bool = True) -> LoadedScene:
+        """Load a scene folder; without render, observations carry no images (for planning tests)."""
+        layout = load_layout(root, scene_id)
+        model = None
         if render:
             xml = scene_xml(root, scene_id)
             try:
                 model = mujoco.MjModel.from_xml_path(str(xml))
             except ValueError as e:
-                raise InputError(xml, f"MJCF does not compile: {e}",
-                                 fix=f"regenerate the scene {scene_id}") from None
-            self.renderer = SceneRenderer(model, camera.width, camera.height)
+                raise InputError(xml, f"MJCF does not compile: {e}", fix=f"regenerate the scene {scene_id}") from None
+        return cls(scene_id, layout, model, camera)
 
     def padded_nav(self, clearance: float) -> NavigationMap:
         """A navigation map for a body wider by clearance [m], for planners that keep off walls."""
