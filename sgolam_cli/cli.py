@@ -23,7 +23,7 @@ episodes_app = typer.Typer(help="Generate and check MultiON episode files.", no_
 app.add_typer(scenes_app, name="scenes")
 app.add_typer(episodes_app, name="episodes")
 console = Console(stderr=True)
-out = Console()
+out = Console(soft_wrap=True)
 
 RootOption = typer.Option(Path("scenes"), "--root", help="The scenes folder.")
 
@@ -236,9 +236,9 @@ def _print_summary(summary, out_dir: Path) -> None:
 
     table = Table(title=f"summary ({out_dir})")
     for col in ("k", "episodes", "Success", "Progress", "SPL", "PPL"):
-        table.add_column(col, justify="right")
+        table.add_column(col, justify="right", no_wrap=True)
     for row in summary.itertuples(index=False):
-        cells = [f"{getattr(row, m):.3f} ± {getattr(row, m + '_ci'):.3f}" for m in ("success", "progress", "spl", "ppl")]
+        cells = [f"{getattr(row, m):.3f}±{getattr(row, m + '_ci'):.3f}" for m in ("success", "progress", "spl", "ppl")]
         table.add_row(f"{row.num_goals}-ON", str(row.episodes), *cells)
     out.print(table)
 
@@ -256,6 +256,30 @@ def leaderboard_command(
     from sgolam_cli.eval.leaderboard import leaderboard
 
     out.print(leaderboard(run_dirs, sort, fmt), markup=False, highlight=False, soft_wrap=True)
+
+
+@app.command("bench")
+def bench_command(
+    episodes: Path = typer.Option(Path("episodes/minival.json"), "--episodes", help="Episodes to run on."),
+    steps: int = typer.Option(1000, "--steps", min=10, help="Steps to time."),
+    agent: str = typer.Option("random", "--agent", help="Agent to run (random times the task alone)."),
+    root: Path = RootOption,
+) -> None:
+    """Print speed figures of this machine: render ms per frame, task ms per step, steps per second.
+
+    Example: sgolam bench --steps 2000
+    """
+    from sgolam_cli.sim.gl_backend import configure
+
+    configure()
+    from sgolam_cli.eval.bench import bench_loop
+
+    r = bench_loop(episodes, root, steps, agent)
+    out.print(f"render        {r['render_ms']:.2f} ms per RGB-D frame (median)")
+    out.print(f"task          {r['task_ms']:.3f} ms per step besides rendering (median), "
+              f"{100 * r['task_overhead']:.0f} % of a frame (target < 25 %)")
+    out.print(f"agent         {r['agent_ms']:.3f} ms per step ({agent}, median)")
+    out.print(f"overall       {r['steps_per_s']:.0f} steps per second over {int(r['steps'])} steps")
 
 
 def main() -> None:
