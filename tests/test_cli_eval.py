@@ -12,7 +12,7 @@ import pytest
 from sgolam_cli.world.episode_generator import SceneSampler, generate_episodes
 from sgolam_cli.world.episodes import save_episodes
 from sgolam_cli.world.scene_store import save_scene
-from tests.conftest import two_rooms
+from tests.layouts import wide_two_rooms
 
 
 def sgolam(*args: str, cwd=None) -> subprocess.CompletedProcess:
@@ -23,7 +23,7 @@ def sgolam(*args: str, cwd=None) -> subprocess.CompletedProcess:
 @pytest.fixture(scope="module")
 def world(tmp_path_factory):
     root = tmp_path_factory.mktemp("world")
-    layout = two_rooms()
+    layout = wide_two_rooms()
     save_scene(layout, root / "scenes", "minival/two_rooms")
     episodes = generate_episodes([SceneSampler("minival/two_rooms", layout)], 2, 3, seed=2, prefix="m")
     save_episodes(episodes, root / "eps.json")

@@ -14,12 +14,12 @@ from sgolam_cli.errors import InputError
 from sgolam_cli.world.episode_checks import episode_problems
 from sgolam_cli.world.episode_generator import SceneSampler, generate_episodes
 from sgolam_cli.world.episodes import CATEGORIES, load_episodes, save_episodes
-from tests.conftest import two_rooms
+from tests.layouts import wide_two_rooms
 
 
 @pytest.fixture(scope="module")
 def sampler() -> SceneSampler:
-    return SceneSampler("minival/two_rooms", two_rooms())
+    return SceneSampler("minival/two_rooms", wide_two_rooms())
 
 
 @pytest.fixture(scope="module")

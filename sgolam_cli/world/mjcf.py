@@ -9,9 +9,11 @@ Conventions (the contract with ``sgolam_cli.sim`` and ``/work/shared/tools/geo_c
 - Rectangles (wall pieces, lintels, rectangular furniture) are boxes. The outer shell and
   non-rectangular furniture are extruded polygons (prisms) written as small OBJ files beside
   scene.xml, with texture coordinates and unshared side vertices (flat shading).
-- Textures are 2D (cheap in llvmpipe: cube textures cost about 1.4 ms more per 256 px frame).
-  A 2D texture is projected along a box's local z axis, so wall boxes are oriented with local x
-  along the wall, y up and z across it: their faces carry the texture undistorted.
+- Textures are 2D and scaled in metres (texuniform): meshes carry texture coordinates, and a box
+  gets its 2D texture projected along its local z axis, so wall boxes are oriented with local x
+  along the wall, y up and z across it and their faces carry the texture undistorted. (Cube
+  textures would shrink-wrap from each object's centre instead.) In llvmpipe texturing costs
+  about 1.2 to 1.7 ms per 256 x 256 frame, of about 3.5 ms in all.
 - Eight mocap bodies ``cylinder_<colour>`` (category ids 0..7 in ``GOAL_COLORS`` order), each
   with one cylinder geom (radius 0.15 m, height 1 m, group 1) whose base is at the body origin.
   They are parked at ``PARK_Z`` below the floor until an episode moves them via ``data.mocap_pos``.
@@ -55,16 +57,21 @@ HFOV_DEG = 79.0
 LINTEL_BOTTOM = 2.0  # [m] door openings are free below this
 ZNEAR, ZFAR = 0.02, 20.0  # [m]
 SLAB = 0.1  # [m] thickness of floor and ceiling boxes
-# Lit surfaces use colour components in this range. With the lights below the total illumination
-# stays within about [0.45, 1.05], so a shaded channel lies in about [18, 215] of 255: far from
-# 0 and 255, the only values goal colours are made of.
-SURFACE_MIN, SURFACE_MAX = 0.2, 0.8
+# Lit surfaces use colour components in this range, and the lights below keep the illumination
+# within about [0.55, 1.0]: over 300 random views of a house with pure red, black and white
+# furniture, the darkest pixel's brightest channel was 31 and the brightest pixel's darkest
+# channel 189, so every lit pixel stays at least 31/255 from every goal colour (goal colours
+# are made of 0s and 255s only).
+SURFACE_MIN, SURFACE_MAX = 0.25, 0.8
 MESH_DECIMALS = 4  # OBJ coordinates rounded to 0.1 mm
 
 _WALL_RGB = (0.74, 0.70, 0.62)
 _WALL_MARK = (0.60, 0.56, 0.49)
 _FLOOR_RGB1, _FLOOR_RGB2 = (0.52, 0.40, 0.29), (0.44, 0.33, 0.24)
 _CEILING_RGB, _CEILING_MARK = (0.72, 0.72, 0.69), (0.64, 0.64, 0.61)
+_TEX_REPEAT = {"wall": 0.5, "floor": 1.0, "ceiling": 0.5, "furniture": 1.0}  # tiles per metre
+_HEADLIGHT_AMBIENT, _HEADLIGHT_DIFFUSE = (0.45,) * 3, (0.3,) * 3
+_LIGHT_AMBIENT, _LIGHT_DIFFUSE = (0.05,) * 3, (0.15,) * 3
 
 
 def safe_surface_color(rgb: tuple[float, float, float]) -> tuple[float, float, float]:
@@ -209,8 +216,8 @@ class _SceneBuilder:
         ET.SubElement(visual, "global", offwidth=str(self.width), offheight=str(self.height))
         ET.SubElement(visual, "quality", offsamples="0", shadowsize="0")
         ET.SubElement(visual, "map", znear=_num(ZNEAR / extent), zfar=_num(ZFAR / extent))
-        ET.SubElement(visual, "headlight", ambient=_vec(0.35, 0.35, 0.35),
-                      diffuse=_vec(0.3, 0.3, 0.3), specular=_vec(0, 0, 0), active="1")
+        ET.SubElement(visual, "headlight", ambient=_vec(*_HEADLIGHT_AMBIENT),
+                      diffuse=_vec(*_HEADLIGHT_DIFFUSE), specular="0 0 0", active="1")
         self.asset = ET.SubElement(root, "asset")
         self.world = ET.SubElement(root, "worldbody")
         self._materials()
@@ -227,46 +234,61 @@ class _SceneBuilder:
     # --- assets ---
 
     def _materials(self) -> None:
-        a = self.asset
-        ET.SubElement(a, "texture", name="tex_wall", type="cube", builtin="flat", mark="random",
-                      random="0.03", width="64", height="64", rgb1=_vec(*_WALL_RGB),
-                      markrgb=_vec(*_WALL_MARK))
-        ET.SubElement(a, "texture", name="tex_floor", type="2d", builtin="checker", width="64",
-                      height="64", rgb1=_vec(*_FLOOR_RGB1), rgb2=_vec(*_FLOOR_RGB2))
-        ET.SubElement(a, "texture", name="tex_ceiling", type="cube", builtin="flat", mark="random",
-                      random="0.02", width="64", height="64", rgb1=_vec(*_CEILING_RGB),
-                      markrgb=_vec(*_CEILING_MARK))
-        # Furniture: a light grey pattern that the material's colour multiplies.
-        ET.SubElement(a, "texture", name="tex_furniture", type="cube", builtin="flat", mark="random",
-                      random="0.05", width="64", height="64", rgb1=_vec(1, 1, 1),
-                      markrgb=_vec(0.85, 0.85, 0.85))
-        lit = dict(specular="0", shininess="0", reflectance="0")
-        ET.SubElement(a, "material", name="mat_wall", texture="tex_wall", **lit)
-        ET.SubElement(a, "material", name="mat_floor", texture="tex_floor", texuniform="true",
-                      texrepeat="1 1", **lit)
-        ET.SubElement(a, "material", name="mat_ceiling", texture="tex_ceiling", **lit)
+        a, lit = self.asset, dict(specular="0", shininess="0", reflectance="0")
+        textures = {  # name: (builtin, rgb1, rgb2 or mark colour, repeats per metre)
+            "wall": ("flat", _WALL_RGB, _WALL_MARK, _TEX_REPEAT["wall"]),
+            "floor": ("checker", _FLOOR_RGB1, _FLOOR_RGB2, _TEX_REPEAT["floor"]),
+            "ceiling": ("flat", _CEILING_RGB, _CEILING_MARK, _TEX_REPEAT["ceiling"]),
+            # Furniture: a light grey pattern that each piece's material colour multiplies.
+            "furniture": ("flat", (1.0, 1.0, 1.0), (0.86, 0.86, 0.86), _TEX_REPEAT["furniture"]),
+        }
+        for name, (builtin, rgb1, rgb2, repeat) in textures.items():
+            colours = (dict(rgb1=_vec(*rgb1), rgb2=_vec(*rgb2)) if builtin == "checker" else
+                       dict(rgb1=_vec(*rgb1), mark="random", random="0.04", markrgb=_vec(*rgb2)))
+            ET.SubElement(a, "texture", name=f"tex_{name}", type="2d", builtin=builtin,
+                          width="64", height="64", **colours)
+            if name != "furniture":
+                ET.SubElement(a, "material", name=f"mat_{name}", texture=f"tex_{name}",
+                              texuniform="true", texrepeat=_vec(repeat, repeat), **lit)
         for colour, rgb in GOAL_COLORS.items():
             ET.SubElement(a, "material", name=f"mat_goal_{colour}",
-                          rgba=_vec(*(c / 255 for c in rgb), 1), emission="1", specular="0",
-                          shininess="0", reflectance="0")
+                          rgba=_vec(*(c / 255 for c in rgb), 1), emission="1", **lit)
 
     def _lights(self, extent: float) -> None:
         for i, direction in enumerate([(0.5, 0.3, -1.0), (-0.4, -0.6, -1.0)]):
             ET.SubElement(self.world, "light", name=f"light_{i}", type="directional",
                           castshadow="false", pos=_vec(0, 0, self.layout.wall_height + extent),
-                          dir=_vec(*direction), ambient=_vec(0.05, 0.05, 0.05),
-                          diffuse=_vec(0.15, 0.15, 0.15), specular=_vec(0, 0, 0))
+                          dir=_vec(*direction), ambient=_vec(*_LIGHT_AMBIENT),
+                          diffuse=_vec(*_LIGHT_DIFFUSE), specular="0 0 0")
 
     # --- static geometry ---
 
     def _static_box(self, name: str, centre: tuple[float, float, float],
-                    half: tuple[float, float, float], yaw: float, material: str) -> None:
-        ET.SubElement(self.world, "geom", name=name, type="box", pos=_vec(*centre),
-                      quat=_yaw_quat(yaw), size=_vec(*half), material=material, group="0")
+                    half: tuple[float, float, float], yaw: float, material: str,
+                    upright_texture: bool = False) -> None:
+        """A box of half sizes (along the yaw direction, across it, up).
 
-    def _static_mesh(self, name: str, mesh: trimesh.Trimesh, material: str) -> None:
+        upright_texture: orient the box's local z across it (x along, y up) so that a 2D texture
+        lands undistorted on its two big vertical faces (walls), not on its top.
+        """
+        if upright_texture:
+            hx, hy, hz = half
+            c, s = math.cos(yaw), math.sin(yaw)
+            frame = dict(xyaxes=_vec(c, s, 0, 0, 0, 1), size=_vec(hx, hz, hy))
+        else:
+            frame = dict(quat=_yaw_quat(yaw), size=_vec(*half))
+        ET.SubElement(self.world, "geom", name=name, type="box", pos=_vec(*centre), **frame,
+                      material=material, group="0")
+
+    def _static_prism(self, name: str, polys: list[Polygon], height: float, material: str,
+                      tex_repeat: float) -> None:
+        parts = [_prism(p, 0.0, height, tex_repeat) for p in polys if p.area > 1e-9]
+        offsets = np.cumsum([0] + [len(v) for v, _, _ in parts[:-1]])
+        vertices = np.concatenate([v for v, _, _ in parts])
+        texcoords = np.concatenate([t for _, t, _ in parts])
+        faces = np.concatenate([f + o for (_, _, f), o in zip(parts, offsets)])
         file = f"mesh_{name}.obj"
-        self.assets[file] = _obj_bytes(mesh)
+        self.assets[file] = _obj_bytes(vertices, texcoords, faces)
         ET.SubElement(self.asset, "mesh", name=f"mesh_{name}", file=file, inertia="shell")
         ET.SubElement(self.world, "geom", name=name, type="mesh", mesh=f"mesh_{name}",
                       material=material, group="0")
@@ -281,8 +303,8 @@ class _SceneBuilder:
     def _outer_shell(self) -> None:
         shell = self.layout.outer_shell()
         parts = list(shell.geoms) if isinstance(shell, MultiPolygon) else [shell]
-        meshes = [_extrude(p, 0.0, self.layout.wall_height) for p in parts if p.area > 1e-9]
-        self._static_mesh("outer_shell", trimesh.util.concatenate(meshes), "mat_wall")
+        self._static_prism("outer_shell", parts, self.layout.wall_height, "mat_wall",
+                           _TEX_REPEAT["wall"])
 
     def _interior_walls(self) -> None:
         h = self.layout.wall_height
@@ -292,18 +314,21 @@ class _SceneBuilder:
             for j, (a, b) in enumerate(wall.solid_pieces()):
                 centre = ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, h / 2)
                 self._static_box(f"wall_{i}_{j}", centre, (math.dist(a, b) / 2, half_t, h / 2),
-                                 yaw, "mat_wall")
+                                 yaw, "mat_wall", upright_texture=True)
             if h <= LINTEL_BOTTOM + 1e-6:
                 continue
             for j, (a, b) in enumerate(wall.door_gaps()):
                 centre = ((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (LINTEL_BOTTOM + h) / 2)
                 half = (math.dist(a, b) / 2, half_t, (h - LINTEL_BOTTOM) / 2)
-                self._static_box(f"lintel_{i}_{j}", centre, half, yaw, "mat_wall")
+                self._static_box(f"lintel_{i}_{j}", centre, half, yaw, "mat_wall",
+                                 upright_texture=True)
 
     def _furniture(self) -> None:
+        repeat = _TEX_REPEAT["furniture"]
         for i, item in enumerate(self.layout.furniture):
             name = f"furniture_{i}"
             ET.SubElement(self.asset, "material", name=f"mat_{name}", texture="tex_furniture",
+                          texuniform="true", texrepeat=_vec(repeat, repeat),
                           rgba=_vec(*safe_surface_color(item.color), 1), specular="0",
                           shininess="0", reflectance="0")
             poly = Polygon(item.footprint)
@@ -313,7 +338,7 @@ class _SceneBuilder:
                 self._static_box(name, (cx, cy, item.height / 2),
                                  (length / 2, width / 2, item.height / 2), yaw, f"mat_{name}")
             else:
-                self._static_mesh(name, _extrude(poly, 0.0, item.height), f"mat_{name}")
+                self._static_prism(name, [poly], item.height, f"mat_{name}", repeat)
 
     # --- movable bodies ---
 

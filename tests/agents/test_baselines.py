@@ -11,12 +11,12 @@ from sgolam_cli.eval.runner import run_episode
 from sgolam_cli.task.multion import MultiONTask
 from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.world.episode_generator import SceneSampler, generate_episodes
-from tests.conftest import two_rooms
+from tests.layouts import wide_two_rooms
 
 
 @pytest.fixture(scope="module")
 def setup():
-    layout = two_rooms()
+    layout = wide_two_rooms()
     episodes = generate_episodes([SceneSampler("minival/two_rooms", layout)], 3, 4, seed=5, prefix="b")
     return MultiONTask(LoadedScene("minival/two_rooms", layout)), episodes
 

@@ -11,7 +11,7 @@ from sgolam_cli.agents.base import FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT
 from sgolam_cli.task.multion import MultiONTask, TaskConfig, wrap_angle
 from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.world.episodes import Episode, Goal, yaw_rotation
-from tests.conftest import two_rooms
+from tests.layouts import wide_two_rooms
 
 
 def episode(start=(1.0, 2.0), yaw=0.0, goals=((3.0, 2.0), (8.0, 0.5)), legs=(2.0, 5.5)) -> Episode:
@@ -23,7 +23,7 @@ def episode(start=(1.0, 2.0), yaw=0.0, goals=((3.0, 2.0), (8.0, 0.5)), legs=(2.0
 
 @pytest.fixture(scope="module")
 def scene() -> LoadedScene:
-    return LoadedScene("minival/two_rooms", two_rooms())
+    return LoadedScene("minival/two_rooms", wide_two_rooms())
 
 
 def test_gps_and_compass_are_in_the_start_frame(scene):
