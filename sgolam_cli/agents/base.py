@@ -16,11 +16,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Protocol, runtime_checkable
 
+from sgolam_cli.categories import CATEGORY_RGB, COLOURS  # noqa: F401  (re-exported for agents)
+
 FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT = 0, 1, 2, 3
 ACTIONS = (FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT)
-CATEGORY_COLORS = ("red", "green", "blue", "cyan", "magenta", "yellow", "black", "white")
-CATEGORY_RGB = ((255, 0, 0), (0, 255, 0), (0, 0, 255), (0, 255, 255), (255, 0, 255), (255, 255, 0),
-                (0, 0, 0), (255, 255, 255))
 
 
 @dataclass(frozen=True)

@@ -34,7 +34,7 @@ WALL_THICKNESS = 0.1  # interior walls [m]
 DOOR_WIDTH = (0.8, 1.2)  # [m]
 DOOR_MARGIN = 0.2  # door edge to the end of the shared wall [m], keeps doors off wall junctions
 FLOOR_AREA = (50.0, 300.0)  # free floor of a finished house [m^2]
-FOOTPRINT_AREA = (70.0, 270.0)  # drawn before walls and furniture take their share [m^2]
+FOOTPRINT_AREA = (60.0, 320.0)  # drawn before walls and furniture take their share [m^2]
 MIN_ROOM_CELLS = 12  # 3 m^2
 MAX_ATTEMPTS = 60
 
@@ -103,6 +103,8 @@ def _attempt(rng: np.random.Generator, house_id: str, source: str) -> Layout | N
     _grow_l_shapes(rng, owner, plans)
     _fill_leftovers(owner, plans)
     _absorb_thin_cells(owner)
+    if (owner == FREE).any():
+        return None
     polygons = [_cells_polygon(owner == i) for i in range(len(plans))]
     if any(p is None or p.area < MIN_ROOM_CELLS * CELL**2 for p in polygons):
         return None
@@ -152,7 +154,8 @@ def _footprint(rng: np.random.Generator, area: float) -> np.ndarray:
 def _program(rng: np.random.Generator, cells: int) -> list[_Plan]:
     """Room types and target areas; more rooms in bigger houses, as in real ones."""
     area = cells * CELL**2
-    n = int(rng.integers(max(4, math.ceil(area / 35)), min(12, int(area // 14)) + 1))
+    fewest = max(4, math.ceil(area / 35))
+    n = int(rng.integers(fewest, max(fewest, min(12, int(area // 14))) + 1))
     types = ["living_room", "kitchen", "bedroom", "bathroom"]
     if n >= 6 and rng.random() < 0.5:
         types.append("hallway")
@@ -207,7 +210,7 @@ def _grow_rectangles(rng: np.random.Generator, owner: np.ndarray, rects: list[li
     while active:
         i = _pick_room(rng, active, plans)
         x0, y0, x1, y1 = rects[i]
-        options = []  # (cells gained, new rectangle)
+        options = []  # (new area, new rectangle): the largest growth wins
         for new in ([x0, y0, x1 + 1, y1], [x0 - 1, y0, x1, y1], [x0, y0, x1, y1 + 1],
                     [x0, y0 - 1, x1, y1]):
             nx0, ny0, nx1, ny1 = new
@@ -257,8 +260,8 @@ def _longest_free_run(owner: np.ndarray, room: int) -> tuple[np.ndarray, np.ndar
         ahead[max(0, dy):mine.shape[0] - max(0, -dy), max(0, dx):mine.shape[1] - max(0, -dx)] = src
         ahead &= owner == FREE
         scan = ahead.T if dy == 0 else ahead  # each row of `scan` is one line along that side
-        for k, line in enumerate(scan):
-            for start, stop in _runs(line):
+        for k in np.flatnonzero(scan.any(axis=1)):
+            for start, stop in _runs(scan[k]):
                 if best is None or stop - start > len(best[0]):
                     cells, fixed = np.arange(start, stop), np.full(stop - start, k)
                     best = (cells, fixed) if dy == 0 else (fixed, cells)
@@ -277,11 +280,14 @@ def _fill_leftovers(owner: np.ndarray, plans: list[_Plan]) -> None:
     Corridors take leftovers only when no other room borders them, so they stay corridors.
     """
     corridor = {i for i, p in enumerate(plans) if p.max_width is not None}
-    while (owner == FREE).any():
+    progress = True
+    while progress:  # each sweep reaches one cell further from the rooms
+        progress = False
         for y, x in np.argwhere(owner == FREE):
             room = _best_neighbour(owner, y, x, exclude=FREE, avoid=corridor)
             if room is not None:
                 owner[y, x] = room
+                progress = True
 
 
 def _best_neighbour(owner: np.ndarray, y: int, x: int, exclude: int,
@@ -321,10 +327,11 @@ def _absorb_thin_cells(owner: np.ndarray, rounds: int = 6) -> None:
 
 def _cells_polygon(mask: np.ndarray) -> Polygon | None:
     """The union of the mask's cells as one polygon without holes, or None if it is not one."""
-    ys, xs = np.nonzero(mask)
-    if len(ys) == 0:
+    strips = [shapely.box(start * CELL, y * CELL, stop * CELL, (y + 1) * CELL)
+              for y in np.flatnonzero(mask.any(axis=1)) for start, stop in _runs(mask[y])]
+    if not strips:
         return None
-    union = shapely.union_all(shapely.box(xs * CELL, ys * CELL, (xs + 1) * CELL, (ys + 1) * CELL))
+    union = shapely.union_all(strips)  # row strips, not cells: far fewer pieces to merge
     if not isinstance(union, Polygon) or union.interiors:
         return None
     return shapely.simplify(union, 0.0)  # drops the collinear cell corners
@@ -398,21 +405,22 @@ def _door_pairs(rng: np.random.Generator, door_runs: dict[tuple[int, int], list[
     return tree + spare[:int(rng.integers(1, 3))]
 
 
-def _walls(rng: np.random.Generator, owner: np.ndarray, door_runs: dict[tuple[int, int], list[Run]],
-           pairs: list[tuple[int, int]], floor: Polygon) -> tuple[Wall, ...]:
+def _walls(rng: np.random.Generator, owner: np.ndarray,
+           door_runs: dict[tuple[int, int], list[Run]], pairs: list[tuple[int, int]],
+           floor: Polygon) -> tuple[Wall, ...]:
     """Interior walls: every room border merged into straight walls, with the chosen doors."""
     all_edges = [e for edges in _border_edges(owner).values() for e in edges]
     door_spans = []  # (axis, grid line, centre [m], width [m])
     for pair in pairs:
         axis, line, start, stop = max(door_runs[pair], key=lambda r: (r[3] - r[2], r))
         length = (stop - start) * CELL
-        width = round(float(rng.uniform(DOOR_WIDTH[0], min(DOOR_WIDTH[1], length - 2 * DOOR_MARGIN))), 2)
+        widest = min(DOOR_WIDTH[1], length - 2 * DOOR_MARGIN)
+        width = round(float(rng.uniform(DOOR_WIDTH[0], widest)), 2)
         lo = start * CELL + DOOR_MARGIN + width / 2
         center = round(float(rng.uniform(lo, lo + length - 2 * DOOR_MARGIN - width)), 2)
         door_spans.append((axis, line, center, width))
     walls = []
-    for run in _merge_runs(all_edges):
-        axis, line, start, stop = run
+    for axis, line, start, stop in _merge_runs(all_edges):
         a, b = np.array([start * CELL, line * CELL]), np.array([stop * CELL, line * CELL])
         if axis == "v":
             a, b = a[::-1], b[::-1]

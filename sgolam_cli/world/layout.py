@@ -96,7 +96,8 @@ class Layout:
     wall_height: float = 2.5
     wall_thickness: float = 0.1
     source: str = ""
-    _cache: dict = field(default_factory=dict, compare=False, repr=False, hash=False)
+    # Derived geometry; init=False so dataclasses.replace() starts a fresh cache.
+    _cache: dict = field(default_factory=dict, init=False, compare=False, repr=False, hash=False)
 
     # --- geometry derived from the fields (cached: a layout is immutable) ---
 
@@ -276,6 +277,11 @@ class _LayoutParser:
             furniture=tuple(furniture), wall_height=self.number(data, "wall_height", "", 1.6, 10.0, 2.5),
             wall_thickness=thickness, source=self.get(data, "source", "", str, ""),
         )
+
+
+def polygonal_part(geometry: shapely.Geometry) -> MultiPolygon:
+    """The polygons of a geometry, dropping the stray lines and points an intersection can add."""
+    return MultiPolygon([g for g in shapely.get_parts(geometry) if isinstance(g, Polygon)])
 
 
 def rectangle(x0: float, y0: float, x1: float, y1: float) -> tuple[tuple[float, float], ...]:

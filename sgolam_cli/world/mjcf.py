@@ -34,19 +34,11 @@ import trimesh
 from shapely.geometry import MultiPolygon, Polygon
 from shapely.geometry.polygon import orient
 
+from sgolam_cli.categories import CATEGORIES, CATEGORY_RGB, COLOURS
 from sgolam_cli.world.layout import Layout
 
-GOAL_COLORS: dict[str, tuple[int, int, int]] = {
-    "red": (255, 0, 0),
-    "green": (0, 255, 0),
-    "blue": (0, 0, 255),
-    "cyan": (0, 255, 255),
-    "magenta": (255, 0, 255),
-    "yellow": (255, 255, 0),
-    "black": (0, 0, 0),
-    "white": (255, 255, 255),
-}
-CYLINDER_NAMES = tuple(f"cylinder_{c}" for c in GOAL_COLORS)  # index = category id
+GOAL_COLORS: dict[str, tuple[int, int, int]] = dict(zip(COLOURS, CATEGORY_RGB))
+CYLINDER_NAMES = CATEGORIES  # index = category id
 CYLINDER_RADIUS = 0.15  # [m]
 CYLINDER_HEIGHT = 1.0  # [m]
 PARK_Z = -50.0  # [m] where cylinders wait, far below the floor
