@@ -34,6 +34,8 @@ def scenes_generate(
     count: int = typer.Option(..., "--count", min=1, help="How many houses."),
     seed: int = typer.Option(0, "--seed", help="Seed of the split; house i gets its own seed from it."),
     first: int = typer.Option(0, "--first", min=0, help="Index of the first house (house_<index>)."),
+    max_footprint: float = typer.Option(320.0, "--max-footprint", min=60, max=320,
+                                        help="Largest footprint drawn [m^2]; small values give small houses."),
     root: Path = RootOption,
 ) -> None:
     """Generate procedural houses into ROOT/SPLIT/house_NNNN.
@@ -49,7 +51,7 @@ def scenes_generate(
     for i in range(first, first + count):
         scene_id = f"{split}/house_{i:04d}"
         t = time.perf_counter()
-        layout = generate_house(episode_seed(seed, i), house_id=scene_id.split("/")[1])
+        layout = generate_house(episode_seed(seed, i), house_id=scene_id.split("/")[1], max_footprint=max_footprint)
         folder = save_scene(layout, root, scene_id)
         out.print(f"{scene_id}: {len(layout.rooms)} rooms, {layout.free_floor().area:.0f} m^2 free floor, "
                   f"{len(layout.furniture)} furniture -> {folder} ({time.perf_counter() - t:.1f} s)")
@@ -282,10 +284,37 @@ def bench_command(
     out.print(f"overall       {r['steps_per_s']:.0f} steps per second over {int(r['steps'])} steps")
 
 
+@app.command("compare")
+def compare_command(
+    base_run: Path = typer.Argument(..., help="The reference run folder, e.g. baselines/minival."),
+    new_run: Path = typer.Argument(..., help="The run folder to check against it."),
+    metrics: list[str] = typer.Option(None, "--metric", help="Metric to check, repeatable: Success, Progress, "
+                                      "SPL, PPL (any case; default all four)."),
+    max_drop: float = typer.Option(0.02, "--max-drop", min=0.0, help="Tolerated fall of a metric's mean "
+                                   "(0.02 = 2 points)."),
+    fmt: str = typer.Option("text", "--format", help="text, or markdown for a pull-request comment."),
+    seed: int = typer.Option(0, "--seed", min=0, help="Seed of the bootstrap."),
+    resamples: int = typer.Option(10000, "--resamples", min=100, help="Bootstrap resamples."),
+) -> None:
+    """Compare two runs of one episode file, episode by episode; exit code 1 on a regression.
+
+    A metric regressed when its mean fell by more than --max-drop and its 95 % CI (paired bootstrap) is below 0.
+
+    Example: sgolam compare baselines/minival runs/new --metric PPL --metric Success --max-drop 0.02
+    """
+    from sgolam_cli.eval.compare import check_format, compare_runs, render
+
+    check_format(fmt)
+    result = compare_runs(base_run, new_run, metrics, max_drop, seed, resamples)
+    out.print(render(result, fmt), markup=False, highlight=False, soft_wrap=True)
+    if not result.passed:
+        raise typer.Exit(1)  # a regression, not a fault: CI steps fail on it
+
+
 def main() -> None:
     """Entry point: bad input is one line and exit code 2; an internal fault is exit code 1."""
     try:
-        app(standalone_mode=False)
+        code = app(standalone_mode=False)  # without standalone mode, typer.Exit(n) comes back as n
     except InputError as e:
         print(f"error: {e}", file=sys.stderr)
         sys.exit(2)
@@ -299,6 +328,7 @@ def main() -> None:
     except typer.TyperException as e:  # usage errors carry their own message and exit code 2
         e.show()
         sys.exit(e.exit_code)
+    sys.exit(code if isinstance(code, int) else 0)
 
 
 if __name__ == "__main__":

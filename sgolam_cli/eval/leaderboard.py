@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import pandas as pd
 
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.reports import METRICS
+from sgolam_cli.eval.run_files import read_meta, read_summary
 
 COLUMN_NAMES = {"progress": "Progress", "ppl": "PPL", "spl": "SPL", "success": "Success"}
 ORDER = ("progress", "ppl", "spl", "success")  # the challenge's column order
@@ -16,21 +16,9 @@ ORDER = ("progress", "ppl", "spl", "success")  # the challenge's column order
 
 def read_run(run_dir: Path) -> pd.DataFrame:
     """A run's summary rows with the agent's name, checked for the columns this tool writes."""
-    summary, meta = run_dir / "summary.csv", run_dir / "run.json"
-    if not summary.is_file() or not meta.is_file():
-        raise InputError(run_dir, "not a finished run folder (no summary.csv or run.json)",
-                         fix="give a folder written by `sgolam eval --out`")
-    try:
-        df = pd.read_csv(summary)
-        agent = json.loads(meta.read_text()).get("agent", run_dir.name)
-    except (ValueError, OSError) as e:
-        raise InputError(run_dir, f"unreadable run files ({e})", fix="re-run the evaluation") from None
-    needed = ["num_goals", "episodes", *METRICS, *(f"{m}_ci" for m in METRICS)]
-    missing = [c for c in needed if c not in df.columns]
-    if missing:
-        raise InputError(summary, f"missing columns {', '.join(missing)} (written by an older sgolam?)",
-                         fix="re-run `sgolam eval` with this version")
-    df.insert(0, "run", run_dir.name)
+    df = read_summary(run_dir)
+    agent = read_meta(run_dir).get("agent", Path(run_dir).name)
+    df.insert(0, "run", Path(run_dir).name)
     df.insert(1, "agent", agent)
     return df
 
