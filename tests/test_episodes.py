@@ -9,6 +9,7 @@ import math
 from itertools import combinations
 
 import pytest
+from shapely.geometry import Point
 
 from sgolam_cli.errors import InputError
 from sgolam_cli.world.episode_checks import episode_problems
@@ -36,6 +37,11 @@ def test_generated_episodes_follow_the_rules(sampler, episodes):
             assert math.dist(a.position[:2], b.position[:2]) >= 1.0
         # No cylinder within 0.9 m of the door's centre (5, 2).
         assert all(math.dist(c.position[:2], (5.0, 2.0)) >= 0.9 for c in ep.cylinders)
+        # No pinch: the gap from a cylinder to the nearest wall or furniture is not 0.17-0.30 m.
+        walls = sampler.layout.free_floor().boundary
+        for c in ep.cylinders:
+            gap = walls.distance(Point(c.position[:2])) - c.radius
+            assert gap >= 0.05 and not 0.17 < gap < 0.30, (c, gap)
         assert episode_problems(ep, sampler) == []
 
 

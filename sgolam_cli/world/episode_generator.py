@@ -2,7 +2,8 @@
 
 Per episode (its own seed): a start on the largest navigable component, k goal colours drawn
 without replacement from the 8, and all 8 cylinders placed at least 1 m apart, clear of walls,
-away from doors and never cutting the navigable space in two. Every leg (start -> g1, g1 -> g2,
+away from doors, never cutting the navigable space in two and never leaving a gap to a wall that
+the agent could only just pass. Every leg (start -> g1, g1 -> g2,
 ...) must measure 2 to 20 m of geodesic distance with the other cylinders as obstacles, the
 goal's own cylinder (and the previous goal's, where the leg starts) not counted; otherwise the
 episode is drawn again.
@@ -30,6 +31,9 @@ class EpisodeRules:
     max_leg: float = 20.0  # [m] geodesic
     min_cylinder_spacing: float = 1.0  # [m] between cylinder centres
     wall_clearance: float = 0.05  # [m] free floor around a cylinder's footprint
+    # A gap between a cylinder and a wall that the agent (0.2 m wide) could only just pass, or
+    # only just not, makes the episode's distances hinge on millimetres: no cylinder leaves one.
+    pinch_gap: tuple[float, float] = (0.17, 0.30)  # [m]
     door_clearance: float = 0.9  # [m] from a door's centre to a cylinder centre
     max_attempts: int = 400
 
@@ -42,8 +46,10 @@ class SceneSampler:
         self.nav = NavigationMap(layout.free_floor())
         if self.nav.region.is_empty:
             raise ValueError(f"scene {scene_id}: no navigable floor")
-        main = self.nav.components[0]
-        place = main.intersection(layout.free_floor().buffer(-(CYLINDER_RADIUS + rules.wall_clearance)))
+        main, free = self.nav.components[0], layout.free_floor()
+        near_wall = free.buffer(-(CYLINDER_RADIUS + rules.wall_clearance)).difference(
+            free.buffer(-(CYLINDER_RADIUS + rules.pinch_gap[0])))
+        place = main.intersection(near_wall.union(free.buffer(-(CYLINDER_RADIUS + rules.pinch_gap[1]))))
         doors = [Point((np.add(*map(np.asarray, gap)) / 2)) for w in layout.walls for gap in w.door_gaps()]
         if doors:
             place = place.difference(shapely.union_all([d.buffer(rules.door_clearance) for d in doors]))

@@ -68,20 +68,23 @@ class _Plan:
     max_width: int | None = None
 
 
-def generate_house(seed: int, house_id: str, *, furnished: bool = True) -> Layout:
+def generate_house(seed: int, house_id: str, *, furnished: bool = True,
+                   max_footprint: float = FOOTPRINT_AREA[1]) -> Layout:
     """Returns a random house; the same seed gives the same layout, byte for byte.
 
     Args:
         seed: a non-negative integer; every random draw comes from it.
         house_id: the layout's id (it does not change the house).
         furnished: add furniture clutter (``furnish.furnish``).
+        max_footprint: upper bound of the drawn footprint [m^2], for small houses (CI sets).
 
     Raises:
         RuntimeError: no valid house within MAX_ATTEMPTS tries (a bug, never seen in practice).
     """
     rng = np.random.default_rng(seed)
     for _ in range(MAX_ATTEMPTS):
-        layout = _attempt(rng, house_id, f"generated: constrained growth, seed {seed}")
+        layout = _attempt(rng, house_id, f"generated: constrained growth, seed {seed}",
+                          (FOOTPRINT_AREA[0], max(FOOTPRINT_AREA[0], min(max_footprint, FOOTPRINT_AREA[1]))))
         if layout is None:
             continue
         if furnished:
@@ -93,9 +96,10 @@ def generate_house(seed: int, house_id: str, *, furnished: bool = True) -> Layou
     raise RuntimeError(f"no valid house for seed {seed} in {MAX_ATTEMPTS} attempts")
 
 
-def _attempt(rng: np.random.Generator, house_id: str, source: str) -> Layout | None:
+def _attempt(rng: np.random.Generator, house_id: str, source: str,
+             footprint_area: tuple[float, float]) -> Layout | None:
     """One try at a house; None if the rooms came out unusable (too thin, holed, unreachable)."""
-    mask = _footprint(rng, rng.uniform(*FOOTPRINT_AREA))
+    mask = _footprint(rng, rng.uniform(*footprint_area))
     plans = _program(rng, int(mask.sum()))
     owner = np.where(mask, FREE, OUTSIDE)
     rects = _place_seeds(rng, owner, plans)
