@@ -7,6 +7,7 @@ chosen before anything imports mujoco.
 
 from __future__ import annotations
 
+import os
 import sys
 import time
 from pathlib import Path
@@ -192,12 +193,17 @@ def eval_command(
     agent: str = typer.Option("sgolam", "--agent", help="Built-in agent name or package.module:Class."),
     agent_config: Path = typer.Option(None, "--agent-config", help="The agent's config file."),
     out_dir: Path = typer.Option(None, "--out", help="Run folder (default: runs/<agent>-<episodes>)."),
-    limit: int = typer.Option(None, "--limit", min=1, help="Only the first N episodes."),
+    limit: int = typer.Option(None, "--limit", min=1, help="Only the first N selected episodes."),
+    episode_range: str = typer.Option(None, "--episodes", help="Episode indices in the file, e.g. 0-99,120."),
+    ids: str = typer.Option(None, "--ids", help="Episode ids, comma-separated."),
+    scenes: str = typer.Option(None, "--scenes", help="Scene ids, comma-separated (e.g. val/house_0003)."),
+    workers: int = typer.Option(os.cpu_count() or 1, "--workers", min=1, help="Worker processes (default: cores)."),
+    resume: bool = typer.Option(False, "--resume", help="Continue the run in --out, skipping finished episodes."),
     root: Path = RootOption,
 ) -> None:
     """Evaluate an agent on every episode; writes episodes.csv, summary.csv, run.json.
 
-    Example: sgolam eval episodes/val.json --agent oracle --out runs/oracle
+    Example: sgolam eval episodes/val.json --agent oracle --out runs/oracle --workers 2
     """
     from sgolam_cli.sim.gl_backend import configure
 
@@ -205,17 +211,19 @@ def eval_command(
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
     from sgolam_cli.eval.evaluate import EvalRequest, execute, prepare
+    from sgolam_cli.eval.selection import Selection
     from sgolam_cli.eval.reports import METRICS
 
     if out_dir is None:
         out_dir = Path("runs") / f"{agent.replace(':', '.').replace('/', '.')}-{episodes.name.split('.')[0]}"
-    run = prepare(EvalRequest(episodes, agent, out_dir, root, agent_config, limit))
+    selection = Selection.from_options(episode_range, ids, scenes, limit)
+    run = prepare(EvalRequest(episodes, agent, out_dir, root, agent_config, selection, workers, resume))
     totals = {m: 0.0 for m in METRICS}
     done = 0
     with Progress(TextColumn("[bold]eval"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.description}"),
                   TimeElapsedColumn(), TextColumn("eta"), TimeRemainingColumn(), console=console,
                   transient=False) as bar:
-        job = bar.add_task("", total=run.total)
+        job = bar.add_task("", total=run.total, completed=run.finished)
 
         def on_done(row: dict) -> None:
             nonlocal done

@@ -21,7 +21,21 @@ def _oracle(config: Path | None) -> Any:
     return OracleAgent()
 
 
-BUILTIN: dict[str, Callable[[Path | None], Any]] = {"random": _random, "oracle": _oracle}
+def _sgolam(config: Path | None) -> Any:
+    from sgolam_cli.agents.sgolam.agent import SGoLAMAgent
+
+    return SGoLAMAgent(config if config is not None else "default")
+
+
+def _sgolam_paper(config: Path | None) -> Any:
+    from sgolam_cli.agents.sgolam.agent import SGoLAMAgent
+
+    return SGoLAMAgent(config if config is not None else "paper")
+
+
+BUILTIN: dict[str, Callable[[Path | None], Any]] = {
+    "random": _random, "oracle": _oracle, "sgolam": _sgolam, "sgolam-paper": _sgolam_paper,
+}
 
 
 def available() -> list[str]:

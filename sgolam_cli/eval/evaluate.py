@@ -18,8 +18,10 @@ import pandas as pd
 
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.reports import ResultsLog, outcome_row, write_tables
-from sgolam_cli.eval.runner import EpisodeOutcome, by_scene, run_scene
+from sgolam_cli.eval.runner import EpisodeOutcome, RunSpec, run_all
+from sgolam_cli.eval.selection import Selection
 from sgolam_cli.world.episodes import EpisodeSet, load_episodes
+from sgolam_cli.world.scene_store import scene_xml
 
 
 @dataclass(frozen=True)
@@ -29,7 +31,9 @@ class EvalRequest:
     out_dir: Path
     root: Path = Path("scenes")
     agent_config: Path | None = None
-    limit: int | None = None
+    selection: Selection = Selection()
+    workers: int = 1
+    resume: bool = False
 
 
 def _versions() -> dict[str, str]:
@@ -64,7 +68,7 @@ def run_metadata(req: EvalRequest, episode_set: EpisodeSet, selected: int) -> di
         "episodes_file": episode_set.path,
         "episodes_sha256": episode_set.sha256,
         "episodes_selected": selected,
-        "limit": req.limit,
+        "selection": req.selection.describe(),
         "seeds": [e.seed for e in episode_set.episodes[:selected]],
         "scenes_root": str(req.root),
         "versions": _versions(),
@@ -75,7 +79,7 @@ def run_metadata(req: EvalRequest, episode_set: EpisodeSet, selected: int) -> di
     }
 
 
-def prepare_out_dir(out_dir: Path) -> None:
+def prepare_out_dir(out_dir: Path, resume: bool) -> None:
     """Create the run folder and prove it is writable before any work starts."""
     try:
         out_dir.mkdir(parents=True, exist_ok=True)
@@ -85,8 +89,28 @@ def prepare_out_dir(out_dir: Path) -> None:
     except OSError as e:
         raise InputError(out_dir, f"cannot write the run folder ({e.strerror})",
                          fix="choose another --out or free some disk space") from None
-    if (out_dir / "results.jsonl").exists():
-        raise InputError(out_dir, "already holds a run", fix="choose another --out or delete it")
+    started = (out_dir / "run.json").exists()
+    if started and not resume:
+        raise InputError(out_dir, "already holds a run", fix="pass --resume to continue it, or choose another --out")
+    if resume and not started:
+        raise InputError(out_dir, "holds no run to resume", fix="drop --resume to start one here")
+
+
+RESUME_KEYS = {"agent": "agent", "agent_config_sha256": "agent config", "episodes_sha256": "episode file",
+               "selection": "episode selection", "scenes_root": "scenes folder"}
+
+
+def check_resumable(out_dir: Path, meta: dict[str, Any]) -> None:
+    """Refuse to resume a run whose inputs changed, naming what changed."""
+    try:
+        old = json.loads((out_dir / "run.json").read_text())
+    except (OSError, json.JSONDecodeError) as e:
+        raise InputError(out_dir / "run.json", f"unreadable ({e})", fix="start a new run with another --out") from None
+    changed = [f"{label} ({old.get(key)!r:.40} -> {meta.get(key)!r:.40})"
+               for key, label in RESUME_KEYS.items() if old.get(key) != meta.get(key)]
+    if changed:
+        raise InputError(out_dir, "cannot resume: " + "; ".join(changed) + " changed since the run started",
+                         fix="resume with the same inputs, or start a new run with another --out")
 
 
 @dataclass
@@ -95,28 +119,44 @@ class PreparedRun:
 
     req: EvalRequest
     episode_set: EpisodeSet
-    selected: list
+    todo: list  # (index, episode) still to run
+    finished: int  # episodes already in the log (resume)
 
     @property
     def total(self) -> int:
-        return len(self.selected)
+        return len(self.todo) + self.finished
 
 
 def prepare(req: EvalRequest) -> PreparedRun:
     """Check every input (episodes, scenes, agent, run folder) before any work starts."""
+    import mujoco
+
     from sgolam_cli.agents.registry import load_agent
 
     episode_set = load_episodes(req.episodes, req.root)
     load_agent(req.agent, req.agent_config)
-    selected = list(enumerate(episode_set.episodes))[: req.limit]
-    prepare_out_dir(req.out_dir)
+    selected = req.selection.apply(episode_set.episodes, req.episodes)
+    for scene_id in sorted({ep.scene_id for _, ep in selected}):
+        xml = scene_xml(req.root, scene_id)
+        try:
+            mujoco.MjModel.from_xml_path(str(xml))
+        except ValueError as e:
+            raise InputError(xml, f"MJCF does not compile: {str(e).splitlines()[0]}",
+                             fix=f"regenerate the scene {scene_id}") from None
+    prepare_out_dir(req.out_dir, req.resume)
     meta = run_metadata(req, episode_set, len(selected))
-    (req.out_dir / "run.json").write_text(json.dumps(meta, indent=1) + "\n")
-    return PreparedRun(req, episode_set, selected)
+    done: set[int] = set()
+    if req.resume:
+        check_resumable(req.out_dir, meta)
+        done = {row["index"] for row in ResultsLog(req.out_dir).rows()}
+    else:
+        (req.out_dir / "run.json").write_text(json.dumps(meta, indent=1) + "\n")
+    todo = [(i, ep) for i, ep in selected if i not in done]
+    return PreparedRun(req, episode_set, todo, len(selected) - len(todo))
 
 
 def execute(run: PreparedRun, on_done: Callable[[dict[str, Any]], None] = lambda row: None) -> pd.DataFrame:
-    """Run every selected episode, appending each to the log; returns the summary table."""
+    """Run every episode still to do, appending each to the log; returns the summary table."""
     req = run.req
     log = ResultsLog(req.out_dir)
 
@@ -125,6 +165,5 @@ def execute(run: PreparedRun, on_done: Callable[[dict[str, Any]], None] = lambda
         log.append(row, outcome.error)
         on_done(row)
 
-    for scene_id, items in by_scene(run.selected).items():
-        run_scene(req.root, scene_id, items, req.agent, req.agent_config, finished)
+    run_all(RunSpec(req.root, req.agent, req.agent_config), run.todo, req.workers, finished)
     return write_tables(req.out_dir, log.rows())

@@ -63,16 +63,17 @@ class ResultsLog:
                 f.write(f"--- {row['episode_id']} ({row['scene_id']})\n{error}\n")
 
     def rows(self) -> list[dict[str, Any]]:
-        """Every whole line written so far (a line cut by a crash is dropped)."""
+        """Every whole line written so far, once per episode (a line cut by a crash is dropped)."""
         if not self.path.exists():
             return []
-        rows = []
+        rows: dict[int, dict[str, Any]] = {}
         for line in self.path.read_text().splitlines():
             try:
-                rows.append(json.loads(line))
+                row = json.loads(line)
             except json.JSONDecodeError:
                 continue
-        return rows
+            rows.setdefault(row["index"], row)
+        return list(rows.values())
 
 
 def mean_ci(values: np.ndarray) -> tuple[float, float]:
