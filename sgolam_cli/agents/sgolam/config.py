@@ -37,7 +37,9 @@ class MappingConfig:
         max_range: points and free rays farther than this ground distance are ignored [m].
         carve_no_return: rays with no return (depth at max_depth) still carve free space up to
             max_range, stopped by the nearest obstacle in their image column.
-        pixel_stride: use every n-th depth row and column (1 = all pixels).
+        row_stride: use every n-th depth row (1 = all). A vertical surface has one depth along
+            an image column, so skipping rows loses little.
+        column_stride: use every n-th depth column (1 = all).
         occupancy_update: "sticky" (the entry: an occupied cell stays occupied) or "logodds"
             (hits add logodds_hit, free rays subtract logodds_miss, so ghosts can clear).
         logodds_hit: log-odds added to a cell with an obstacle point.
@@ -52,7 +54,8 @@ class MappingConfig:
     floor_max_height: float = 0.1
     max_range: float = 5.0
     carve_no_return: bool = True
-    pixel_stride: int = 1
+    row_stride: int = 1
+    column_stride: int = 1
     occupancy_update: str = "sticky"
     logodds_hit: float = 0.85
     logodds_miss: float = 0.4
@@ -100,7 +103,12 @@ class PolicyConfig:
 
     Args:
         found_distance: call FOUND when the goal estimate is this close to the agent [m].
+        found_requires_line_of_sight: and only if no occupied cell lies between them (not in
+            the entry; a goal just behind a wall is near but far by path).
         waypoint_lookahead: steer to the first path point at least this far away [m].
+        line_of_sight_waypoint: steer instead to the farthest path point in straight-line sight
+            (not in the entry; smooths the grid path's zig-zags).
+        line_of_sight_horizon: path points farther than this are not considered [m].
         heading_tolerance_deg: move forward when the heading error is within this [deg].
         startup_turns: TURN_LEFT actions before anything else (12 x 30 deg = a full turn).
         collision_distance: a MOVE_FORWARD that moved less than this is a collision [m].
@@ -116,7 +124,10 @@ class PolicyConfig:
     """
 
     found_distance: float = 0.7
+    found_requires_line_of_sight: bool = False
     waypoint_lookahead: float = 0.3
+    line_of_sight_waypoint: bool = False
+    line_of_sight_horizon: float = 3.0
     heading_tolerance_deg: float = 20.0
     startup_turns: int = 12
     collision_distance: float = 0.03
@@ -151,7 +162,8 @@ _RANGES: dict[str, tuple[float | None, float | None, bool]] = {
     "mapping.obstacle_max_height": (0.0, None, False),
     "mapping.floor_max_height": (0.0, None, True),
     "mapping.max_range": (0.0, None, False),
-    "mapping.pixel_stride": (1, None, True),
+    "mapping.row_stride": (1, None, True),
+    "mapping.column_stride": (1, None, True),
     "mapping.logodds_hit": (0.0, None, False),
     "mapping.logodds_miss": (0.0, None, False),
     "mapping.logodds_limit": (0.0, None, False),
@@ -163,6 +175,7 @@ _RANGES: dict[str, tuple[float | None, float | None, bool]] = {
     "planner.window_margin": (0.0, None, True),
     "policy.found_distance": (0.0, None, False),
     "policy.waypoint_lookahead": (0.0, None, False),
+    "policy.line_of_sight_horizon": (0.0, None, False),
     "policy.heading_tolerance_deg": (0.0, 180.0, False),
     "policy.startup_turns": (0, None, True),
     "policy.collision_distance": (0.0, None, True),

@@ -7,9 +7,10 @@ dropped; the kept pixels are back-projected through the depth into an M x M x n 
 channel per colour, caching every colour so a later goal seen early needs no search. A goal's
 estimate is the mean location of its channel's non-zero cells.
 
-Speed: instead of n full-image distance computations, each pixel's colour is binned (8 levels per
-bin and channel) and a 32^3 table says which colours any value in that bin could be within
-epsilon of; exact distances are computed only for those few candidate pixels.
+Speed: instead of n full-image distance computations, one cv2.LUT per channel maps each value to
+the set of colours (a bit each) it is within epsilon of on that channel alone; the AND over the
+channels is a superset of the true matches (a box around each ball), and exact distances are
+computed only for those few candidate pixels.
 """
 
 from __future__ import annotations
@@ -23,15 +24,12 @@ from sgolam_cli.agents.sgolam.camera import PinholeCamera, Pose
 from sgolam_cli.agents.sgolam.config import GoalConfig
 from sgolam_cli.agents.sgolam.mapping import MapFrame
 
-_BIN_BITS = 3  # a bin holds 2**3 = 8 consecutive values per channel
-_BINS = 256 >> _BIN_BITS
-
 
 class ColourMatcher:
     """Finds the pixels of each colour, in regions of at least min_component pixels.
 
     Args:
-        colours: (n, 3) colours on 0..255, n <= 8 (one bit each in the bin table).
+        colours: (n, 3) colours on 0..255, n <= 8 (one bit each in a uint8 table).
         epsilon: match radius on [0, 1] RGB.
         min_component: delta, smallest kept 8-connected region [px].
     """
@@ -39,21 +37,17 @@ class ColourMatcher:
     def __init__(self, colours: Sequence[Sequence[int]], epsilon: float, min_component: int):
         self.colours = np.asarray(colours, np.int32).reshape(-1, 3)
         if len(self.colours) > 8:
-            raise ValueError(f"at most 8 colours fit the bin table, got {len(self.colours)}")
+            raise ValueError(f"at most 8 colours fit a uint8 bit table, got {len(self.colours)}")
         self.min_component = min_component
         self._radius_sq = (epsilon * 255.0) ** 2  # the same test on 0..255 values
-        self._bin_table = self._build_bin_table()
-
-    def _build_bin_table(self) -> np.ndarray:
-        low = np.arange(_BINS) << _BIN_BITS
-        high = low + (1 << _BIN_BITS) - 1
-        table = np.zeros(_BINS ** 3, np.uint8)
+        values = np.arange(256)[:, None]
+        table = np.zeros((256, 1, 3), np.uint8)
         for k, colour in enumerate(self.colours):
-            # Squared distance from the colour to the nearest value of each bin, per channel.
-            gaps = [np.maximum(np.maximum(low - c, c - high), 0).astype(np.float64) ** 2 for c in colour]
-            nearest = gaps[0][:, None, None] + gaps[1][None, :, None] + gaps[2][None, None, :]
-            table[(nearest < self._radius_sq).ravel()] |= np.uint8(1 << k)
-        return table
+            table[:, 0, :] |= (np.abs(values - colour) ** 2 < self._radius_sq).astype(np.uint8) << k
+        self._channel_table = table
+        # Values are integers: under one level of radius, matching every channel is matching
+        # exactly, so the table alone decides (the paper's epsilon = 0.001 is 0.255 levels).
+        self._exact_per_channel = self._radius_sq < 1.0
 
     def detect(self, rgb: np.ndarray, categories: Iterable[int] | None = None) -> dict[int, tuple[np.ndarray, np.ndarray]]:
         """Returns {category: (pixel rows, pixel cols)} of kept matches.
@@ -62,28 +56,19 @@ class ColourMatcher:
             rgb: (H, W, 3) uint8 image.
             categories: only these colour indices (all when None).
         """
-        binned = rgb >> _BIN_BITS
-        code = (binned[..., 0].astype(np.int32) << 10) | (binned[..., 1].astype(np.int32) << 5) | binned[..., 2]
-        bits = self._bin_table[code]
+        red, green, blue = cv2.split(cv2.LUT(np.ascontiguousarray(rgb), self._channel_table))
+        bits = cv2.bitwise_and(cv2.bitwise_and(red, green), blue)
         if categories is not None:
-            allowed = np.uint8(sum(1 << k for k in categories))
-            bits &= allowed
-        candidate_rows, candidate_cols = np.nonzero(bits)
-        if candidate_rows.size == 0:
+            bits = cv2.bitwise_and(bits, int(sum(1 << k for k in categories)))
+        if cv2.countNonZero(bits) == 0:
             return {}
-        values = rgb[candidate_rows, candidate_cols].astype(np.int32)
+        points = cv2.findNonZero(bits).reshape(-1, 2)
+        candidate_rows, candidate_cols = points[:, 1], points[:, 0]
         candidate_bits = bits[candidate_rows, candidate_cols]
-        best = np.full(candidate_rows.size, -1, np.int8)
-        best_distance = np.full(candidate_rows.size, np.inf)
-        for k in range(len(self.colours)):
-            maybe = (candidate_bits & (1 << k)) != 0
-            if not maybe.any():
-                continue
-            distance = np.full(candidate_rows.size, np.inf)
-            distance[maybe] = ((values[maybe] - self.colours[k]) ** 2).sum(axis=1)
-            better = (distance < self._radius_sq) & (distance < best_distance)
-            best[better] = k
-            best_distance[better] = distance[better]
+        if self._exact_per_channel:
+            best = np.log2(candidate_bits).astype(np.int8)  # one bit each: boxes of side < 1 level are disjoint
+        else:
+            best = self._nearest_within(rgb[candidate_rows, candidate_cols].astype(np.int32), candidate_bits)
         found = {}
         for k in np.unique(best[best >= 0]):
             pick = best == k
@@ -91,6 +76,21 @@ class ColourMatcher:
             if kept is not None:
                 found[int(k)] = kept
         return found
+
+    def _nearest_within(self, values: np.ndarray, candidate_bits: np.ndarray) -> np.ndarray:
+        """Returns each candidate's nearest colour index within epsilon, or -1."""
+        best = np.full(len(values), -1, np.int8)
+        best_distance = np.full(len(values), np.inf)
+        for k in range(len(self.colours)):
+            maybe = (candidate_bits & (1 << k)) != 0
+            if not maybe.any():
+                continue
+            distance = np.full(len(values), np.inf)
+            distance[maybe] = ((values[maybe] - self.colours[k]) ** 2).sum(axis=1)
+            better = (distance < self._radius_sq) & (distance < best_distance)
+            best[better] = k
+            best_distance[better] = distance[better]
+        return best
 
     def _large_components(self, rows: np.ndarray, cols: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
         if rows.size < self.min_component:

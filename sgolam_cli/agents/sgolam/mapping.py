@@ -88,19 +88,28 @@ class OccupancyMap:
         size = config.map_size
         self.evidence = np.zeros((size, size), np.float32)
         self.seen = np.zeros((size, size), bool)
-        # Observed cells' bounding box [row0, row1) x [col0, col1); empty until the first update.
+        # Observed cells' bounding box [row0, row1) x [col0, col1); the start cell until an update.
         self.bbox = (self.frame.origin, self.frame.origin + 1, self.frame.origin, self.frame.origin + 1)
-        stride = config.pixel_stride
-        self._right = camera.right_per_depth[::stride].astype(np.float32)
-        self._up = camera.up_per_depth[::stride, None].astype(np.float32)
-        self._ground_per_depth = np.sqrt(1 + self._right ** 2)  # ground distance per metre of z
-        self._z_limit = (config.max_range / self._ground_per_depth).astype(np.float32)
-        self._z_margin = (config.cell_size / self._ground_per_depth).astype(np.float32)
+        self._dirty: tuple[int, int, int, int] | None = None  # cells changed since take_dirty()
+        self._right = camera.right_per_depth[::config.column_stride].astype(np.float32)
+        up = camera.up_per_depth[::config.row_stride]
+        ground_per_depth = np.sqrt(1 + self._right.astype(np.float64) ** 2)  # ground metres per z metre
+        z_limit = config.max_range / ground_per_depth
+        self._z_limit = z_limit.astype(np.float32)
+        self._z_margin = (config.cell_size / ground_per_depth).astype(np.float32)
+        # A level camera turns height tests into per-row depth intervals (height = h0 + up * z):
+        # the per-pixel work is then a few comparisons against precomputed bounds.
+        last_return = np.nextafter(np.float32(camera.max_depth), np.float32(0))
+        band_low, band_high = _depth_interval(up, camera.camera_height, config.obstacle_min_height,
+                                              config.obstacle_max_height)
+        self._band_low = np.maximum(band_low, np.finfo(np.float32).tiny).astype(np.float32)[:, None]
+        self._band_high = np.minimum(band_high, last_return).astype(np.float32)[:, None]
+        self._obstacle_high = np.minimum(self._band_high, self._z_limit[None, :])
+        floor_low, floor_high = _depth_interval(up, camera.camera_height, -np.inf, config.floor_max_height)
+        self._floor_low = np.maximum(floor_low, np.finfo(np.float32).tiny).astype(np.float32)[:, None]
+        self._floor_high = np.minimum(np.minimum(floor_high, last_return).astype(np.float32)[:, None],
+                                      self._z_limit[None, :])
         self._reach_cells = int(math.ceil(config.max_range / config.cell_size)) + 2
-
-    def occupied(self) -> np.ndarray:
-        """Returns the (M, M) mask of occupied cells (a fresh array)."""
-        return self.evidence > 0
 
     def states(self, rows: slice = slice(None), cols: slice = slice(None)) -> np.ndarray:
         """Returns UNKNOWN / FREE / OCCUPIED (uint8) for a window of the map (all by default)."""
@@ -115,27 +124,26 @@ class OccupancyMap:
         return (slice(max(int(row) - reach_cells, 0), min(int(row) + reach_cells + 1, size)),
                 slice(max(int(col) - reach_cells, 0), min(int(col) + reach_cells + 1, size)))
 
-    def integrate(self, depth: np.ndarray, pose: Pose) -> tuple[slice, slice]:
-        """Adds one depth image taken at pose; returns the map window that may have changed.
+    def integrate(self, depth: np.ndarray, pose: Pose) -> None:
+        """Adds one depth image taken at pose (the changed cells are in take_dirty()).
 
         Args:
             depth: (H, W) z-depth [m], 0 = invalid, max_depth = no return.
             pose: the agent's pose in the start frame.
         """
         config, camera = self.config, self.camera
-        stride = config.pixel_stride
-        depth = np.asarray(depth, np.float32)[::stride, ::stride]
-        valid = (depth > 0) & (depth < camera.max_depth)
-        height = camera.camera_height + self._up * depth
-        in_band = valid & (height >= config.obstacle_min_height) & (height <= config.obstacle_max_height)
-        obstacle = in_band & (depth <= self._z_limit)
-
-        returned = valid | (depth >= camera.max_depth) if config.carve_no_return else valid
-        reach = np.where(returned, depth, 0).max(axis=0)
-        nearest_obstacle = np.where(in_band, depth, np.inf).min(axis=0)
+        depth = np.asarray(depth, np.float32)[::config.row_stride, ::config.column_stride]
+        past_band_start = depth >= self._band_low
+        in_band = past_band_start & (depth <= self._band_high)
+        obstacle = past_band_start & (depth <= self._obstacle_high)
+        if config.carve_no_return:
+            reach = depth.max(axis=0)  # depth is clipped to max_depth: a no-return ray reaches it
+        else:
+            reach = np.where(depth < camera.max_depth, depth, 0).max(axis=0)
+        nearest_obstacle = np.min(depth, axis=0, where=in_band, initial=np.inf)
         z_free = np.minimum(np.minimum(reach, nearest_obstacle), self._z_limit) - self._z_margin
         np.maximum(z_free, 0, out=z_free)
-        floor_beyond = valid & (height < config.floor_max_height) & (depth > z_free) & (depth <= self._z_limit)
+        floor_beyond = (depth > self._floor_low) & (depth > z_free) & (depth <= self._floor_high)
 
         rows, cols = self.window_around(pose.x, pose.y, self._reach_cells)
         shape = (rows.stop - rows.start, cols.stop - cols.start)
@@ -144,18 +152,25 @@ class OccupancyMap:
         free |= self._rasterise_points(depth, floor_beyond, pose, rows, cols, shape)
         free &= ~hit
         self._apply(rows, cols, hit, free)
-        return rows, cols
+
+    def take_dirty(self) -> tuple[slice, slice]:
+        """Returns the map window changed since the last call (empty slices if none), and resets it."""
+        dirty, self._dirty = self._dirty, None
+        if dirty is None:
+            return slice(0, 0), slice(0, 0)
+        return slice(dirty[0], dirty[1]), slice(dirty[2], dirty[3])
 
     def clear_disc(self, x: float, y: float, radius: float) -> None:
         """Marks free the cells whose centres lie within radius of (x, y) [m], and the cell at it.
 
-        The agent's own footprint is free by construction; this keeps the planner's start open.
+        The agent's own footprint is free by construction (in "sticky" mode too: a cell the
+        agent stands in cannot hold an obstacle); this keeps the planner's start open.
         """
-        reach = int(math.ceil(radius / self.frame.cell_size)) + 1
+        reach = int(math.ceil(max(radius, 0) / self.frame.cell_size)) + 1
         rows, cols = self.window_around(x, y, reach)
-        r_idx, c_idx = np.mgrid[rows, cols]
-        cx, cy = self.frame.to_world(r_idx, c_idx)
-        disc = np.hypot(cx - x, cy - y) <= radius
+        cell_rows, cell_cols = np.ogrid[rows, cols]
+        centre_row, centre_col = self.frame.to_cell(x, y)
+        disc = np.hypot(cell_rows - centre_row, cell_cols - centre_col) <= radius / self.frame.cell_size
         row, col = self.frame.to_index(x, y)
         disc[int(row) - rows.start, int(col) - cols.start] = True
         window = self.evidence[rows, cols]
@@ -176,26 +191,36 @@ class OccupancyMap:
     def _rasterise_points(self, depth: np.ndarray, mask: np.ndarray, pose: Pose,
                           rows: slice, cols: slice, shape: tuple[int, int]) -> np.ndarray:
         out = np.zeros(shape, bool)
-        pixel_rows, pixel_cols = np.nonzero(mask)
-        if pixel_rows.size == 0:
+        pixels = np.flatnonzero(mask)
+        if pixels.size == 0:
             return out
-        forward = depth[pixel_rows, pixel_cols]
-        x, y = pose.to_start_frame(forward, -self._right[pixel_cols] * forward)
-        r, c = self.frame.to_index(x, y)
-        r -= rows.start
-        c -= cols.start
-        keep = (r >= 0) & (r < shape[0]) & (c >= 0) & (c < shape[1])
-        out[r[keep], c[keep]] = True
+        columns = pixels % depth.shape[1]
+        forward = depth.ravel()[pixels]
+        # The agent-frame point (f, -right * f) lands on an affine function of f per image
+        # column: x = x0 + f (cos + sin right), y = y0 + f (sin - cos right).
+        cos, sin, per_cell = math.cos(pose.yaw), math.sin(pose.yaw), 1.0 / self.frame.cell_size
+        col_per_depth = ((cos + sin * self._right) * per_cell).astype(np.float32)
+        row_per_depth = ((cos * self._right - sin) * per_cell).astype(np.float32)
+        origin = self.frame.origin
+        c = np.rint(forward * col_per_depth[columns] + np.float32(origin + pose.x * per_cell - cols.start))
+        r = np.rint(forward * row_per_depth[columns] + np.float32(origin - pose.y * per_cell - rows.start))
+        c, r = c.astype(np.intp), r.astype(np.intp)
+        if shape != (2 * self._reach_cells + 1,) * 2:  # the window was clipped at the map's edge
+            keep = (r >= 0) & (r < shape[0]) & (c >= 0) & (c < shape[1])
+            r, c = r[keep], c[keep]
+        out[r, c] = True
         return out
 
     def _fan(self, z_free: np.ndarray, pose: Pose, rows: slice, cols: slice,
              shape: tuple[int, int]) -> np.ndarray:
         """Fills the polygon camera -> each column's free end, in window cells."""
+        canvas = np.zeros(shape, np.uint8)
+        if not z_free.any():
+            return canvas.astype(bool)  # no column saw anything: not even the camera's cell
         x, y = pose.to_start_frame(np.append(z_free, 0.0), np.append(-self._right * z_free, 0.0))
         r, c = self.frame.to_cell(x, y)
         scale = 1 << _POLY_SHIFT
         vertices = np.stack([(c - cols.start) * scale, (r - rows.start) * scale], axis=1)
-        canvas = np.zeros(shape, np.uint8)
         cv2.fillPoly(canvas, [np.rint(vertices).astype(np.int32)], 1, lineType=cv2.LINE_8, shift=_POLY_SHIFT)
         return canvas.astype(bool)
 
@@ -216,6 +241,33 @@ class OccupancyMap:
         if touched_rows.size == 0:
             return
         touched_cols = np.flatnonzero(touched.any(axis=0))
-        r0, r1, c0, c1 = self.bbox
-        self.bbox = (min(r0, rows.start + int(touched_rows[0])), max(r1, rows.start + int(touched_rows[-1]) + 1),
-                     min(c0, cols.start + int(touched_cols[0])), max(c1, cols.start + int(touched_cols[-1]) + 1))
+        box = (rows.start + int(touched_rows[0]), rows.start + int(touched_rows[-1]) + 1,
+               cols.start + int(touched_cols[0]), cols.start + int(touched_cols[-1]) + 1)
+        self.bbox = _union(self.bbox, box)
+        self._dirty = box if self._dirty is None else _union(self._dirty, box)
+
+
+def _union(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> tuple[int, int, int, int]:
+    return min(a[0], b[0]), max(a[1], b[1]), min(a[2], b[2]), max(a[3], b[3])
+
+
+def _depth_interval(up: np.ndarray, camera_height: float, low: float, high: float) -> tuple[np.ndarray, np.ndarray]:
+    """Returns per-row depth bounds [m] where a ray's height camera_height + up * z is in [low, high].
+
+    Args:
+        up: (H,) upward offset per metre of depth of each row.
+        camera_height: the ray's height at z = 0 [m].
+        low, high: the height band [m above floor]; the interval is empty (low > high) when no
+            positive depth reaches the band.
+    """
+    with np.errstate(divide="ignore", invalid="ignore"):
+        to_low = (low - camera_height) / up
+        to_high = (high - camera_height) / up
+    rising = up > 0
+    z_low = np.where(rising, to_low, to_high)
+    z_high = np.where(rising, to_high, to_low)
+    level = up == 0  # a horizontal ray stays at camera height
+    inside = low <= camera_height <= high
+    z_low = np.where(level, 0.0 if inside else np.inf, z_low)
+    z_high = np.where(level, np.inf if inside else -np.inf, z_high)
+    return np.maximum(np.nan_to_num(z_low, nan=0.0), 0.0), np.nan_to_num(z_high, nan=np.inf)

@@ -1,0 +1,11 @@
+"""SGoLAM, the training-free MultiON agent (Kim et al. 2021): mapping, goal localization, policy.
+
+Modules: camera (intrinsics, pose), mapping (occupancy), goals (colour goal map), costmap
+(planning grid), dstar_lite (D* Lite and A*), navigator (incremental planning), frontier
+(exploration targets), policy (steering, collisions), agent (SGoLAMAgent), config (thresholds).
+"""
+
+from sgolam_cli.agents.sgolam.agent import SGoLAMAgent
+from sgolam_cli.agents.sgolam.config import SGoLAMConfig, load_config
+
+__all__ = ["SGoLAMAgent", "SGoLAMConfig", "load_config"]

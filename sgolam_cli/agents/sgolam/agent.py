@@ -1,0 +1,345 @@
+"""The SGoLAM agent: Simultaneous Goal Localization and Mapping, no training.
+
+Kim, Lee, Kim, Yoon, Park and Kim, "SGoLAM: Simultaneous Goal Localization and Mapping for
+Multi-Object Goal Navigation" (2021), with the details of the authors' CVPR 2021 challenge
+entry (spec/sgolam.md). Each step the depth is registered into the occupancy map, the colours
+into the goal map, and the planning grid is refreshed; then the first rule that applies acts:
+  1. FOUND when the current goal's estimate is within found_distance of the agent (optionally
+     only with a clear line of sight to it);
+  2. the start-up sweep: startup_turns TURN_LEFT (the entry's full turn) to seed the maps;
+  3. after a collision, the recovery actions;
+  4. the current goal is localized: plan (D* Lite) to the planning cell nearest its estimate and
+     follow the path; where the path ends, steer straight at the estimate;
+  5. otherwise explore: plan to a frontier target chosen by frontier_rule; with no frontier
+     left, wander to a random reachable free cell and sweep there.
+The agent sees observations only (agents/base.py) and imports nothing of the simulator.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from sgolam_cli.agents.base import CATEGORY_RGB, FOUND, TURN_LEFT, TURN_RIGHT, TaskInfo
+from sgolam_cli.agents.sgolam.camera import PinholeCamera, Pose
+from sgolam_cli.agents.sgolam.config import SGoLAMConfig, load_config
+from sgolam_cli.agents.sgolam.costmap import CostMap
+from sgolam_cli.agents.sgolam.frontier import FrontierChoice, choose_frontier, reachable_from
+from sgolam_cli.agents.sgolam.goals import GoalLocalizer
+from sgolam_cli.agents.sgolam.mapping import OccupancyMap
+from sgolam_cli.agents.sgolam.navigator import Navigator
+from sgolam_cli.agents.sgolam.policy import choose_waypoint, collided, recovery_actions, steer, visible_prefix
+from sgolam_cli.agents.sgolam.profiling import StepProfiler
+
+SECTIONS = ("mapping", "goals", "costmap", "frontier", "planner", "policy")
+_GOAL_RETRY_STEPS = 20  # after an unreachable goal plan, explore this long before trying again
+_GOAL_SELF_CLEARANCE = 0.3  # [m] a cylinder's radius (0.15) plus a cell or so of its own points
+
+
+class SGoLAMAgent:
+    """The training-free SGoLAM agent (the Agent protocol of agents/base.py).
+
+    Args:
+        config: a configuration, or 'paper' / 'default' / a TOML path for load_config.
+        colours: the category colours on 0..255, indexed by category id.
+    """
+
+    def __init__(self, config: SGoLAMConfig | str | Path = "default",
+                 colours: tuple[tuple[int, int, int], ...] = CATEGORY_RGB):
+        self.config = config if isinstance(config, SGoLAMConfig) else load_config(config)
+        self.colours = colours
+        self.profiler = StepProfiler(SECTIONS)
+        self._task: TaskInfo | None = None
+
+    def reset(self, task_info: TaskInfo) -> None:
+        """Starts an episode: empty maps, a fresh random side for recoveries."""
+        config = self.config
+        self._task = task_info
+        camera = PinholeCamera.from_task(task_info)
+        self.occupancy = OccupancyMap(config.mapping, camera)
+        self.goals = GoalLocalizer(config.goals, camera, self.occupancy.frame, self.colours)
+        self.costmap = CostMap(config.planner, self.occupancy.frame)
+        self.navigator = Navigator(config.planner, self.costmap)
+        self._rng = np.random.default_rng(task_info.seed)
+        self._recovery_side = TURN_LEFT if self._rng.random() < 0.5 else TURN_RIGHT
+        self._queue: deque[int] = deque()
+        self._sweep_left = config.policy.startup_turns
+        self._excluded = np.zeros((self.costmap.size, self.costmap.size), bool)
+        self._frontier: FrontierChoice | None = None
+        self._frontier_offset = (0, 0)
+        self._mode: str | None = None  # "goal", "frontier", "wander" or None
+        self._anchor: tuple[float, float] | None = None  # the estimate the goal target was made from
+        self._goal_retry_step = 0
+        self._goal_id: int | None = None
+        self._previous_action: int | None = None
+        self._previous_pose: Pose | None = None
+        self._step = 0
+
+    def act(self, observations: dict[str, Any]) -> int:
+        """Returns the action for one step's observations."""
+        if self._task is None:
+            raise RuntimeError("call reset(task_info) before act()")
+        profiler = self.profiler
+        profiler.begin_step()
+        pose = Pose.from_observation(observations)
+        goal_id = int(observations["objectgoal"])
+        bumped = collided(self._previous_action, self._previous_pose, pose,
+                          bool(observations.get("collided", False)), self.config.policy.collision_distance)
+        self.occupancy.integrate(observations["depth"], pose)
+        self.occupancy.clear_disc(pose.x, pose.y, self._task.agent_radius - self.occupancy.frame.cell_size / 2)
+        if bumped and self.config.policy.collision_marks_obstacle:
+            ahead = self._task.agent_radius + self.occupancy.frame.cell_size / 2
+            self.occupancy.mark_occupied(pose.x + ahead * math.cos(pose.yaw), pose.y + ahead * math.sin(pose.yaw))
+        profiler.lap("mapping")
+        self.goals.observe(observations["rgb"], observations["depth"], pose, goal_id)
+        profiler.lap("goals")
+        self.navigator.apply_changes(*self.costmap.refresh(self.occupancy, *self.occupancy.take_dirty()))
+        profiler.lap("costmap")
+        action = self._decide(pose, goal_id, bumped)
+        profiler.lap("policy")
+        profiler.end_step()
+        self._previous_action, self._previous_pose = action, pose
+        self._step += 1
+        return action
+
+    def _decide(self, pose: Pose, goal_id: int, bumped: bool) -> int:
+        policy = self.config.policy
+        if goal_id != self._goal_id:
+            self._goal_id = goal_id
+            self._drop_target()
+            self._excluded[:] = False
+            self._goal_retry_step = 0
+        estimate = self.goals.goal_map.estimate(goal_id)
+        if estimate is not None and self._goal_is_found(pose, estimate):
+            self._drop_target()
+            self._queue.clear()
+            return FOUND
+        if self._sweep_left > 0:
+            self._sweep_left -= 1
+            return TURN_LEFT
+        if bumped:
+            self._queue = deque(recovery_actions(self._recovery_side, policy.recovery_turns, policy.recovery_forwards))
+        if self._queue:
+            return self._queue.popleft()
+        if estimate is not None and self._step >= self._goal_retry_step:
+            return self._go_to_goal(pose, estimate)
+        return self._explore(pose)
+
+    def _goal_is_found(self, pose: Pose, estimate: tuple[float, float]) -> bool:
+        """Within found_distance; optionally also in sight over the occupancy map, so that a goal
+        just behind a wall (close, but far by path) is not called."""
+        policy = self.config.policy
+        distance = pose.distance_to(*estimate)
+        if distance > policy.found_distance:
+            return False
+        if not policy.found_requires_line_of_sight or distance <= _GOAL_SELF_CLEARANCE:
+            return True
+        # Stop short of the estimate: the last stretch is the goal's own occupied cells.
+        shorter = (distance - _GOAL_SELF_CLEARANCE) / distance
+        end = (pose.x + (estimate[0] - pose.x) * shorter, pose.y + (estimate[1] - pose.y) * shorter)
+        frame = self.occupancy.frame
+        rows, cols = self.occupancy.window_around(pose.x, pose.y, int(math.ceil(distance / frame.cell_size)) + 1)
+        start_row, start_col = frame.to_cell(pose.x, pose.y)
+        end_row, end_col = frame.to_index(*end)
+        blocked = self.occupancy.evidence[rows, cols] > 0
+        origin = (float(start_row) - rows.start, float(start_col) - cols.start)
+        return visible_prefix(origin, [(int(end_row) - rows.start, int(end_col) - cols.start)], blocked) == 1
+
+    def _drop_target(self) -> None:
+        self._mode = None
+        self._anchor = None
+        self._frontier = None
+        self.navigator.set_target(None)
+
+    # Goal navigation.
+
+    def _go_to_goal(self, pose: Pose, estimate: tuple[float, float]) -> int:
+        costmap, tolerance = self.costmap, math.radians(self.config.policy.heading_tolerance_deg)
+        target = self.navigator.target
+        stale = (self._mode != "goal" or self._anchor is None or target is None
+                 or math.dist(self._anchor, estimate) > costmap.cell_size / 2 or not costmap.passable(*target))
+        if stale:
+            row, col = self._planning_cell(*estimate)
+            reach = int(math.ceil(self.config.policy.found_distance / costmap.cell_size)) + 1
+            cell = costmap.nearest_passable(row, col, reach)
+            if cell is None:
+                return steer(pose, estimate, tolerance)  # nothing open near it: head straight at it
+            self._drop_target()
+            self.navigator.set_target(cell)
+            self._mode, self._anchor = "goal", estimate
+        planned = self._waypoint(pose)
+        if planned is None:
+            self._drop_target()
+            self._goal_retry_step = self._step + _GOAL_RETRY_STEPS
+            return self._explore(pose)
+        point, arrived = planned
+        return steer(pose, estimate if arrived else point, tolerance)
+
+    # Exploration.
+
+    def _explore(self, pose: Pose) -> int:
+        if not (self._mode in ("frontier", "wander") and self._target_still_useful(pose)):
+            self._drop_target()
+            if not self._choose_exploration_target(pose):
+                return TURN_LEFT  # nowhere to go: keep looking around
+        planned = self._waypoint(pose)
+        if planned is None or planned[1]:
+            if planned is not None and self._mode == "wander":
+                self._queue.extend([TURN_LEFT] * self.config.policy.startup_turns)
+            self._exclude_around(self.navigator.target)
+            self._drop_target()
+            return TURN_LEFT
+        return steer(pose, planned[0], math.radians(self.config.policy.heading_tolerance_deg))
+
+    def _target_still_useful(self, pose: Pose) -> bool:
+        target = self.navigator.target
+        if target is None or not self.costmap.passable(*target):
+            return False
+        if self._mode == "wander":
+            return True
+        if pose.distance_to(*self._world_of(target)) <= self.config.policy.frontier_reached_distance:
+            self._exclude_around(target)
+            return False
+        row, col = target
+        around = (slice(max(row - 1, 0), row + 2), slice(max(col - 1, 0), col + 2))
+        unknown = ~self.costmap.known[around] & ~self.costmap.blocked[around]
+        return bool(self.costmap.known[target] and unknown.any())
+
+    def _choose_exploration_target(self, pose: Pose) -> bool:
+        profiler, costmap, policy = self.profiler, self.costmap, self.config.policy
+        profiler.lap("policy")
+        r0, r1, c0, c1 = self._known_box(margin=1)
+        window = (slice(r0, r1), slice(c0, c1))
+        blocked, known = costmap.blocked[window], costmap.known[window]
+        free, unknown = known & ~blocked, ~known & ~blocked
+        start = self.navigator.start_cell(*self._planning_cell(pose.x, pose.y))
+        if start is None or not (r0 <= start[0] < r1 and c0 <= start[1] < c1):
+            profiler.lap("frontier")
+            return False
+        local = (start[0] - r0, start[1] - c0)
+        free[local] = True  # the agent stands there, whatever the map says
+        near_agent = self._disc(local, free.shape, policy.frontier_reached_distance)
+        choice = choose_frontier(free, unknown, local, policy.frontier_rule, policy.frontier_min_cluster,
+                                 excluded=self._excluded[window] | near_agent)
+        if choice is None and self._excluded.any():
+            self._excluded[:] = False  # every frontier failed once: give them another chance
+            choice = choose_frontier(free, unknown, local, policy.frontier_rule, policy.frontier_min_cluster,
+                                     excluded=near_agent)
+        if choice is not None:
+            self._frontier, self._frontier_offset = choice, (r0, c0)
+            self._mode = "frontier"
+            self.navigator.set_target((choice.target[0] + r0, choice.target[1] + c0))
+            profiler.lap("frontier")
+            return True
+        # No frontier: wander to a random reachable free cell far enough away, then sweep.
+        reachable = np.argwhere(reachable_from(free, local))
+        far = np.hypot(*(reachable - np.array(local)).T) * costmap.cell_size >= policy.wander_min_distance
+        profiler.lap("frontier")
+        if not far.any():
+            return False
+        row, col = reachable[far][self._rng.integers(int(far.sum()))]
+        self._mode = "wander"
+        self.navigator.set_target((int(row) + r0, int(col) + c0))
+        return True
+
+    def _exclude_around(self, cell: tuple[int, int] | None) -> None:
+        if cell is not None:
+            self._excluded |= self._disc(cell, self._excluded.shape, self.config.policy.frontier_reached_distance)
+
+    def _disc(self, cell: tuple[int, int], shape: tuple[int, int], radius: float) -> np.ndarray:
+        rows, cols = np.ogrid[:shape[0], :shape[1]]
+        reach = radius / self.costmap.cell_size
+        return (rows - cell[0]) ** 2 + (cols - cell[1]) ** 2 <= reach ** 2
+
+    # Planning and frames.
+
+    def _waypoint(self, pose: Pose) -> tuple[tuple[float, float], bool] | None:
+        """Plans from the agent; returns (waypoint, arrived) or None if the target is unreachable."""
+        self.profiler.lap("policy")
+        reachable = self.navigator.plan(*self._planning_cell(pose.x, pose.y), self._known_box(margin=0))
+        result = None
+        policy = self.config.policy
+        if reachable and policy.line_of_sight_waypoint:
+            result = self._visible_waypoint(pose)
+        elif reachable:
+            path = (self._world_of(cell) for cell in self.navigator.walk())
+            point, arrived = choose_waypoint(pose, path, policy.waypoint_lookahead)
+            result = (point, arrived) if point is not None else None
+        self.profiler.lap("planner")
+        return result
+
+    def _visible_waypoint(self, pose: Pose) -> tuple[tuple[float, float], bool] | None:
+        """The farthest path point within the horizon in straight-line sight of the agent."""
+        policy = self.config.policy
+        cells, ended = [], True
+        for cell in self.navigator.walk():
+            if pose.distance_to(*self._world_of(cell)) > policy.line_of_sight_horizon:
+                ended = False
+                break
+            cells.append(cell)
+        if not cells:
+            return None
+        seen = visible_prefix(self._planning_cell(pose.x, pose.y), cells, self.costmap.blocked)
+        if seen:
+            point = self._world_of(cells[seen - 1])
+            if pose.distance_to(*point) >= policy.waypoint_lookahead:
+                return point, False
+        # Nothing far enough in sight: the plain lookahead rule.
+        point, arrived = choose_waypoint(pose, (self._world_of(cell) for cell in cells), policy.waypoint_lookahead)
+        return point, arrived and ended
+
+    def _planning_cell(self, x: float, y: float) -> tuple[float, float]:
+        """Returns the fractional planning cell of a start-frame point [m]."""
+        row, col = self.occupancy.frame.to_cell(x, y)
+        factor = self.costmap.factor
+        return (float(row) + 0.5) / factor - 0.5, (float(col) + 0.5) / factor - 0.5
+
+    def _world_of(self, cell: tuple[int, int]) -> tuple[float, float]:
+        x, y = self.occupancy.frame.to_world(*self.costmap.map_cell(*cell))
+        return float(x), float(y)
+
+    def _known_box(self, margin: int) -> tuple[int, int, int, int]:
+        factor, size = self.costmap.factor, self.costmap.size
+        r0, r1, c0, c1 = self.occupancy.bbox
+        return (max(r0 // factor - margin, 0), min(-(-r1 // factor) + margin, size),
+                max(c0 // factor - margin, 0), min(-(-c1 // factor) + margin, size))
+
+    # Inspection.
+
+    def debug_state(self) -> dict[str, Any]:
+        """Returns the agent's internals for pictures (all numpy arrays, copies).
+
+        Keys: occupancy (M, M) uint8 0 unknown / 1 free / 2 occupied; goal_map (M, M, n) bool;
+        frontier (M', M') bool and planning_cost (M', M') float on planning cells (M' = M /
+        downsample); path (k, 2) map cells (row, col) of the planned path, agent first;
+        target (2,) map cell or empty; agent_cell (2,) map cell; downsample int.
+        """
+        frame, costmap = self.occupancy.frame, self.costmap
+        frontier = np.zeros((costmap.size, costmap.size), bool)
+        if self._frontier is not None:
+            r0, c0 = self._frontier_offset
+            height, width = self._frontier.frontier.shape
+            frontier[r0:r0 + height, c0:c0 + width] = self._frontier.frontier
+        path = [costmap.map_cell(*cell) for cell in self.navigator.walk()] if self.navigator.target else []
+        target = self.navigator.target
+        agent = self._previous_pose
+        agent_cell = frame.to_index(agent.x, agent.y) if agent is not None else (frame.origin, frame.origin)
+        return {
+            "occupancy": self.occupancy.states(),
+            "goal_map": self.goals.goal_map.grid.copy(),
+            "frontier": frontier,
+            "planning_cost": costmap.cost.copy(),
+            "path": np.array(path, dtype=float).reshape(-1, 2),
+            "target": np.array(costmap.map_cell(*target) if target else [], dtype=float),
+            "agent_cell": np.array([int(agent_cell[0]), int(agent_cell[1])]),
+            "downsample": costmap.factor,
+        }
+
+    def timings(self) -> dict[str, dict[str, float]]:
+        """Returns the per-step compute time by section: {section: {median_ms, p95_ms, mean_ms,
+        max_ms}}, over every step since construction (or profiler.clear())."""
+        return self.profiler.summary()

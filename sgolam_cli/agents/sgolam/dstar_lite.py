@@ -1,0 +1,493 @@
+"""D* Lite and A* on an 8-connected cost grid, with the same edge costs.
+
+D* Lite: S. Koenig and M. Likhachev, "D* Lite", AAAI 2002 (the optimized version, Figure 4;
+and "Fast Replanning for Navigation in Unknown Terrain", IEEE T-RO 2005). It searches from the
+goal towards the robot, keeps g and rhs values, and after cost changes repairs only the locally
+inconsistent vertices; the key modifier km lets the start move without reordering the queue.
+SGoLAM (Kim et al. 2021) plans with D* (Stentz 1994), which D* Lite supersedes. A* (Hart, Nilsson
+and Raphael 1968) is here for the ablation: it replans from scratch.
+
+The graph: cell (r, c) of a float cost grid; inf means blocked. Each cell links to its 8
+neighbours; an edge is blocked when either end is blocked, and a diagonal edge also when either
+cell it cuts past is blocked (no corner cutting). An edge costs its length (1 or sqrt 2 cells)
+times the mean cost of its two ends, so the graph is undirected. Finite costs must be >= 1: the
+octile-distance heuristic is then admissible and consistent.
+
+Speed: the grid is stored padded with a blocked border as flat Python lists (no bounds checks,
+no numpy scalars in the inner loop), and the priority queue is a heapq with lazy deletion: an
+entry is live only while it is the one recorded for its vertex.
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+import time
+from collections.abc import Iterator
+
+import numpy as np
+
+INF = math.inf
+# Exact integer arithmetic: float sums of 1 and sqrt 2 tie-break keys by rounding noise, which
+# can end ComputeShortestPath early. Cell costs are stored in thousandths, edge lengths in
+# ten-thousandths, so an edge costs (c_u + c_v) * length // 2000 ten-thousandths of a cell.
+_CELL_SCALE = 1000
+_STRAIGHT, _DIAGONAL = 10000, 14142
+_EXTRA = _DIAGONAL - _STRAIGHT
+_UNIT = 10000  # path costs are reported in cells: integer cost / _UNIT
+Cell = tuple[int, int]
+
+
+class _PaddedGrid:
+    """The cost grid as a flat list with a blocked one-cell border, and its neighbour table."""
+
+    def __init__(self, cost: np.ndarray):
+        cost = np.asarray(cost, dtype=float)
+        if cost.ndim != 2:
+            raise ValueError(f"cost grid must be 2-D, got shape {cost.shape}")
+        finite = cost[np.isfinite(cost)]
+        if finite.size and finite.min() < 1.0:
+            raise ValueError(f"finite costs must be >= 1 (the heuristic assumes it), got {finite.min()}")
+        self.rows, self.cols = cost.shape
+        self.width = width = self.cols + 2
+        padded = np.full((self.rows + 2, width), INF)
+        padded[1:-1, 1:-1] = cost
+        scaled = np.where(np.isfinite(padded), np.rint(padded * _CELL_SCALE), 0).astype(np.int64)
+        self.cost: list[int | float] = [INF if blocked else value for blocked, value in
+                                  zip(np.isinf(padded).ravel().tolist(), scaled.ravel().tolist())]
+        self.row_of = np.repeat(np.arange(self.rows + 2), width).tolist()
+        self.col_of = np.tile(np.arange(width), self.rows + 2).tolist()
+        # (offset, length, corner offsets); corners are 0 for straight edges.
+        self.neighbours = (
+            (-width, _STRAIGHT, 0, 0), (width, _STRAIGHT, 0, 0), (-1, _STRAIGHT, 0, 0), (1, _STRAIGHT, 0, 0),
+            (-width - 1, _DIAGONAL, -width, -1), (-width + 1, _DIAGONAL, -width, 1),
+            (width - 1, _DIAGONAL, width, -1), (width + 1, _DIAGONAL, width, 1),
+        )
+
+    def index(self, cell: Cell) -> int:
+        row, col = cell
+        if not (0 <= row < self.rows and 0 <= col < self.cols):
+            raise ValueError(f"cell {cell} is outside the {self.rows} x {self.cols} grid")
+        return (row + 1) * self.width + col + 1
+
+    def interior(self, index: int) -> bool:
+        row, col = divmod(index, self.width)
+        return 1 <= row <= self.rows and 1 <= col <= self.cols
+
+    def cell(self, index: int) -> Cell:
+        row, col = divmod(index, self.width)
+        return row - 1, col - 1
+
+    def edge_cost(self, u: int, offset: int, length: int, corner_a: int, corner_b: int) -> int | float:
+        cost = self.cost
+        cu, cv = cost[u], cost[u + offset]
+        if cu == INF or cv == INF or (corner_a and (cost[u + corner_a] == INF or cost[u + corner_b] == INF)):
+            return INF
+        return (cu + cv) * length // 2000
+
+    def heuristic(self, a: int, b: int) -> int:
+        """The octile distance, in the integer cost unit."""
+        dr, dc = abs(self.row_of[a] - self.row_of[b]), abs(self.col_of[a] - self.col_of[b])
+        return _STRAIGHT * dr + _EXTRA * dc if dr > dc else _STRAIGHT * dc + _EXTRA * dr
+
+    def set_costs(self, rows: np.ndarray, cols: np.ndarray, costs: np.ndarray) -> list[int]:
+        """Writes new costs; returns the flat indices whose cost really changed."""
+        changed = []
+        cost = self.cost
+        for row, col, value in zip(np.asarray(rows).tolist(), np.asarray(cols).tolist(),
+                                   np.asarray(costs, dtype=float).tolist()):
+            if value < 1.0:
+                raise ValueError(f"finite costs must be >= 1, got {value} at {(row, col)}")
+            index = self.index((row, col))
+            value = INF if value == INF else int(round(value * _CELL_SCALE))
+            if cost[index] != value:
+                cost[index] = value
+                changed.append(index)
+        return changed
+
+
+class DStarLite:
+    """Incremental shortest paths from a moving start to a fixed goal (Koenig and Likhachev 2002).
+
+    Args:
+        cost: (rows, cols) cell costs, inf = blocked, finite values >= 1.
+        start: the robot's (row, col).
+        goal: the target (row, col).
+    """
+
+    def __init__(self, cost: np.ndarray, start: Cell, goal: Cell):
+        self.grid = grid = _PaddedGrid(cost)
+        size = len(grid.cost)
+        self._g = [INF] * size
+        self._rhs = [INF] * size
+        self._queued: dict[int, list] = {}  # vertex -> its live heap entry [k1, k2, vertex]
+        self._heap: list[list] = []
+        self._km = 0
+        self._start = grid.index(start)
+        self._goal = grid.index(goal)
+        self.expansions = 0
+        self._rhs[self._goal] = 0
+        self._push(self._goal, grid.heuristic(self._start, self._goal), 0)
+
+    def _push(self, vertex: int, k1: float, k2: float) -> None:
+        entry = [k1, k2, vertex]
+        self._queued[vertex] = entry
+        heapq.heappush(self._heap, entry)
+
+    def _update_vertex(self, u: int) -> None:
+        g, rhs = self._g[u], self._rhs[u]
+        if g != rhs:
+            low = g if g < rhs else rhs
+            k1 = low + self.grid.heuristic(self._start, u) + self._km
+            entry = self._queued.get(u)
+            if entry is None or entry[0] != k1 or entry[1] != low:
+                self._push(u, k1, low)
+        else:
+            self._queued.pop(u, None)
+
+    def _best_successor_value(self, u: int) -> float:
+        grid, g = self.grid, self._g
+        best = INF
+        for offset, length, corner_a, corner_b in grid.neighbours:
+            value = grid.edge_cost(u, offset, length, corner_a, corner_b) + g[u + offset]
+            if value < best:
+                best = value
+        return best
+
+    def move_start(self, start: Cell) -> None:
+        """Moves the robot to any cell; the next compute answers for the new start.
+
+        km grows by h(old start, new start) at once (the paper defers it to the next cost
+        change; adding it now keeps every queued key a lower bound, also for a start that jumps).
+        """
+        index = self.grid.index(start)
+        self._km += self.grid.heuristic(self._start, index)
+        self._start = index
+
+    def update_cells(self, rows: np.ndarray, cols: np.ndarray, costs: np.ndarray) -> int:
+        """Applies new cell costs; returns how many cells really changed.
+
+        A changed cell alters the edges of itself and its 8 neighbours (diagonals cutting past it
+        included), so those vertices' rhs values are recomputed.
+        """
+        changed = self.grid.set_costs(rows, cols, costs)
+        affected = set(changed)
+        for x in changed:
+            for offset, _, _, _ in self.grid.neighbours:
+                affected.add(x + offset)
+        rhs, goal, interior = self._rhs, self._goal, self.grid.interior
+        for u in affected:
+            if not interior(u):
+                continue  # the padding stays blocked
+            if u != goal:
+                rhs[u] = self._best_successor_value(u)
+            self._update_vertex(u)
+        return len(changed)
+
+    def compute(self) -> bool:
+        """Repairs the shortest paths (ComputeShortestPath); returns whether the goal is reachable."""
+        if len(self._heap) > 4 * len(self._queued) + 1024:
+            # Mostly stale entries after many updates: keep only the live ones.
+            self._heap = list(self._queued.values())
+            heapq.heapify(self._heap)
+        grid, g, rhs, heap, queued = self.grid, self._g, self._rhs, self._heap, self._queued
+        cost, neighbours, heuristic = grid.cost, grid.neighbours, grid.heuristic
+        start, goal, km = self._start, self._goal, self._km
+        row_of, col_of = grid.row_of, grid.col_of
+        start_row, start_col = row_of[start], col_of[start]
+        while True:
+            while heap and queued.get(heap[0][2]) is not heap[0]:
+                heapq.heappop(heap)  # a stale entry: lazy deletion
+            g_start, rhs_start = g[start], rhs[start]
+            low_start = g_start if g_start < rhs_start else rhs_start
+            if not heap:
+                break
+            top = heap[0]
+            k1, k2, u = top
+            if not ((k1, k2) < (low_start + km, low_start) or rhs_start > g_start):
+                break
+            self.expansions += 1
+            g_u, rhs_u = g[u], rhs[u]
+            low = g_u if g_u < rhs_u else rhs_u
+            new_k1 = low + heuristic(start, u) + km
+            if (k1, k2) < (new_k1, low):
+                heapq.heapreplace(heap, entry := [new_k1, low, u])
+                queued[u] = entry
+            elif g_u > rhs_u:
+                g[u] = rhs_u
+                heapq.heappop(heap)
+                del queued[u]
+                cu = cost[u]
+                if cu == INF:
+                    continue  # only a blocked goal: it has no edges
+                for offset, length, corner_a, corner_b in neighbours:
+                    s = u + offset
+                    cs = cost[s]
+                    if cs == INF or s == goal:
+                        continue
+                    if corner_a and (cost[u + corner_a] == INF or cost[u + corner_b] == INF):
+                        continue
+                    value = (cu + cs) * length // 2000 + rhs_u
+                    if value < rhs[s]:
+                        rhs[s] = value
+                        # UpdateVertex(s), inlined: this loop is most of the work.
+                        g_s = g[s]
+                        if g_s != value:
+                            low = value if value < g_s else g_s
+                            dr, dc = abs(row_of[s] - start_row), abs(col_of[s] - start_col)
+                            h = _STRAIGHT * dr + _EXTRA * dc if dr > dc else _STRAIGHT * dc + _EXTRA * dr
+                            entry = [low + h + km, low, s]
+                            queued[s] = entry
+                            heapq.heappush(heap, entry)
+                        else:
+                            queued.pop(s, None)
+            else:
+                g_old = g_u
+                g[u] = INF
+                for offset, length, corner_a, corner_b in neighbours:
+                    s = u + offset
+                    if s == goal or cost[s] == INF:
+                        continue  # a blocked vertex's rhs is inf whatever g(u) is
+                    if rhs[s] == grid.edge_cost(u, offset, length, corner_a, corner_b) + g_old:
+                        rhs[s] = self._best_successor_value(s)
+                    self._update_vertex(s)
+                self._update_vertex(u)
+        return rhs[start] < INF
+
+    def cost_to_goal(self) -> float:
+        """Returns the path cost from the start [cells] (after compute), inf if unreachable."""
+        return self._rhs[self._start] / _UNIT
+
+    def walk(self) -> Iterator[Cell]:
+        """Yields the cells of the current shortest path, start first, goal last (after compute).
+
+        Each step goes to the neighbour minimising edge cost plus g, as D* Lite moves the robot.
+        """
+        grid, g = self.grid, self._g
+        u = self._start
+        if self._rhs[u] == INF:
+            return
+        yield grid.cell(u)
+        for _ in range(len(g)):
+            if u == self._goal:
+                return
+            best, best_value = -1, INF
+            for offset, length, corner_a, corner_b in grid.neighbours:
+                value = grid.edge_cost(u, offset, length, corner_a, corner_b) + g[u + offset]
+                if value < best_value:
+                    best, best_value = u + offset, value
+            if best < 0:
+                return
+            u = best
+            yield grid.cell(u)
+
+    def path(self) -> list[Cell]:
+        """Returns the whole current path (after compute); empty if unreachable."""
+        return list(self.walk())
+
+
+class AStar:
+    """A* with the same graph and interface as DStarLite; replans from scratch when needed.
+
+    It searches again when any cell changed cost or the start left the stored path, as the
+    challenge entry replanned every step; so its paths are always optimal, at full cost.
+
+    Args:
+        cost: (rows, cols) cell costs, inf = blocked, finite values >= 1.
+        start: the robot's (row, col).
+        goal: the target (row, col).
+    """
+
+    def __init__(self, cost: np.ndarray, start: Cell, goal: Cell):
+        self.grid = _PaddedGrid(cost)
+        self._start = self.grid.index(start)
+        self._goal = self.grid.index(goal)
+        self._path: list[int] = []
+        self._cost = INF
+        self._dirty = True
+        self.expansions = 0
+
+    def move_start(self, start: Cell) -> None:
+        """Moves the robot; the stored path is trimmed if the robot is on it."""
+        index = self.grid.index(start)
+        if index == self._start:
+            return
+        self._start = index
+        if index in self._path:
+            self._path = self._path[self._path.index(index):]
+            self._cost = self._path_cost(self._path)
+        else:
+            self._dirty = True
+
+    def update_cells(self, rows: np.ndarray, cols: np.ndarray, costs: np.ndarray) -> int:
+        """Applies new cell costs; returns how many cells really changed."""
+        changed = self.grid.set_costs(rows, cols, costs)
+        if changed:
+            self._dirty = True
+        return len(changed)
+
+    def compute(self) -> bool:
+        """Searches if needed; returns whether the goal is reachable."""
+        if self._dirty:
+            self._path, self._cost = self._search()
+            self._dirty = False
+        return self._cost < INF
+
+    def _path_cost(self, path: list[int]) -> float:
+        total = 0
+        grid = self.grid
+        for u, v in zip(path, path[1:]):
+            for offset, length, corner_a, corner_b in grid.neighbours:
+                if u + offset == v:
+                    total += grid.edge_cost(u, offset, length, corner_a, corner_b)
+        return total
+
+    def _search(self) -> tuple[list[int], float]:
+        grid = self.grid
+        cost, neighbours, heuristic = grid.cost, grid.neighbours, grid.heuristic
+        start, goal = self._start, self._goal
+        if cost[start] == INF or cost[goal] == INF:
+            return [], INF
+        g = {start: 0}
+        parent = {start: start}
+        heap = [(heuristic(start, goal), 0, start)]
+        closed = set()
+        while heap:
+            _, g_u, u = heapq.heappop(heap)
+            if u in closed:
+                continue
+            closed.add(u)
+            self.expansions += 1
+            if u == goal:
+                path = [u]
+                while u != start:
+                    u = parent[u]
+                    path.append(u)
+                return path[::-1], g_u
+            cu = cost[u]
+            for offset, length, corner_a, corner_b in neighbours:
+                v = u + offset
+                cv = cost[v]
+                if cv == INF or v in closed:
+                    continue
+                if corner_a and (cost[u + corner_a] == INF or cost[u + corner_b] == INF):
+                    continue
+                g_v = g_u + (cu + cv) * length // 2000
+                if g_v < g.get(v, INF):
+                    g[v] = g_v
+                    parent[v] = u
+                    heapq.heappush(heap, (g_v + heuristic(v, goal), g_v, v))
+        return [], INF
+
+    def cost_to_goal(self) -> float:
+        """Returns the path cost from the start [cells] (after compute), inf if unreachable."""
+        return self._cost / _UNIT
+
+    def walk(self) -> Iterator[Cell]:
+        """Yields the stored path's cells, start first."""
+        for u in self._path:
+            yield self.grid.cell(u)
+
+    def path(self) -> list[Cell]:
+        """Returns the whole stored path; empty if unreachable."""
+        return list(self.walk())
+
+
+PLANNERS = {"dstar_lite": DStarLite, "astar": AStar}
+
+
+def house_grid(size: int, seed: int = 0) -> np.ndarray:
+    """Returns a (size, size) cost grid like a house: rooms of 20 to 40 cells with 4-cell doors.
+
+    For benchmarks and tests; free cells cost 1, walls inf.
+    """
+    rng = np.random.default_rng(seed)
+    grid = np.ones((size, size))
+    grid[[0, -1], :] = INF
+    grid[:, [0, -1]] = INF
+    for axis in (0, 1):
+        position = int(rng.integers(20, 40))
+        while position < size - 10:
+            line = np.full(size, INF)
+            for door in range(int(rng.integers(10, 30)), size - 5, int(rng.integers(25, 45))):
+                line[door:door + 4] = 1.0
+            if axis == 0:
+                grid[position, :] = np.where(np.isinf(line), INF, grid[position, :])
+            else:
+                grid[:, position] = np.where(np.isinf(line), INF, grid[:, position])
+            position += int(rng.integers(20, 40))
+    return grid
+
+
+def benchmark(size: int = 275, seed: int = 0, repeats: int = 3) -> dict[str, float]:
+    """Times D* Lite on a house-like grid, corner to corner, against planning from scratch.
+
+    Two changes are repaired: an obstacle across the path 5 cells ahead of the robot (what a
+    robot's sensor usually reveals) and a doorway on the path closed (the expensive case: every
+    vertex that routed through it must be raised). Each is compared with a new D* Lite and
+    with A* on the changed grid.
+
+    Returns:
+        wall times, best of repeats [s]: first_plan_s, near_replan_s, door_replan_s,
+        scratch_dstar_s, scratch_astar_s (both after the door change); expansions:
+        first_expansions, near_replan_expansions, door_replan_expansions,
+        scratch_astar_expansions; path costs [cells]: path_cost, door_cost.
+    """
+    grid = house_grid(size, seed)
+    free = np.argwhere(np.isfinite(grid))
+    start, goal = tuple(int(v) for v in free[0]), tuple(int(v) for v in free[-1])
+    timings = dict.fromkeys(("first_plan_s", "near_replan_s", "door_replan_s", "scratch_dstar_s",
+                             "scratch_astar_s"), INF)
+    counts: dict[str, float] = {}
+
+    def timed(name: str, action) -> None:
+        tic = time.perf_counter()
+        action()
+        timings[name] = min(timings[name], time.perf_counter() - tic)
+
+    for _ in range(repeats):
+        planner = DStarLite(grid, start, goal)
+        timed("first_plan_s", planner.compute)
+        counts["first_expansions"] = planner.expansions
+        counts["path_cost"] = planner.cost_to_goal()
+        path = planner.path()
+        near = _across_path(grid, path, 5)
+        before = planner.expansions
+        planner.update_cells(*np.array(near).T, np.full(len(near), INF))
+        timed("near_replan_s", planner.compute)
+        counts["near_replan_expansions"] = planner.expansions - before
+        planner.update_cells(*np.array(near).T, np.ones(len(near)))  # open it again
+        planner.compute()
+        door = _doorway_on_path(grid, path)
+        changed = grid.copy()
+        changed[tuple(np.array(door).T)] = INF
+        before = planner.expansions
+        planner.update_cells(*np.array(door).T, np.full(len(door), INF))
+        timed("door_replan_s", planner.compute)
+        counts["door_replan_expansions"] = planner.expansions - before
+        counts["door_cost"] = planner.cost_to_goal()
+        timed("scratch_dstar_s", DStarLite(changed, start, goal).compute)
+        astar = AStar(changed, start, goal)
+        timed("scratch_astar_s", astar.compute)
+        counts["scratch_astar_expansions"] = astar.expansions
+    return timings | counts
+
+
+def _across_path(grid: np.ndarray, path: list[Cell], ahead: int) -> list[Cell]:
+    """Returns free cells of a 3-cell wall across the path, ahead cells from its start."""
+    (r0, c0), (r1, c1) = path[ahead - 1], path[ahead]
+    dr, dc = r1 - r0, c1 - c0
+    across = [(r1 + k * dc, c1 - k * dr) for k in (-1, 0, 1)]  # perpendicular to the step
+    return [(r, c) for r, c in across if 0 <= r < grid.shape[0] and 0 <= c < grid.shape[1]
+            and np.isfinite(grid[r, c])]
+
+
+def _doorway_on_path(grid: np.ndarray, path: list[Cell]) -> list[Cell]:
+    """Returns the cells of a doorway that the path crosses (path cells beside two wall cells)."""
+    walls = np.isinf(grid)
+    for row, col in path[len(path) // 3:]:
+        if walls[row - 1, col] and walls[row + 1, col]:
+            return [(row, c) for c in range(col - 4, col + 5) if not walls[row, c]]
+        if walls[row, col - 1] and walls[row, col + 1]:
+            return [(r, col) for r in range(row - 4, row + 5) if not walls[r, col]]
+    return [path[len(path) // 2]]

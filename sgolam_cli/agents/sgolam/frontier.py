@@ -1,0 +1,137 @@
+"""Frontier-based exploration targets (Yamauchi, "A Frontier-Based Approach for Autonomous
+Exploration", CIRA 1997), as SGoLAM explores while its current goal is not yet localized.
+
+Frontier cells are known-free cells next to unknown ones (8-neighbourhood), restricted to the
+free component the agent can reach (4-connected: the planner forbids cutting corners, so a
+diagonal step between free cells always has a 4-connected detour). Frontier cells are grouped
+into 8-connected clusters, and one cluster is chosen by a rule:
+  * "largest": the cluster with most cells, aiming at its medoid (the challenge entry);
+  * "nearest": the cluster with the cell closest by path, aiming at that cell (Yamauchi);
+  * "utility": the largest size / path distance to the medoid (a common middle ground).
+Path distances are 8-connected grid distances over the reachable free cells (scipy's Dijkstra).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import dijkstra
+
+_MEDOID_CANDIDATES = 400  # exact medoid up to this many cells, an evenly spaced subset above
+_EIGHT = np.ones((3, 3), np.uint8)
+
+
+@dataclass(frozen=True)
+class FrontierChoice:
+    """A chosen exploration target.
+
+    Attributes:
+        target: the (row, col) to plan to.
+        cluster: (n, 2) cells of the chosen cluster.
+        frontier: the mask of all reachable frontier cells considered.
+    """
+
+    target: tuple[int, int]
+    cluster: np.ndarray
+    frontier: np.ndarray
+
+
+def frontier_cells(free: np.ndarray, unknown: np.ndarray) -> np.ndarray:
+    """Returns the mask of free cells with an unknown cell among their 8 neighbours."""
+    return free & cv2.dilate(unknown.astype(np.uint8), _EIGHT).astype(bool)
+
+
+def reachable_from(free: np.ndarray, start: tuple[int, int]) -> np.ndarray:
+    """Returns the 4-connected component of free cells holding start (empty if start is not free)."""
+    if not free[start]:
+        return np.zeros_like(free)
+    _, labels = cv2.connectedComponents(free.astype(np.uint8), connectivity=4)
+    return labels == labels[start]
+
+
+def path_distances(passable: np.ndarray, start: tuple[int, int]) -> np.ndarray:
+    """Returns 8-connected path lengths [cells] from start over passable cells (inf elsewhere).
+
+    Diagonal steps cost sqrt 2 and may not cut past an impassable cell, as in the planner.
+    """
+    rows, cols = passable.shape
+    index = np.full(passable.shape, -1, np.int64)
+    nodes = np.flatnonzero(passable)
+    index.flat[nodes] = np.arange(nodes.size)
+    sources, targets, weights = [], [], []
+    for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1)):
+        # Edges (r, c) -> (r + dr, c + dc) over every r, c where both ends are on the grid.
+        here_rows, there_rows = slice(0, rows - dr), slice(dr, rows)
+        here_cols = slice(max(-dc, 0), cols - max(dc, 0))
+        there_cols = slice(max(-dc, 0) + dc, cols - max(dc, 0) + dc)
+        ok = passable[here_rows, here_cols] & passable[there_rows, there_cols]
+        if dr and dc:  # no corner cutting: both cells the diagonal passes must be passable
+            ok &= passable[there_rows, here_cols] & passable[here_rows, there_cols]
+        sources.append(index[here_rows, here_cols][ok])
+        targets.append(index[there_rows, there_cols][ok])
+        weights.append(np.full(int(ok.sum()), np.hypot(dr, dc)))
+    graph = csr_matrix((np.concatenate(weights), (np.concatenate(sources), np.concatenate(targets))),
+                       shape=(nodes.size, nodes.size))
+    distances = np.full(passable.shape, np.inf)
+    if passable[start]:
+        distances.flat[nodes] = dijkstra(graph, directed=False, indices=int(index[start]))
+    return distances
+
+
+def medoid(cells: np.ndarray) -> tuple[int, int]:
+    """Returns the cell minimising the summed Euclidean distance to all cells of a cluster.
+
+    Exact up to _MEDOID_CANDIDATES cells; above, the best of an evenly spaced subset.
+    """
+    step = max(len(cells) // _MEDOID_CANDIDATES, 1)
+    candidates = cells[::step].astype(float)
+    sums = np.hypot(candidates[:, None, 0] - cells[None, :, 0], candidates[:, None, 1] - cells[None, :, 1]).sum(axis=1)
+    best = candidates[int(np.argmin(sums))]
+    return int(best[0]), int(best[1])
+
+
+def choose_frontier(free: np.ndarray, unknown: np.ndarray, start: tuple[int, int], rule: str,
+                    min_cluster: int = 1, excluded: np.ndarray | None = None) -> FrontierChoice | None:
+    """Returns the exploration target by a rule, or None when no frontier is reachable.
+
+    Args:
+        free: mask of known-free cells.
+        unknown: mask of unknown cells.
+        start: the agent's cell (must be free for anything to be reachable).
+        rule: "largest", "nearest" or "utility".
+        min_cluster: ignore clusters with fewer cells.
+        excluded: mask of cells never to choose (e.g. targets that failed).
+    """
+    reachable = reachable_from(free, start)
+    frontier = frontier_cells(free, unknown) & reachable
+    if excluded is not None:
+        frontier &= ~excluded
+    count, labels, stats, _ = cv2.connectedComponentsWithStats(frontier.astype(np.uint8), connectivity=8)
+    sizes = stats[1:, cv2.CC_STAT_AREA]
+    kept = np.flatnonzero(sizes >= min_cluster) + 1
+    if kept.size == 0:
+        return None
+    if rule == "largest":
+        # Ties go to the lowest label: deterministic.
+        label = int(kept[np.argmax(sizes[kept - 1])])
+        cluster = np.argwhere(labels == label)
+        return FrontierChoice(medoid(cluster), cluster, frontier)
+    distances = path_distances(reachable, start)
+    if rule == "nearest":
+        masked = np.where(np.isin(labels, kept), distances, np.inf)
+        nearest = np.unravel_index(int(np.argmin(masked)), masked.shape)
+        cluster = np.argwhere(labels == labels[nearest])
+        return FrontierChoice((int(nearest[0]), int(nearest[1])), cluster, frontier)
+    if rule == "utility":
+        best, best_score = None, -np.inf
+        for label in kept:
+            cluster = np.argwhere(labels == label)
+            centre = medoid(cluster)
+            score = len(cluster) / (distances[centre] + 1.0)  # +1 cell: no division by zero at the agent
+            if score > best_score:
+                best, best_score = (centre, cluster), score
+        return FrontierChoice(best[0], best[1], frontier)
+    raise ValueError(f"unknown frontier rule {rule!r}; use one of: largest, nearest, utility")

@@ -1,0 +1,124 @@
+"""Keeps one incremental planner per target, on a bounded window of the cost map.
+
+SGoLAM (Kim et al. 2021) plans to its goal estimate with D*; the planner is rebuilt only when
+the target changes or the known area outgrows its window, and otherwise gets the cost changes of
+each step and the agent's new cell, so D* Lite (Koenig and Likhachev 2002) repairs only what
+changed. The window is the known area's bounding box plus window_margin: unknown cells are
+traversable, and without a bound a search for an unreachable target would flood the whole map.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+
+import numpy as np
+
+from sgolam_cli.agents.sgolam.config import PlannerConfig
+from sgolam_cli.agents.sgolam.costmap import CostMap
+from sgolam_cli.agents.sgolam.dstar_lite import PLANNERS, AStar, DStarLite
+
+Cell = tuple[int, int]
+_START_SEARCH = 3  # planning cells searched for an open start when the agent's own is blocked
+
+
+class Navigator:
+    """Plans from the agent's planning cell to a target planning cell.
+
+    Args:
+        config: the planner section of the configuration.
+        costmap: the planning grid, refreshed by the caller every step.
+    """
+
+    def __init__(self, config: PlannerConfig, costmap: CostMap):
+        self.config = config
+        self.costmap = costmap
+        self._margin = int(math.ceil(config.window_margin / costmap.cell_size))
+        self._planner: DStarLite | AStar | None = None
+        self._region = (0, 0, 0, 0)  # r0, r1, c0, c1 of the planner's window, half-open
+        self.target: Cell | None = None
+        self.start: Cell | None = None
+        self.rebuilds = 0
+
+    def set_target(self, cell: Cell | None) -> None:
+        """Aims at a planning cell (None: no target); a new target means a new search."""
+        if cell != self.target:
+            self.target = cell
+            self._planner = None
+
+    def apply_changes(self, rows: np.ndarray, cols: np.ndarray) -> None:
+        """Forwards the cost changes of one step (planning cells) to the planner."""
+        if self._planner is None or rows.size == 0:
+            return
+        r0, r1, c0, c1 = self._region
+        inside = (rows >= r0) & (rows < r1) & (cols >= c0) & (cols < c1)
+        if inside.any():
+            rows, cols = rows[inside], cols[inside]
+            self._planner.update_cells(rows - r0, cols - c0, self.costmap.cost[rows, cols])
+
+    def plan(self, row: float, col: float, known_box: tuple[int, int, int, int]) -> bool:
+        """Plans from the agent at fractional planning cell (row, col); returns reachability.
+
+        Args:
+            row, col: the agent's position in planning cells (fractional).
+            known_box: r0, r1, c0, c1 (half-open) of the known planning cells.
+        """
+        if self.target is None:
+            return False
+        start = self.start_cell(row, col)
+        self.start = start
+        if start is None:
+            return False
+        needed = _union(_grow(known_box, 1), _grow(_box_of(start), 2), _grow(_box_of(self.target), 2))
+        needed = _clip(needed, self.costmap.size)
+        if self._planner is None or not _contains(self._region, needed):
+            self._rebuild(needed)
+        r0, _, c0, _ = self._region
+        self._planner.move_start((start[0] - r0, start[1] - c0))
+        return self._planner.compute()
+
+    def walk(self) -> Iterator[Cell]:
+        """Yields the planned path's planning cells, start first (after a successful plan)."""
+        if self._planner is None:
+            return
+        r0, _, c0, _ = self._region
+        for row, col in self._planner.walk():
+            yield row + r0, col + c0
+
+    def start_cell(self, row: float, col: float) -> Cell | None:
+        """Returns the planning cell to start from: the agent's own, or the nearest open one."""
+        cell = (int(math.floor(row + 0.5)), int(math.floor(col + 0.5)))
+        if self.costmap.passable(*cell):
+            return cell
+        # Inflation can cover the agent's own cell near walls: leave by the nearest open one.
+        return self.costmap.nearest_passable(row, col, _START_SEARCH)
+
+    def _rebuild(self, needed: tuple[int, int, int, int]) -> None:
+        self._region = _clip(_grow(needed, self._margin), self.costmap.size)
+        r0, r1, c0, c1 = self._region
+        planner = PLANNERS[self.config.planner]
+        start, target = self.start, self.target
+        self._planner = planner(self.costmap.cost[r0:r1, c0:c1], (start[0] - r0, start[1] - c0),
+                                (target[0] - r0, target[1] - c0))
+        self.rebuilds += 1
+
+
+def _box_of(cell: Cell) -> tuple[int, int, int, int]:
+    return cell[0], cell[0] + 1, cell[1], cell[1] + 1
+
+
+def _grow(box: tuple[int, int, int, int], by: int) -> tuple[int, int, int, int]:
+    return box[0] - by, box[1] + by, box[2] - by, box[3] + by
+
+
+def _union(*boxes: tuple[int, int, int, int]) -> tuple[int, int, int, int]:
+    return (min(b[0] for b in boxes), max(b[1] for b in boxes),
+            min(b[2] for b in boxes), max(b[3] for b in boxes))
+
+
+def _clip(box: tuple[int, int, int, int], size: int) -> tuple[int, int, int, int]:
+    return max(box[0], 0), min(box[1], size), max(box[2], 0), min(box[3], size)
+
+
+def _contains(outer: tuple[int, int, int, int], inner: tuple[int, int, int, int]) -> bool:
+    return outer[0] <= inner[0] and inner[1] <= outer[1] and outer[2] <= inner[2] and inner[3] <= outer[3]

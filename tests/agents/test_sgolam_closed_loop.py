@@ -1,0 +1,88 @@
+"""The SGoLAM agent in a toy two-room world rendered by a ray caster: it must find both goals."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import pytest
+from sgolam_toyworld import ToyEpisode, ToyWorld
+
+from sgolam_cli.agents.base import FOUND, TaskInfo
+from sgolam_cli.agents.sgolam import SGoLAMAgent, load_config
+
+RED, BLUE = 0, 2
+
+
+def two_rooms() -> ToyWorld:
+    """6 x 5 m: a wall at x = 3 with a 1 m door; red in the far room, blue in the start room."""
+    world = ToyWorld.room(6, 5)
+    world.wall(3.0, 0, 3.1, 5)
+    world.opening(3.0, 2.0, 3.1, 3.0)
+    world.wall(4.2, 3.4, 5.0, 4.2, height=0.75)  # a table in the far room
+    world.cylinder(RED, 5.0, 1.0)
+    world.cylinder(BLUE, 1.0, 4.0)
+    return world
+
+
+class Watched:
+    """Wraps the agent and notes, at each FOUND, which goals it had localized."""
+
+    def __init__(self, agent: SGoLAMAgent):
+        self.agent, self.localized_at_found = agent, []
+
+    def reset(self, task: TaskInfo) -> None:
+        self.agent.reset(task)
+
+    def act(self, observations: dict) -> int:
+        action = self.agent.act(observations)
+        if action == FOUND:
+            self.localized_at_found.append({c for c in (RED, BLUE) if self.agent.goals.goal_map.localized(c)})
+        return action
+
+
+def variant(**sections) -> object:
+    config = load_config("paper")
+    return dataclasses.replace(config, **{name: dataclasses.replace(getattr(config, name), **values)
+                                          for name, values in sections.items()})
+
+
+@pytest.mark.parametrize("config", [
+    load_config("paper"),
+    variant(planner={"planner": "astar"}),
+    variant(mapping={"occupancy_update": "logodds", "row_stride": 2}, policy={"frontier_rule": "nearest"}),
+    variant(policy={"frontier_rule": "utility"}, planner={"downsample": 1}),
+    variant(policy={"line_of_sight_waypoint": True}),
+], ids=["paper", "astar", "logodds-nearest", "utility-fine-grid", "line-of-sight"])
+def test_agent_finds_both_goals_in_order(config):
+    task = TaskInfo(goals=(RED, BLUE), image_size=(128, 128), max_steps=400, seed=5)
+    watched = Watched(SGoLAMAgent(config))
+    episode = ToyEpisode(two_rooms(), task, start=(1.5, 1.0, math.pi)).run(watched)
+    assert not episode.wrong_found
+    assert episode.found == 2, f"found {episode.found} in {episode.steps} steps"
+    for _, distance in episode.found_at:
+        assert distance <= 1.0  # FOUND at 0.7 m from the estimate, the estimate within ~0.3 m
+    # Blue was seen during the start-up sweep and cached, so the second leg needs no search.
+    assert BLUE in watched.localized_at_found[0]
+    first_found, second_found = episode.found_at[0][0], episode.found_at[1][0]
+    assert second_found - first_found < 60
+    assert episode.path_length < 20.0
+
+
+def test_agent_reaches_a_goal_hidden_behind_the_wall():
+    world = ToyWorld.room(6, 5)
+    world.wall(3.0, 0, 3.1, 5)
+    world.opening(3.0, 4.0, 3.1, 4.9)  # a door in the far corner
+    world.cylinder(RED, 4.5, 0.8)
+    task = TaskInfo(goals=(RED,), image_size=(96, 96), max_steps=400, seed=1)
+    episode = ToyEpisode(world, task, start=(1.0, 0.8, 0.0)).run(SGoLAMAgent(variant(goals={"min_component": 20})))
+    assert episode.found == 1 and not episode.wrong_found
+    assert episode.path_length >= 6.0  # it went around, through the door
+
+
+def test_without_caching_the_second_goal_is_searched_anew():
+    task = TaskInfo(goals=(RED, BLUE), image_size=(128, 128), max_steps=400, seed=5)
+    watched = Watched(SGoLAMAgent(variant(goals={"cache_all_colours": False})))
+    episode = ToyEpisode(two_rooms(), task, start=(1.5, 1.0, math.pi)).run(watched)
+    assert episode.found == 2 and not episode.wrong_found
+    assert watched.localized_at_found[0] == {RED}  # blue was seen early but not kept

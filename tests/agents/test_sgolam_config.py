@@ -1,0 +1,91 @@
+"""SGoLAM configuration: the shipped files, and errors that name the key and the allowed set."""
+
+from __future__ import annotations
+
+import dataclasses
+import tomllib
+
+import pytest
+
+from sgolam_cli.agents.sgolam.config import CONFIG_DIR, SGoLAMConfig, config_from_dict, load_config
+from sgolam_cli.errors import InputError
+
+
+def test_paper_config_lists_every_field_with_the_papers_values():
+    data = tomllib.loads((CONFIG_DIR / "paper.toml").read_text())
+    defaults = SGoLAMConfig()
+    for section in dataclasses.fields(SGoLAMConfig):
+        listed = set(data[section.name])
+        expected = {f.name for f in dataclasses.fields(getattr(defaults, section.name))}
+        assert listed == expected, section.name
+    paper = load_config("paper")
+    assert paper.goals.epsilon == 0.001
+    assert paper.goals.min_component == 50
+    assert paper.policy.found_distance == 0.7
+    assert paper.policy.frontier_rule == "largest"
+    assert paper.policy.startup_turns == 12
+    assert paper.policy.waypoint_lookahead == 0.3
+    assert paper.policy.heading_tolerance_deg == 20.0
+    assert paper.policy.collision_distance == 0.03
+    assert paper.goals.cache_all_colours is True
+
+
+def test_named_and_path_configs_load(tmp_path):
+    assert load_config("default") == load_config(CONFIG_DIR / "default.toml")
+    path = tmp_path / "mine.toml"
+    path.write_text('[planner]\nplanner = "astar"\n[mapping]\nmap_size = 400\n')
+    config = load_config(str(path))
+    assert config.planner.planner == "astar"
+    assert config.mapping.map_size == 400
+    assert config.policy == SGoLAMConfig().policy  # untouched sections keep their defaults
+
+
+def test_unknown_key_names_the_key_and_lists_the_allowed_ones():
+    with pytest.raises(InputError, match=r"mine.toml: goals.epsilom: unknown key 'epsilom'.*epsilon, min_component"):
+        config_from_dict({"goals": {"epsilom": 0.1}}, source="mine.toml")
+
+
+def test_unknown_section_is_refused():
+    with pytest.raises(InputError, match=r"unknown section 'mapper'.*mapping, goals, planner, policy"):
+        config_from_dict({"mapper": {}})
+
+
+@pytest.mark.parametrize("section, key, value, message", [
+    ("policy", "frontier_rule", "random", r"unknown value 'random'.*largest, nearest, utility"),
+    ("planner", "planner", "dijkstra", r"use one of: dstar_lite, astar"),
+    ("mapping", "occupancy_update", "max", r"use one of: sticky, logodds"),
+    ("goals", "min_component", 0, r"out of range.*>= 1"),
+    ("goals", "epsilon", 0.9, r"out of range.*<= 0.5"),
+    ("goals", "cache_all_colours", 1, r"expected bool"),
+    ("policy", "startup_turns", 2.5, r"expected int"),
+    ("planner", "unknown_cost", 0.5, r">= 1.0"),
+])
+def test_bad_values_are_refused_with_the_field(section, key, value, message):
+    with pytest.raises(InputError, match=message) as caught:
+        config_from_dict({section: {key: value}})
+    assert caught.value.field == f"{section}.{key}"
+
+
+def test_inconsistent_values_are_refused():
+    with pytest.raises(InputError, match="height band"):
+        config_from_dict({"mapping": {"obstacle_min_height": 0.9}})
+    with pytest.raises(InputError, match="divisible by planner.downsample"):
+        config_from_dict({"mapping": {"map_size": 551}})
+
+
+def test_missing_and_broken_files(tmp_path):
+    with pytest.raises(InputError, match="no such configuration file.*paper, default"):
+        load_config(tmp_path / "absent.toml")
+    broken = tmp_path / "broken.toml"
+    broken.write_text("[goals\n")
+    with pytest.raises(InputError, match="not valid TOML"):
+        load_config(broken)
+
+
+def test_to_dict_round_trips():
+    config = load_config("paper")
+    assert config_from_dict(config.to_dict()) == config
+
+
+def test_ints_are_accepted_for_floats():
+    assert config_from_dict({"policy": {"found_distance": 1}}).policy.found_distance == 1.0

@@ -1,0 +1,165 @@
+"""D* Lite and A* against an independent shortest path (scipy's Dijkstra on the same graph)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import dijkstra
+
+from sgolam_cli.agents.sgolam.dstar_lite import AStar, DStarLite, benchmark, house_grid
+
+PLANNERS = [DStarLite, AStar]
+TOLERANCE = 2e-4  # integer edge costs: sqrt 2 is 1.4142, floored per edge
+
+
+def reference(cost: np.ndarray, goal: tuple[int, int]) -> np.ndarray:
+    """Returns every cell's shortest path cost to goal: 8 neighbours, no corner cutting, an edge
+    costing its length times the mean of its ends' costs."""
+    rows, cols = cost.shape
+    index = np.arange(rows * cols).reshape(rows, cols)
+    open_ = np.isfinite(cost)
+    sources, targets, weights = [], [], []
+    for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1)):
+        for r in range(rows - dr):
+            for c in range(cols):
+                r2, c2 = r + dr, c + dc
+                if not (0 <= c2 < cols) or not (open_[r, c] and open_[r2, c2]):
+                    continue
+                if dr and dc and not (open_[r2, c] and open_[r, c2]):
+                    continue
+                sources.append(index[r, c])
+                targets.append(index[r2, c2])
+                weights.append(math.hypot(dr, dc) * (cost[r, c] + cost[r2, c2]) / 2)
+    graph = coo_matrix((weights, (sources, targets)), shape=(rows * cols, rows * cols)).tocsr()
+    return dijkstra(graph, directed=False, indices=int(index[goal])).reshape(rows, cols)
+
+
+def random_grid(rng: np.random.Generator) -> np.ndarray:
+    rows, cols = rng.integers(4, 20, 2)
+    return np.where(rng.random((rows, cols)) < 0.3, np.inf, 1 + rng.integers(0, 3, (rows, cols)) * 0.5)
+
+
+def random_open_cell(rng: np.random.Generator, cost: np.ndarray) -> tuple[int, int]:
+    cells = np.argwhere(np.isfinite(cost))
+    row, col = cells[rng.integers(len(cells))]
+    return int(row), int(col)
+
+
+def assert_valid_path(path: list[tuple[int, int]], cost: np.ndarray, expected: float) -> None:
+    total = 0.0
+    for (r1, c1), (r2, c2) in zip(path, path[1:]):
+        assert max(abs(r1 - r2), abs(c1 - c2)) == 1
+        assert np.isfinite(cost[r2, c2])
+        if r1 != r2 and c1 != c2:
+            assert np.isfinite(cost[r1, c2]) and np.isfinite(cost[r2, c1])  # no corner cutting
+        total += math.hypot(r2 - r1, c2 - c1) * (cost[r1, c1] + cost[r2, c2]) / 2
+    assert total == pytest.approx(expected, rel=TOLERANCE)
+
+
+def agrees(value: float, truth: float) -> bool:
+    return (math.isinf(value) and math.isinf(truth)) or value == pytest.approx(truth, rel=TOLERANCE)
+
+
+@pytest.mark.parametrize("planner", PLANNERS)
+def test_first_plan_matches_dijkstra_on_random_grids(planner):
+    rng = np.random.default_rng(7)
+    for _ in range(60):
+        cost = random_grid(rng)
+        start, goal = random_open_cell(rng, cost), random_open_cell(rng, cost)
+        search = planner(cost, start, goal)
+        reachable = search.compute()
+        truth = reference(cost, goal)[start]
+        assert reachable == math.isfinite(truth)
+        assert agrees(search.cost_to_goal(), truth)
+        if reachable:
+            path = search.path()
+            assert path[0] == start and path[-1] == goal
+            assert_valid_path(path, cost, truth)
+        else:
+            assert search.path() == []
+
+
+@pytest.mark.parametrize("planner", PLANNERS)
+def test_replans_match_dijkstra_after_cells_change_and_the_start_moves(planner):
+    rng = np.random.default_rng(11)
+    for _ in range(40):
+        cost = random_grid(rng)
+        start, goal = random_open_cell(rng, cost), random_open_cell(rng, cost)
+        search = planner(cost, start, goal)
+        search.compute()
+        for _ in range(5):
+            count = int(rng.integers(1, 6))
+            rows, cols = rng.integers(0, cost.shape[0], count), rng.integers(0, cost.shape[1], count)
+            cost[rows, cols] = np.where(rng.random(count) < 0.5, np.inf, 1 + rng.integers(0, 3, count) * 0.5)
+            if not np.isfinite(cost).any():
+                break
+            start = random_open_cell(rng, cost)
+            search.move_start(start)
+            search.update_cells(rows, cols, cost[rows, cols])
+            search.compute()
+            truth = reference(cost, goal)[start]
+            assert agrees(search.cost_to_goal(), truth)
+            if math.isfinite(truth):
+                assert_valid_path(search.path(), cost, truth)
+
+
+def test_walking_the_path_needs_no_new_expansions():
+    cost = house_grid(60, seed=3)
+    cells = np.argwhere(np.isfinite(cost))
+    start, goal = tuple(int(v) for v in cells[0]), tuple(int(v) for v in cells[-1])
+    search = DStarLite(cost, start, goal)
+    search.compute()
+    path = search.path()
+    expansions = search.expansions
+    for cell in path[1:6]:
+        search.move_start(cell)
+        search.compute()
+        assert search.path()[0] == cell
+    assert search.expansions - expansions <= 5  # moving along the optimal path is (nearly) free
+
+
+def test_a_blocked_doorway_is_repaired_incrementally():
+    cost = house_grid(80, seed=1)
+    cells = np.argwhere(np.isfinite(cost))
+    start, goal = tuple(int(v) for v in cells[0]), tuple(int(v) for v in cells[-1])
+    search = DStarLite(cost, start, goal)
+    search.compute()
+    first = search.expansions
+    row, col = search.path()[3]
+    cost[row, col] = np.inf  # an obstacle appears just ahead of the robot
+    search.update_cells(np.array([row]), np.array([col]), np.array([np.inf]))
+    search.compute()
+    assert search.expansions - first < first / 4
+    assert agrees(search.cost_to_goal(), reference(cost, goal)[start])
+
+
+def test_unchanged_costs_do_nothing_and_bad_costs_are_refused():
+    cost = np.ones((5, 5))
+    search = DStarLite(cost, (0, 0), (4, 4))
+    search.compute()
+    assert search.update_cells(np.array([2]), np.array([2]), np.array([1.0])) == 0
+    with pytest.raises(ValueError, match=">= 1"):
+        DStarLite(np.full((3, 3), 0.5), (0, 0), (2, 2))
+    with pytest.raises(ValueError, match="outside"):
+        DStarLite(cost, (0, 0), (5, 5))
+
+
+def test_a_blocked_goal_is_unreachable():
+    cost = np.ones((6, 6))
+    cost[5, 5] = np.inf
+    for planner in PLANNERS:
+        search = planner(cost, (0, 0), (5, 5))
+        assert not search.compute()
+        assert search.path() == [] and math.isinf(search.cost_to_goal())
+
+
+def test_benchmark_reports_first_plan_and_replans():
+    result = benchmark(size=70, repeats=1)
+    assert result["first_expansions"] > result["near_replan_expansions"] >= 1
+    assert result["door_replan_expansions"] >= 1
+    assert result["door_cost"] >= result["path_cost"]
+    for key in ("first_plan_s", "near_replan_s", "door_replan_s", "scratch_dstar_s", "scratch_astar_s"):
+        assert 0 < result[key] < 10

@@ -1,0 +1,110 @@
+"""Frontier detection and the three selection rules on a hand-made map."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from sgolam_cli.agents.sgolam.frontier import (choose_frontier, frontier_cells, medoid, path_distances,
+                                               reachable_from)
+
+AGENT = (20, 8)
+
+
+def house() -> tuple[np.ndarray, np.ndarray]:
+    """Returns (free, unknown): a walled room (rows 5-24, cols 5-24) whose wall has four gaps onto
+    unknown space, and a second, unconnected room with a wider gap.
+
+    Gaps: east rows 8-20 (frontier A, 15 cells, far), south cols 10-15 (C, 8 cells, mid),
+    north cols 6-7 (B, 4 cells, far), west row 20 (D, 3 cells, next to the agent).
+    """
+    free = np.zeros((40, 40), bool)
+    wall = np.zeros((40, 40), bool)
+    free[5:25, 5:25] = True
+    wall[4, 4:26] = wall[25, 4:26] = True
+    wall[4:26, 4] = wall[4:26, 25] = True
+    wall[8:21, 25] = False    # A
+    wall[25, 10:16] = False   # C
+    wall[4, 6:8] = False      # B
+    wall[20, 4] = False       # D
+    free[30:38, 5:36] = True  # the other room: its 25-cell gap is unreachable from the agent
+    wall[29, 4:37] = wall[38, 4:37] = True
+    wall[29:39, 4] = wall[29:39, 36] = True
+    wall[38, 8:33] = False
+    unknown = ~free & ~wall
+    return free, unknown
+
+
+def test_frontier_cells_are_free_cells_beside_unknown():
+    free, unknown = house()
+    frontier = frontier_cells(free, unknown)
+    assert frontier[24, 7:9].tolist() == [False, False]  # beside a wall, not beside unknown
+    assert frontier[24, 9:17].all() and not frontier[24, 8] and not frontier[24, 17]  # C: 6-cell gap, 8 cells
+    assert not frontier[10:20, 10:20].any()  # the room's inside
+
+
+def test_largest_rule_takes_the_medoid_of_the_largest_reachable_cluster():
+    free, unknown = house()
+    choice = choose_frontier(free, unknown, AGENT, "largest")
+    assert len(choice.cluster) == 15
+    assert set(choice.cluster[:, 1]) == {24}
+    assert choice.target == (14, 24)  # the middle of rows 7..21
+    assert not choice.frontier[30:, :].any()  # the other room's frontier is not reachable
+
+
+def test_nearest_rule_takes_the_closest_frontier_cell_by_path():
+    free, unknown = house()
+    assert choose_frontier(free, unknown, AGENT, "nearest").target == (20, 5)
+    # Ignoring clusters under 4 cells, the nearest is C's closest cell.
+    choice = choose_frontier(free, unknown, AGENT, "nearest", min_cluster=4)
+    assert choice.target == (24, 9)
+    assert len(choice.cluster) == 8
+
+
+def test_utility_rule_trades_size_against_distance():
+    free, unknown = house()
+    choice = choose_frontier(free, unknown, AGENT, "utility")
+    assert len(choice.cluster) == 8  # C: 8 / ~7 beats A: 15 / ~19 and D: 3 / ~4
+    assert choice.target[0] == 24 and choice.target[1] in (12, 13)
+
+
+def test_excluded_cells_are_never_chosen():
+    free, unknown = house()
+    excluded = np.zeros_like(free)
+    excluded[:, 24] = True
+    choice = choose_frontier(free, unknown, AGENT, "largest", excluded=excluded)
+    assert len(choice.cluster) == 8  # C is now the largest
+
+
+def test_no_frontier_and_unknown_rule():
+    free = np.zeros((10, 10), bool)
+    free[2:8, 2:8] = True
+    unknown = np.zeros_like(free)  # everything around is wall
+    assert choose_frontier(free, unknown, (4, 4), "largest") is None
+    free2, unknown2 = house()
+    with pytest.raises(ValueError, match="largest, nearest, utility"):
+        choose_frontier(free2, unknown2, AGENT, "random")
+
+
+def test_reachability_is_four_connected():
+    free = np.zeros((5, 5), bool)
+    free[1, 1] = free[2, 2] = True  # only a diagonal touch: the planner may not cut that corner
+    assert reachable_from(free, (1, 1)).sum() == 1
+    assert not reachable_from(free, (0, 0)).any()
+
+
+def test_path_distances_go_around_walls():
+    passable = np.ones((5, 5), bool)
+    passable[0:4, 2] = False
+    distances = path_distances(passable, (0, 0))
+    assert distances[0, 1] == 1
+    assert np.isinf(distances[2, 2])
+    # (0,0) -> (1,1) diagonally, down to (4,1), along row 4 to (4,3): the diagonals past the
+    # wall's end would cut its corner. Then up column 3, and a last diagonal to (0,4).
+    assert distances[0, 3] == pytest.approx(np.sqrt(2) + 3 + 2 + 4)
+    assert distances[0, 4] == pytest.approx(np.sqrt(2) + 3 + 2 + 3 + np.sqrt(2))
+
+
+def test_medoid_of_a_line_is_its_middle():
+    cells = np.array([[3, c] for c in range(10, 21)])
+    assert medoid(cells) == (3, 15)

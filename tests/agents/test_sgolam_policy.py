@@ -1,0 +1,171 @@
+"""Policy decisions: steering, waypoints, collisions, and the agent in hand-made situations."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from sgolam_cli.agents.base import FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT, Agent, TaskInfo
+from sgolam_cli.agents.sgolam import SGoLAMAgent, load_config
+from sgolam_cli.agents.sgolam.camera import PinholeCamera, Pose
+from sgolam_cli.agents.sgolam.policy import choose_waypoint, collided, recovery_actions, steer, visible_prefix
+
+TASK = TaskInfo(goals=(0, 2), seed=3)
+CAMERA = PinholeCamera.from_task(TASK)
+TOLERANCE = math.radians(20)
+
+
+def observation(blob_bearing_deg: float | None = None, blob_distance: float = 3.0, x: float = 0.0,
+                y: float = 0.0, yaw: float = 0.0, collided_flag: bool = False) -> dict:
+    """Returns observations of a floor and a wall 8 m ahead, with a red cylinder-sized blob."""
+    up = CAMERA.up_per_depth[:, None] * np.ones((1, CAMERA.width))
+    with np.errstate(divide="ignore"):
+        depth = np.minimum(np.where(up < 0, CAMERA.camera_height / -up, np.inf), 8.0)
+    rgb = np.full((256, 256, 3), (150, 140, 130), np.uint8)
+    if blob_bearing_deg is not None:
+        column = int(round(128 - CAMERA.focal * math.tan(math.radians(blob_bearing_deg))))
+        half_width = max(int(0.15 * CAMERA.focal / blob_distance), 3)
+        top = int(128 - (1.0 - CAMERA.camera_height) * CAMERA.focal / blob_distance)
+        bottom = int(128 + CAMERA.camera_height * CAMERA.focal / blob_distance)
+        cols = slice(max(column - half_width, 0), column + half_width)
+        rows = slice(max(top, 0), min(bottom, 256))
+        rgb[rows, cols] = (255, 0, 0)
+        depth[rows, cols] = blob_distance
+    return {"rgb": rgb, "depth": depth.astype(np.float32), "gps": np.array([x, y], np.float32),
+            "compass": yaw, "objectgoal": 0, "goals": TASK.goals, "collided": collided_flag}
+
+
+def agent_without_sweep() -> SGoLAMAgent:
+    config = load_config("paper")
+    agent = SGoLAMAgent(dataclasses.replace(config, policy=dataclasses.replace(config.policy, startup_turns=0)))
+    agent.reset(TASK)
+    return agent
+
+
+@pytest.mark.parametrize("bearing_deg, action", [(0, MOVE_FORWARD), (19, MOVE_FORWARD), (-19, MOVE_FORWARD),
+                                                 (21, TURN_LEFT), (135, TURN_LEFT), (-21, TURN_RIGHT),
+                                                 (-170, TURN_RIGHT)])
+def test_steer_turns_toward_the_waypoint_outside_the_tolerance(bearing_deg, action):
+    pose = Pose(1.0, 1.0, math.pi / 2)  # facing +y
+    heading = math.pi / 2 + math.radians(bearing_deg)
+    assert steer(pose, (1.0 + math.cos(heading), 1.0 + math.sin(heading)), TOLERANCE) == action
+
+
+def test_waypoint_is_the_first_path_point_past_the_lookahead():
+    pose = Pose(0.0, 0.0, 0.0)
+    path = [(0.1, 0.0), (0.2, 0.0), (0.35, 0.0), (0.5, 0.0)]
+    assert choose_waypoint(pose, path, 0.3) == ((0.35, 0.0), False)
+    assert choose_waypoint(pose, path[:2], 0.3) == ((0.2, 0.0), True)
+    assert choose_waypoint(pose, [], 0.3) == (None, True)
+
+
+def test_visible_prefix_stops_at_the_first_cell_behind_an_obstacle():
+    blocked = np.zeros((10, 10), bool)
+    blocked[3:7, 5] = True  # a wall segment across row 5
+    path = [(5, 3), (5, 4), (6, 5)]  # the third cell is behind the wall from (5, 2)
+    assert visible_prefix((5.0, 2.0), path, blocked) == 2
+    assert visible_prefix((1.0, 2.0), [(1, 3), (1, 6), (2, 8)], blocked) == 3  # above the wall
+    assert visible_prefix((8.0, 2.0), [(7, 8)], blocked) == 1  # passes below its end
+    assert visible_prefix((5.0, 2.0), [], blocked) == 0
+
+
+def test_collisions_are_short_forward_moves_or_reported():
+    before = Pose(0.0, 0.0, 0.0)
+    assert collided(MOVE_FORWARD, before, Pose(0.02, 0.0, 0.0), False, 0.03)
+    assert not collided(MOVE_FORWARD, before, Pose(0.25, 0.0, 0.0), False, 0.03)
+    assert collided(MOVE_FORWARD, before, Pose(0.25, 0.0, 0.0), True, 0.03)
+    assert not collided(TURN_LEFT, before, before, False, 0.03)
+    assert not collided(None, None, before, False, 0.03)
+    assert recovery_actions(TURN_RIGHT, 1, 1) == [TURN_RIGHT, MOVE_FORWARD]
+    with pytest.raises(ValueError, match="side must be"):
+        recovery_actions(FOUND, 1, 1)
+
+
+def test_agent_follows_the_protocol():
+    assert isinstance(SGoLAMAgent("paper"), Agent)
+    with pytest.raises(RuntimeError, match="reset"):
+        SGoLAMAgent("paper").act(observation())
+
+
+def test_found_when_the_goal_estimate_is_within_the_threshold():
+    agent = SGoLAMAgent("paper")
+    agent.reset(TASK)
+    assert agent.act(observation(blob_bearing_deg=0, blob_distance=0.6)) == FOUND
+
+
+def test_no_found_for_a_goal_too_far_or_another_colour():
+    agent = SGoLAMAgent("paper")
+    agent.reset(TASK)
+    assert agent.act(observation(blob_bearing_deg=0, blob_distance=2.0)) == TURN_LEFT  # the start-up sweep
+    blue = observation(blob_bearing_deg=0, blob_distance=0.6)
+    blue["rgb"][blue["rgb"][..., 0] == 255] = (0, 0, 255)
+    fresh = SGoLAMAgent("paper")
+    fresh.reset(TASK)
+    assert fresh.act(blue) != FOUND  # blue is goal 2, not the current one
+    assert fresh.goals.goal_map.localized(2)  # but it is cached
+
+
+def test_start_up_sweep_turns_left_twelve_times():
+    agent = SGoLAMAgent("paper")
+    agent.reset(TASK)
+    actions = [agent.act(observation(yaw=math.radians(30) * step)) for step in range(13)]
+    assert actions[:12] == [TURN_LEFT] * 12
+    assert actions[12] == MOVE_FORWARD  # then it explores: the frontier is ahead
+
+
+@pytest.mark.parametrize("yaw, action", [(-2.0, TURN_LEFT), (2.0, TURN_RIGHT), (0.0, MOVE_FORWARD)])
+def test_agent_turns_toward_a_localized_goal(yaw, action):
+    agent = agent_without_sweep()
+    assert agent.act(observation(blob_bearing_deg=0, blob_distance=3.0)) == MOVE_FORWARD
+    assert agent.debug_state()["path"].shape[0] > 5  # it planned a path to the goal
+    # One step later, facing away from the goal (now out of view), it turns back toward it.
+    assert agent.act(observation(x=0.25, yaw=yaw)) == action
+
+
+def test_collision_recovery_turns_to_the_episode_side_then_moves_forward():
+    agent = agent_without_sweep()
+    assert agent.act(observation()) == MOVE_FORWARD  # exploring toward the frontier ahead
+    side = agent.act(observation())  # the same gps: the step was blocked
+    assert side in (TURN_LEFT, TURN_RIGHT)
+    assert agent.act(observation(yaw=math.radians(30 if side == TURN_LEFT else -30))) == MOVE_FORWARD
+    # Same seed, same side: the side is drawn once per episode from the seed.
+    again = agent_without_sweep()
+    again.act(observation())
+    assert again.act(observation()) == side
+
+
+def test_a_reported_collision_triggers_recovery_even_after_moving():
+    agent = agent_without_sweep()
+    assert agent.act(observation()) == MOVE_FORWARD
+    assert agent.act(observation(x=0.25, collided_flag=True)) in (TURN_LEFT, TURN_RIGHT)
+
+
+def test_debug_state_and_timings():
+    agent = agent_without_sweep()
+    agent.act(observation(blob_bearing_deg=10, blob_distance=3.0))
+    state = agent.debug_state()
+    assert state["occupancy"].shape == (550, 550) and state["occupancy"].dtype == np.uint8
+    assert state["goal_map"].shape == (550, 550, 8) and state["goal_map"][..., 0].any()
+    assert state["frontier"].shape == state["planning_cost"].shape == (275, 275)
+    assert state["agent_cell"].tolist() == [275, 275]
+    assert state["path"].ndim == 2 and state["target"].shape == (2,)
+    timings = agent.timings()
+    assert set(timings) == {"mapping", "goals", "costmap", "frontier", "planner", "policy", "total"}
+    assert timings["total"]["median_ms"] > 0
+
+
+@pytest.mark.parametrize("line_of_sight, expected", [(False, FOUND), (True, TURN_LEFT)])
+def test_found_through_a_wall_only_without_the_line_of_sight_check(line_of_sight, expected):
+    config = load_config("paper")
+    agent = SGoLAMAgent(dataclasses.replace(
+        config, policy=dataclasses.replace(config.policy, found_requires_line_of_sight=line_of_sight)))
+    agent.reset(TASK)
+    # Known from earlier steps: the red goal 0.6 m ahead, and a wall at x = 0.3 m between.
+    agent.goals.goal_map.add(0, np.array([0.6]), np.array([0.0]))
+    for y in np.arange(-0.5, 0.51, 0.1):
+        agent.occupancy.mark_occupied(0.3, float(y))
+    blind = {**observation(), "depth": np.zeros((256, 256), np.float32)}  # a frame that says nothing
+    assert agent.act(blind) == expected
