@@ -10,7 +10,6 @@ empty); each box cut to the floor becomes a room, with overlaps given to one roo
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 from typing import Any
@@ -22,6 +21,7 @@ from shapely.geometry.base import BaseGeometry
 from shapely.geometry.polygon import orient
 
 from sgolam_cli.errors import InputError
+from sgolam_cli.json_files import read_json
 from sgolam_cli.world.furnish import furnish
 from sgolam_cli.world.layout import Layout, Room, polygonal_part
 
@@ -59,12 +59,7 @@ def import_houseexpo(path: str | Path, scene_id: str, furnish_seed: int | None =
             (``verts``, ``room_category``), naming the file and the field.
     """
     path = Path(path)
-    try:
-        data = json.loads(path.read_text())
-    except FileNotFoundError:
-        raise InputError(path, "file not found", fix="check the path") from None
-    except (json.JSONDecodeError, UnicodeDecodeError) as e:
-        raise InputError(path, f"not valid JSON ({e})", fix="pass a HouseExpo .json plan") from None
+    data = read_json(path, fix="pass a HouseExpo .json plan")
     if not isinstance(data, dict):
         raise InputError(path, f"expected a JSON object, got {type(data).__name__}",
                          fix="pass a HouseExpo .json plan")

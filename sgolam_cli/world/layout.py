@@ -20,6 +20,7 @@ import shapely
 from shapely.geometry import LineString, MultiPolygon, Polygon, box
 
 from sgolam_cli.errors import InputError
+from sgolam_cli.json_files import read_json
 
 LAYOUT_VERSION = 1
 ROOM_TYPES = (
@@ -159,14 +160,7 @@ class Layout:
 
     @classmethod
     def load(cls, path: str | Path) -> Layout:
-        path = Path(path)
-        try:
-            data = json.loads(path.read_text())
-        except FileNotFoundError:
-            raise InputError(path, "file not found", fix="check the path") from None
-        except (json.JSONDecodeError, UnicodeDecodeError) as e:
-            raise InputError(path, f"not valid JSON ({e})", fix="regenerate the layout") from None
-        return cls.from_dict(data, source=str(path))
+        return cls.from_dict(read_json(path, fix="regenerate the scene"), source=str(path))
 
 
 class _LayoutParser:
@@ -184,7 +178,9 @@ class _LayoutParser:
                 raise self.fail(f"{fld}.{key}" if fld else key, "missing field")
             return default
         value = obj[key]
-        if kind in (float, int) and isinstance(value, bool) or not isinstance(value, kind):
+        kinds = kind if isinstance(kind, tuple) else (kind,)
+        numeric = int in kinds or float in kinds
+        if numeric and isinstance(value, bool) or not isinstance(value, kind):  # bool is an int
             raise self.fail(f"{fld}.{key}" if fld else key,
                             f"expected {getattr(kind, '__name__', kind)}, got {type(value).__name__}")
         return value
