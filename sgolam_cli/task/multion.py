@@ -15,7 +15,7 @@ import numpy as np
 from sgolam_cli.agents.base import FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT, TaskInfo
 from sgolam_cli.task.metrics import EpisodeMetrics, episode_metrics
 from sgolam_cli.task.scene import LoadedScene
-from sgolam_cli.world.episodes import Episode
+from sgolam_cli.world.episodes import Episode, Goal
 from sgolam_cli.world.navigation import Disc, GoalDistance
 
 
@@ -122,15 +122,18 @@ class MultiONTask:
             "collided": self.collided,
         }
 
-    def goal_distance(self, index: int | None = None) -> float:
-        """Geodesic distance from the agent to a goal's centre, that goal's cylinder not counted."""
-        ep = self._episode()
+    def obstacle_discs(self, goal: Goal) -> tuple[Disc, ...]:
+        """Every cylinder of the episode but the given goal's, as obstacles."""
+        return tuple(Disc(c.position[0], c.position[1], c.radius) for c in self._episode().cylinders if c is not goal)
+
+    def goal_distance(self, index: int | None = None, position=None) -> float:
+        """Geodesic distance from the agent (or a position) to a goal's centre [m], that goal's
+        own cylinder not counted."""
         index = self.goal_index if index is None else index
         if index not in self._goal_fields:
-            goal = ep.goals[index]
-            others = tuple(Disc(c.position[0], c.position[1], c.radius) for c in ep.cylinders if c is not goal)
-            self._goal_fields[index] = self.scene.nav.distance_field(goal.position[:2], others)
-        return self._goal_fields[index](self.position)
+            goal = self._episode().goals[index]
+            self._goal_fields[index] = self.scene.nav.distance_field(goal.position[:2], self.obstacle_discs(goal))
+        return self._goal_fields[index](self.position if position is None else position)
 
     def step(self, action: int) -> tuple[dict | None, bool]:
         """Apply one action; returns (observations, done). Observations are None once done."""
@@ -178,7 +181,8 @@ class MultiONTask:
 
 
 class GroundTruth:
-    """The privileged channel: true pose and shortest paths to the current goal."""
+    """The privileged channel: the true pose, exact geodesics to the current goal, and what a
+    MOVE_FORWARD would do, without changing the task."""
 
     def __init__(self, task: MultiONTask):
         self._task = task
@@ -190,18 +194,20 @@ class GroundTruth:
     def goal_index(self) -> int:
         return self._task.goal_index
 
-    def goal_distance(self) -> float:
-        return self._task.goal_distance()
+    def goal_distance(self, position=None) -> float:
+        """Geodesic distance to the current goal from position (default: the agent's) [m]."""
+        return self._task.goal_distance(position=position)
 
-    def path_to_goal(self, clearance: float = 0.0) -> np.ndarray:
-        """Waypoints (K, 2) of the shortest path from the agent to the current goal's centre,
-        planned with extra clearance from obstacles when it fits; empty when unreachable."""
+    def forward_from_here(self, yaw: float) -> tuple[np.ndarray, float]:
+        """Where a MOVE_FORWARD along yaw from the agent's position would end, and how far it went."""
+        t = self._task
+        new, moved, _ = t.scene.body.move_forward(t.position, yaw, t.config.forward_step)
+        return np.asarray(new, float), moved
+
+    def path_to_goal(self) -> np.ndarray:
+        """Waypoints (K, 2) of the shortest path to the current goal's centre; empty if none."""
         t = self._task
         ep = t._episode()
         goal = ep.goals[t.goal_index]
-        others = tuple(Disc(c.position[0], c.position[1], c.radius) for c in ep.cylinders if c is not goal)
-        for nav in (t.scene.padded_nav(clearance), t.scene.nav) if clearance > 0 else (t.scene.nav,):
-            length, path = nav.shortest_path(t.position, goal.position[:2], others)
-            if math.isfinite(length):
-                return path
-        return np.zeros((0, 2))
+        length, path = t.scene.nav.shortest_path(t.position, goal.position[:2], t.obstacle_discs(goal))
+        return path if math.isfinite(length) else np.zeros((0, 2))

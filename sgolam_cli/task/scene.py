@@ -36,7 +36,6 @@ class LoadedScene:
         self.scene_id, self.layout, self.camera = scene_id, layout, camera
         self.nav = NavigationMap(layout.free_floor())
         self.body: KinematicBody = layout_body(layout, radius=self.nav.agent_radius)
-        self._padded: dict[float, NavigationMap] = {}
         self.renderer = SceneRenderer(model, camera.width, camera.height) if model is not None else None
 
     @classmethod
@@ -52,13 +51,6 @@ class LoadedScene:
             except ValueError as e:
                 raise InputError(xml, f"MJCF does not compile: {e}", fix=f"regenerate the scene {scene_id}") from None
         return cls(scene_id, layout, model, camera)
-
-    def padded_nav(self, clearance: float) -> NavigationMap:
-        """A navigation map for a body wider by clearance [m], for planners that keep off walls."""
-        key = round(clearance, 4)
-        if key not in self._padded:
-            self._padded[key] = NavigationMap(self.layout.free_floor(), self.nav.agent_radius + clearance)
-        return self._padded[key]
 
     def place_cylinders(self, cylinders: tuple[Goal, ...]) -> None:
         self.body.set_cylinders([(c.position[0], c.position[1], c.radius) for c in cylinders])
