@@ -21,3 +21,6 @@ class InputError(SgolamError):
         self.source, self.problem, self.field, self.fix = str(source), problem, field, fix
         where = f"{self.source}: {field}: " if field else f"{self.source}: "
         super().__init__(where + problem + (f" (fix: {fix})" if fix else ""))
+
+    def __reduce__(self):  # so that an error raised in a worker process arrives whole
+        return (type(self), (self.source, self.problem, self.field, self.fix))
