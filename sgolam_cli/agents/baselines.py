@@ -25,9 +25,10 @@ class OracleAgent:
 
     It takes the task's privileged channel explicitly (``uses_ground_truth``): the true pose,
     exact geodesic distances to the current goal and what a MOVE_FORWARD would do. At each new
-    position it tries the 12 reachable headings and takes the one whose forward step lowers the
-    geodesic distance most (turning there first), so it can never oscillate; where no heading
-    helps (a corner that the 30 deg headings cannot round) it steers along the shortest path.
+    position it takes, among the reachable headings nearest the shortest path's direction (all
+    12 if none of those helps), the one whose forward step lowers the geodesic distance most,
+    turning there first, so it never oscillates; where no heading helps (a corner the 30 deg
+    headings cannot round) it steers along the shortest path.
     It calls FOUND as soon as the goal is within ``found_distance``. MultiON measures d_k to the
     goals' centres while FOUND counts from 1.5 m away, so an oracle can be shorter than d_k and
     SPL caps at 1; ``found_distance`` near 0 shows the cost of discrete motion instead.
@@ -48,6 +49,7 @@ class OracleAgent:
         self.turn = math.radians(task_info.turn_angle_deg)
         self.turns_per_circle = round(2 * math.pi / self.turn)
         self.plan: tuple[tuple[float, float], int] | None = None  # (position, heading offset to take)
+        self.visited: set[tuple[float, float]] = set()  # positions [cm], so detours never loop
 
     def act(self, observations: dict[str, Any]) -> int:
         distance = self.truth.goal_distance()
@@ -55,6 +57,7 @@ class OracleAgent:
             return FOUND
         x, y, yaw = self.truth.pose()
         if self.plan is None or math.dist(self.plan[0], (x, y)) > 1e-9:
+            self.visited.add(self._key((x, y)))
             self.plan = ((x, y), self._best_heading(distance, x, y, yaw))
         (px, py), offset = self.plan
         if offset == 0:
@@ -64,24 +67,44 @@ class OracleAgent:
         return TURN_LEFT if offset > 0 else TURN_RIGHT
 
     def _best_heading(self, distance: float, x: float, y: float, yaw: float) -> int:
-        """Turns (+ left, - right) to the heading whose forward step gains the most."""
-        best, best_gain = None, 1e-6
-        for m in range(-(self.turns_per_circle // 2) + 1, self.turns_per_circle // 2 + 1):
-            new, moved = self.truth.forward_from_here(yaw + m * self.turn)
-            if moved < 1e-6:
-                continue
-            gain = distance - self.truth.goal_distance(new)
-            # Prefer fewer turns when gains are nearly equal: turns cost steps, not metres.
-            if gain > best_gain + 1e-3 or (best is not None and abs(gain - best_gain) <= 1e-3 and abs(m) < abs(best)):
-                best, best_gain = m, max(gain, best_gain)
-        if best is not None:
-            return best
+        """Turns (+ left, - right) to the heading whose forward step gains the most: first among
+        the headings nearest the shortest path's direction, then among all of them."""
+        half = self.turns_per_circle // 2
+        offsets = list(range(-half + 1, half + 1))
         path = self.truth.path_to_goal()
         if len(path) < 2:
             return 1  # unreachable: look around
         target = next((p for p in path[1:] if math.dist(p, (x, y)) > 1e-6), path[-1])
         desired = math.atan2(target[1] - y, target[0] - x)
-        return min(range(-5, 7), key=lambda m: (abs(_wrap(yaw + m * self.turn - desired)), abs(m)))
+        offsets.sort(key=lambda m: (abs(_wrap(yaw + m * self.turn - desired)), abs(m)))
+        for candidates in (offsets[:3], offsets[3:]):
+            best = self._most_gain(candidates, distance, yaw)
+            if best is not None:
+                return best
+        # No heading helps (the agent is pressed into a corner the 30 deg headings cannot round):
+        # step off along the free heading nearest the path, to somewhere not yet visited.
+        free = [m for m in offsets if self._step(yaw + m * self.turn)[1] >= 0.05]
+        fresh = [m for m in free if self._key(self._step(yaw + m * self.turn)[0]) not in self.visited]
+        return (fresh or free or offsets)[0]
+
+    def _key(self, p) -> tuple[float, float]:
+        return round(float(p[0]), 2), round(float(p[1]), 2)
+
+    def _step(self, heading: float) -> tuple[np.ndarray, float]:
+        return self.truth.forward_from_here(heading)
+
+    def _most_gain(self, offsets: list[int], distance: float, yaw: float) -> int | None:
+        """The offset whose step lowers the distance most (nearer the path first on near ties),
+        skipping steps that go back to a visited place."""
+        best, best_gain = None, 0.0
+        for m in offsets:
+            new, moved = self._step(yaw + m * self.turn)
+            if moved < 1e-6 or self._key(new) in self.visited:
+                continue
+            gain = distance - self.truth.goal_distance(new)
+            if gain > 1e-6 and (best is None or gain > best_gain + 1e-3):
+                best, best_gain = m, gain
+        return best
 
 
 def _wrap(a: float) -> float:
