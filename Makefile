@@ -34,8 +34,8 @@ data:
 	sgolam scenes import ../shared/data/houseexpo/house_expo_room_0000.json --format houseexpo --split val --furnish-seed $(SEEDS_VAL)
 	sgolam episodes generate --split minival --goals 3 --count 4 --seed $(SEEDS_MINIVAL) --out episodes/minival.json
 	sgolam episodes generate --split val --goals 3 --count 110 --seed $(SEEDS_VAL) --out episodes/val.json
-	sgolam episodes generate --split val --goals 1 --count 110 --seed $(SEEDS_VAL) --out episodes/1_ON/val.json
-	sgolam episodes generate --split val --goals 2 --count 110 --seed $(SEEDS_VAL) --out episodes/2_ON/val.json
+	sgolam episodes generate --split val --goals 1 --count 110 --seed $(SEEDS_VAL)1 --out episodes/1_ON/val.json
+	sgolam episodes generate --split val --goals 2 --count 110 --seed $(SEEDS_VAL)2 --out episodes/2_ON/val.json
 
 train-data:
 	sgolam scenes generate --split train --count 40 --seed 400
