@@ -44,3 +44,22 @@ train-data:
 test-data:
 	sgolam scenes generate --split test --count 20 --seed 300
 	sgolam episodes generate --split test --goals 3 --count 200 --seed 300 --out episodes/test.json
+
+# SGoLAM ablations: the default agent, then each config in sgolam_cli/agents/sgolam/configs/ablations
+# (one change each, over base = "default"), on ABLATION_EPISODES; runs go to runs/ablation-<name>
+# (an unfinished one is resumed), then one table. Narrow the set with ABLATION_ARGS, e.g.
+# ABLATION_ARGS="--limit 22". The default run names its config file, so run.json records it.
+ABLATION_EPISODES ?= episodes/val.json
+ABLATION_ARGS ?=
+ABLATION_WORKERS ?= 1
+ABLATION_CONFIGS := sgolam_cli/agents/sgolam/configs/default.toml $(sort $(wildcard sgolam_cli/agents/sgolam/configs/ablations/*.toml))
+.PHONY: ablations
+ablations:
+	@for config in $(ABLATION_CONFIGS); do \
+	  name=$$(basename $$config .toml); out=runs/ablation-$$name; \
+	  resume=$$([ -f $$out/run.json ] && echo --resume); \
+	  sgolam eval $(ABLATION_EPISODES) --agent sgolam --agent-config $$config --out $$out \
+	    --workers $(ABLATION_WORKERS) $$resume $(ABLATION_ARGS); \
+	  status=$$?; [ $$status -eq 0 ] || [ $$status -eq 3 ] || exit $$status; \
+	done
+	sgolam leaderboard runs/ablation-* --sort ppl --format markdown

@@ -17,10 +17,13 @@ from rich.console import Console
 
 from sgolam_cli.errors import InputError, SgolamError
 
-app = typer.Typer(help="MultiON evaluation in MuJoCo-rendered houses, with the SGoLAM agent.",
+app = typer.Typer(help="MultiON evaluation in MuJoCo-rendered houses, with the SGoLAM agent.\n\n"
+                  "Example: sgolam eval episodes/minival.json --agent oracle --out runs/oracle",
                   no_args_is_help=True, add_completion=False, pretty_exceptions_enable=False)
-scenes_app = typer.Typer(help="Make, import and look at scenes.", no_args_is_help=True)
-episodes_app = typer.Typer(help="Generate and check MultiON episode files.", no_args_is_help=True)
+scenes_app = typer.Typer(help="Make, import and look at scenes.\n\n"
+                         "Example: sgolam scenes generate --split train --count 20 --seed 1", no_args_is_help=True)
+episodes_app = typer.Typer(help="Generate, check, export and import MultiON episode files.\n\n"
+                           "Example: sgolam episodes check episodes/val.json", no_args_is_help=True)
 app.add_typer(scenes_app, name="scenes")
 app.add_typer(episodes_app, name="episodes")
 console = Console(stderr=True)
@@ -187,23 +190,96 @@ def episodes_check(
         raise typer.Exit(2)
 
 
+
+@episodes_app.command("export")
+def episodes_export(
+    path: Path = typer.Argument(..., help="Our episode file (.json or .json.gz)."),
+    fmt: str = typer.Option("multion", "--format", help="Target layout: multion (Habitat, y up)."),
+    out_path: Path = typer.Option(..., "--out", help="File to write (.json or .json.gz)."),
+) -> None:
+    """Write episodes in the original MultiON layout: Habitat's y-up frame, 'pink' for magenta.
+
+    Example: sgolam episodes export episodes/minival.json --format multion --out minival_multion.json
+    """
+    from sgolam_cli.world.episodes import load_episodes
+    from sgolam_cli.world.multion_format import save_multion
+
+    if fmt != "multion":
+        raise InputError("--format", f"unknown episode format {fmt!r}", fix="use multion")
+    episodes = load_episodes(path).episodes
+    out.print(f"wrote {len(episodes)} episodes in MultiON's layout to {save_multion(episodes, out_path)}")
+
+
+@episodes_app.command("import")
+def episodes_import(
+    path: Path = typer.Argument(..., help="A MultiON episode file (.json or .json.gz)."),
+    fmt: str = typer.Option("multion", "--format", help="Source layout: multion (Habitat, y up)."),
+    out_path: Path = typer.Option(..., "--out", help="Our episode file to write (.json or .json.gz)."),
+    scene_map: list[str] = typer.Option(None, "--scene-map", help="MULTION_SCENE=OUR_SCENE, repeatable; the "
+                                        "left side is a scene_id or its file stem (2azQ1b91cZZ). Unmapped "
+                                        "scene ids are kept as they are."),
+    root: Path = RootOption,
+) -> None:
+    """Read a MultiON episode file into ours; the scenes must exist under --root.
+
+    Legs missing from the file (info.geodesic_distances) are computed with exact geodesics in the scene.
+
+    Example: sgolam episodes import minival_multion.json --format multion --out minival_again.json
+    Example: sgolam episodes import val_mp3d.json.gz --scene-map 2azQ1b91cZZ=val/house_0003 --out mine.json
+    """
+    from sgolam_cli.world.episode_generator import SceneSampler
+    from sgolam_cli.world.episodes import save_episodes
+    from sgolam_cli.world.multion_format import load_multion
+    from sgolam_cli.world.scene_store import load_layout, scene_xml
+
+    if fmt != "multion":
+        raise InputError("--format", f"unknown episode format {fmt!r}", fix="use multion")
+    mapping = {}
+    for pair in scene_map or []:
+        multion_id, sep, ours = pair.partition("=")
+        if not sep or not multion_id or not ours:
+            raise InputError("--scene-map", f"{pair!r} is not MULTION_SCENE=OUR_SCENE",
+                             fix="e.g. 2azQ1b91cZZ=val/house_0003")
+        mapping[multion_id] = ours
+    samplers: dict[str, SceneSampler] = {}
+
+    def legs(scene_id, start, goals, distractors):
+        if scene_id not in samplers:
+            samplers[scene_id] = SceneSampler(scene_id, load_layout(root, scene_id))
+        return samplers[scene_id].legs(start, goals, distractors)
+
+    episodes = load_multion(path, mapping, legs)
+    for scene_id in dict.fromkeys(ep.scene_id for ep in episodes):
+        scene_xml(root, scene_id)  # a clear error when a scene is missing
+    save_episodes(episodes, out_path)
+    out.print(f"wrote {len(episodes)} episodes over {len({ep.scene_id for ep in episodes})} scenes to {out_path} "
+              f"({len(samplers)} scenes needed their legs computed)")
+
+
 @app.command("eval")
 def eval_command(
     episodes: Path = typer.Argument(..., help="Episode file (.json or .json.gz)."),
-    agent: str = typer.Option("sgolam", "--agent", help="Built-in agent name or package.module:Class."),
+    agent: str = typer.Option("sgolam", "--agent", help="Built-in agent name, package.module:Class, or "
+                              "gym:module:policy (a Gymnasium-style policy, obs -> action)."),
     agent_config: Path = typer.Option(None, "--agent-config", help="The agent's config file."),
     out_dir: Path = typer.Option(None, "--out", help="Run folder (default: runs/<agent>-<episodes>)."),
     limit: int = typer.Option(None, "--limit", min=1, help="Only the first N selected episodes."),
     episode_range: str = typer.Option(None, "--episodes", help="Episode indices in the file, e.g. 0-99,120."),
     ids: str = typer.Option(None, "--ids", help="Episode ids, comma-separated."),
     scenes: str = typer.Option(None, "--scenes", help="Scene ids, comma-separated (e.g. val/house_0003)."),
-    workers: int = typer.Option(os.cpu_count() or 1, "--workers", min=1, help="Worker processes (default: cores)."),
+    workers: int = typer.Option(None, "--workers", min=1,
+                                help="Workers (default: this machine's cores, or the Ray cluster's CPUs)."),
     resume: bool = typer.Option(False, "--resume", help="Continue the run in --out, skipping finished episodes."),
+    topdown: bool = typer.Option(False, "--topdown", help="Draw DIR/topdown/<episode_id>.png of every episode."),
+    video: bool = typer.Option(False, "--video", help="Record DIR/videos/<episode_id>.mp4 of every episode."),
+    backend: str = typer.Option("local", "--backend", help="local (processes here) or ray (Ray actors)."),
+    address: str = typer.Option(None, "--address", help="Ray cluster address: auto, ray://HOST:10001 "
+                                "(default: a local Ray instance)."),
     root: Path = RootOption,
 ) -> None:
     """Evaluate an agent on every episode; writes episodes.csv, summary.csv, run.json.
 
-    Example: sgolam eval episodes/val.json --agent oracle --out runs/oracle --workers 2
+    Example: sgolam eval episodes/val.json --agent oracle --out runs/oracle --workers 2 --topdown
     """
     from sgolam_cli.sim.gl_backend import configure
 
@@ -217,7 +293,8 @@ def eval_command(
     if out_dir is None:
         out_dir = Path("runs") / f"{agent.replace(':', '.').replace('/', '.')}-{episodes.name.split('.')[0]}"
     selection = Selection.from_options(episode_range, ids, scenes, limit)
-    run = prepare(EvalRequest(episodes, agent, out_dir, root, agent_config, selection, workers, resume))
+    run = prepare(EvalRequest(episodes, agent, out_dir, root, agent_config, selection, workers, resume,
+                              topdown=topdown, video=video, backend=backend, address=address))
     totals = {m: 0.0 for m in METRICS}
     done = 0
     with Progress(TextColumn("[bold]eval"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.description}"),
@@ -273,15 +350,29 @@ def bench_command(
     episodes: Path = typer.Option(Path("episodes/minival.json"), "--episodes", help="Episodes to run on."),
     steps: int = typer.Option(1000, "--steps", min=10, help="Steps to time."),
     agent: str = typer.Option("random", "--agent", help="Agent to run (random times the task alone)."),
+    workers: str = typer.Option(None, "--workers", help="Time whole evaluations instead, with these worker "
+                                "counts, e.g. 1,2: episodes per minute and the speed-up."),
+    backends: str = typer.Option("local", "--backend", help="With --workers: local, ray, or local,ray."),
+    limit: int = typer.Option(None, "--limit", min=1, help="With --workers: the first N episodes."),
+    address: str = typer.Option(None, "--address", help="With --backend ray: the cluster (default: local Ray)."),
+    rounds: int = typer.Option(1, "--rounds", min=1, help="With --workers: run every configuration this many "
+                               "times, taking turns, and print the medians (for a shared machine)."),
     root: Path = RootOption,
 ) -> None:
     """Print speed figures of this machine: render ms per frame, task ms per step, steps per second.
 
+    With --workers, evaluate the same episodes once per backend and worker count and print
+    episodes per minute, the speed-up over the first, and whether every run's episodes.csv is the same.
+
     Example: sgolam bench --steps 2000
+    Example: sgolam bench --workers 1,2 --backend local,ray --episodes episodes/val.json --limit 20 --agent oracle
     """
     from sgolam_cli.sim.gl_backend import configure
 
     configure()
+    if workers is not None:
+        _bench_eval(episodes, root, agent, workers, backends, limit, address, rounds)
+        return
     from sgolam_cli.eval.bench import bench_loop
 
     r = bench_loop(episodes, root, steps, agent)
@@ -290,6 +381,79 @@ def bench_command(
               f"{100 * r['task_overhead']:.0f} % of a frame (target < 25 %)")
     out.print(f"agent         {r['agent_ms']:.3f} ms per step ({agent}, median)")
     out.print(f"overall       {r['steps_per_s']:.0f} steps per second over {int(r['steps'])} steps")
+
+
+def _bench_eval(episodes: Path, root: Path, agent: str, workers: str, backends: str, limit: int | None,
+                address: str | None, rounds: int) -> None:
+    import statistics
+
+    from sgolam_cli.eval.bench import bench_eval
+    from sgolam_cli.eval.evaluate import check_backend
+
+    try:
+        counts = [int(w) for w in workers.split(",")]
+    except ValueError:
+        counts = []
+    if not counts or min(counts) < 1:
+        raise InputError("--workers", f"{workers!r} is not a list of worker counts", fix="e.g. --workers 1,2")
+    names = [b.strip() for b in backends.split(",") if b.strip()]
+    for name in names:
+        check_backend(name, address if name == "ray" else None)
+    load = ", ".join(f"{x:.1f}" for x in os.getloadavg())
+    out.print(f"eval throughput of {agent} on {episodes} ({os.cpu_count()} cores, load average {load}); "
+              "each run includes starting its workers", markup=False, highlight=False)
+    out.print(f"{'round':>5} {'backend':8} {'workers':>7} {'episodes':>8} {'steps':>7} {'wall [s]':>9} "
+              f"{'episodes/min':>13} {'speed-up':>9} {'median episode [s]':>19}  episodes.csv",
+              markup=False, highlight=False)
+    configs = [(b, w) for b in names for w in counts]
+    runs = []
+    for i, r in enumerate(bench_eval(episodes, root, agent, configs, limit, address, rounds)):
+        runs.append(r)
+        same = "reference" if i == 0 else ("identical" if r["identical"] else "DIFFERENT")
+        out.print(f"{r['round'] + 1:>5} {r['backend']:8} {r['workers']:>7} {r['episodes']:>8} {r['steps']:>7} "
+                  f"{r['wall_s']:>9.1f} {r['episodes_per_min']:>13.1f} {r['speedup']:>8.2f}x "
+                  f"{r['median_episode_s']:>19.2f}  {same}", markup=False, highlight=False)
+    if rounds > 1:
+        for backend, count in configs:
+            mine = [r for r in runs if (r["backend"], r["workers"]) == (backend, count)]
+            out.print(f"{'median':>5} {backend:8} {count:>7} {'':>8} {'':>7} "
+                      f"{statistics.median(r['wall_s'] for r in mine):>9.1f} "
+                      f"{statistics.median(r['episodes_per_min'] for r in mine):>13.1f} "
+                      f"{statistics.median(r['speedup'] for r in mine):>8.2f}x", markup=False, highlight=False)
+    if not all(r["identical"] for r in runs):
+        raise typer.Exit(1)
+
+
+@app.command("show")
+def show_command(
+    run_dir: Path = typer.Argument(..., help="A run folder written by sgolam eval."),
+    episode_id: str = typer.Argument(..., help="The episode to draw, e.g. val-0003."),
+    video: bool = typer.Option(False, "--video", help="Also record its video (RGB, depth, agent map, top-down)."),
+    out_dir: Path = typer.Option(None, "--out", help="Folder for topdown/ and videos/ (default: RUN_DIR)."),
+    episodes: Path = typer.Option(None, "--episodes", help="The run's episode file, if it moved."),
+    root: Path = typer.Option(None, "--root", help="The scenes folder, if it moved (default: the run's)."),
+) -> None:
+    """Draw one episode of a finished run again, by replaying the actions the run stored.
+
+    Writes RUN_DIR/topdown/EPISODE_ID.png (and with --video RUN_DIR/videos/EPISODE_ID.mp4), and
+    checks that the replay gives the run's steps, path length, collisions and metrics.
+
+    Example: sgolam show runs/oracle val-0003 --video
+    """
+    from sgolam_cli.sim.gl_backend import configure
+
+    configure()
+    from sgolam_cli.eval.replay import show_episode
+
+    result = show_episode(run_dir, episode_id, video, out_dir, episodes, root)
+    for path in result.files:
+        out.print(f"wrote {path}")
+    for note in result.notes:
+        console.print(f"note: {note}")
+    if result.mismatches:
+        console.print("warning: the replay differs from the run (changed scenes or code?): "
+                      + "; ".join(result.mismatches))
+        raise typer.Exit(1)
 
 
 @app.command("compare")

@@ -1,8 +1,11 @@
-"""Agents by name: the built-in ones, or any class given as ``package.module:Class``."""
+"""Agents by name: the built-in ones, any class given as ``package.module:Class``, or a
+Gymnasium-style policy given as ``gym:package.module:policy``."""
 
 from __future__ import annotations
 
 import importlib
+import os
+import sys
 from pathlib import Path
 from typing import Any, Callable
 
@@ -18,7 +21,20 @@ def _random(config: Path | None) -> Any:
 def _oracle(config: Path | None) -> Any:
     from sgolam_cli.agents.baselines import OracleAgent
 
-    return OracleAgent()
+    if config is None:
+        return OracleAgent()
+    import tomllib
+
+    try:
+        values = tomllib.loads(Path(config).read_text())
+    except (OSError, tomllib.TOMLDecodeError) as e:
+        raise InputError(config, f"not a readable TOML file ({e})", fix="e.g. found_distance = 0.5") from None
+    unknown = set(values) - {"found_distance"}
+    distance = values.get("found_distance", 1.4)
+    if unknown or isinstance(distance, bool) or not isinstance(distance, (int, float)) or not 0 <= distance <= 1.5:
+        raise InputError(config, f"oracle options {values!r:.60} are not valid", field="found_distance",
+                         fix="the oracle takes one option, found_distance, in [0, 1.5] m")
+    return OracleAgent(float(distance))
 
 
 def _sgolam(config: Path | None) -> Any:
@@ -42,29 +58,58 @@ def available() -> list[str]:
     return sorted(BUILTIN)
 
 
+GYM_PREFIX = "gym:"  # gym:module:attribute is a Gymnasium-style policy (agents/gym_policy.py)
+
+
 def load_agent(spec: str, config: Path | None = None) -> Any:
-    """An agent instance from a built-in name or ``package.module:Class``."""
+    """An agent instance from a built-in name, ``package.module:Class`` or ``gym:module:policy``.
+
+    Modules are imported with the current folder on ``sys.path`` (as ``python -m`` has it), so
+    ``examples.my_agent:MyAgent`` works from a checkout's root.
+    """
     if spec in BUILTIN:
         agent = BUILTIN[spec](config)
+    elif spec.startswith(GYM_PREFIX) and ":" in spec[len(GYM_PREFIX):]:
+        from sgolam_cli.agents.gym_policy import GymPolicyAgent
+
+        target = _import_attribute(spec[len(GYM_PREFIX):])
+        policy = _create(spec, target, config) if isinstance(target, type) else target
+        if not callable(policy):
+            raise InputError("--agent", f"{spec} is a {type(policy).__name__}, not a callable policy",
+                             fix="give a function observation -> action, or a class with __call__")
+        agent = GymPolicyAgent(policy)
     elif ":" in spec:
-        module_name, _, cls_name = spec.partition(":")
-        try:
-            module = importlib.import_module(module_name)
-        except Exception as e:  # an import of user code can fail in any way
-            raise InputError("--agent", f"cannot import {module_name!r}: {type(e).__name__}: {e}",
-                             fix="check the module path and that it is importable from here") from None
-        cls = getattr(module, cls_name, None)
-        if cls is None:
-            raise InputError("--agent", f"module {module_name!r} has no {cls_name!r}")
-        try:
-            agent = cls(config) if config is not None else cls()
-        except Exception as e:
-            raise InputError("--agent", f"{spec} could not be created: {type(e).__name__}: {e}") from None
+        agent = _create(spec, _import_attribute(spec), config)
     else:
         raise InputError("--agent", f"unknown agent {spec!r}",
-                         fix="use one of " + ", ".join(available()) + " or package.module:Class")
+                         fix="use one of " + ", ".join(available()) + ", package.module:Class or gym:module:policy")
     for method in ("reset", "act"):
         if not callable(getattr(agent, method, None)):
             raise InputError("--agent", f"{spec} has no {method}() method",
                              fix="implement reset(task_info) and act(observations) -> action")
     return agent
+
+
+def _import_attribute(spec: str) -> Any:
+    """The object named by ``module:attribute``, imported with the current folder importable."""
+    module_name, _, name = spec.partition(":")
+    cwd = os.getcwd()
+    if cwd not in sys.path and "" not in sys.path:
+        sys.path.insert(0, cwd)
+    try:
+        module = importlib.import_module(module_name)
+    except Exception as e:  # an import of user code can fail in any way
+        raise InputError("--agent", f"cannot import {module_name!r}: {type(e).__name__}: {e}",
+                         fix="check the module path and that it is importable from here") from None
+    target = getattr(module, name, None)
+    if target is None:
+        raise InputError("--agent", f"module {module_name!r} has no {name!r}")
+    return target
+
+
+def _create(spec: str, factory: Any, config: Path | None) -> Any:
+    """factory(config), or factory() without a config, with creation errors as bad input."""
+    try:
+        return factory(config) if config is not None else factory()
+    except Exception as e:
+        raise InputError("--agent", f"{spec} could not be created: {type(e).__name__}: {e}") from None

@@ -1,11 +1,17 @@
-"""Benchmarks of the whole loop: rendering, the task's own work per step, steps per second."""
+"""Benchmarks: the loop (rendering, the task's own work per step, steps per second) and whole
+evaluations (episodes per minute with 1, 2... workers, local or on Ray)."""
 
 from __future__ import annotations
 
+import shutil
+import tempfile
 import time
+from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import numpy as np
+import pandas as pd
 
 from sgolam_cli.agents.registry import load_agent
 from sgolam_cli.task.multion import MultiONTask
@@ -62,3 +68,51 @@ def bench_loop(episodes_path: Path, root: Path, steps: int = 1000, agent_spec: s
     return {"steps": float(steps), "render_ms": render_ms, "task_ms": task_ms,
             "agent_ms": float(np.median(agent_times)) * 1e3, "task_overhead": task_ms / render_ms,
             "steps_per_s": steps / total}
+
+
+def bench_eval(episodes_path: Path, root: Path, agent_spec: str, configs: list[tuple[str, int]],
+               limit: int | None = None, address: str | None = None, rounds: int = 1) -> Iterator[dict[str, Any]]:
+    """Evaluate the same episodes once per (backend, workers), ``rounds`` times over, timing each run.
+
+    Each run goes through ``prepare``/``execute`` exactly as ``sgolam eval`` does, into a
+    temporary folder, so its time includes starting the workers (and Ray). The configurations
+    take turns (1, 2, 1, 2...), so on a shared machine a change of load hits them alike. Yields
+    one row per run as it finishes: ``round``, ``wall_s``, ``episodes_per_min``, ``speedup`` over
+    the first configuration of the same round, ``median_episode_s`` (per-episode wall time in the
+    workers) and ``identical`` (whether its episodes.csv equals the very first run's, byte for byte).
+    """
+    reference: bytes | None = None
+    for round_ in range(rounds):
+        first: dict[str, Any] | None = None
+        for backend, workers in configs:
+            row, table = timed_eval(episodes_path, root, agent_spec, backend, workers, limit, address)
+            row["round"] = round_
+            first = first or row
+            reference = table if reference is None else reference
+            row["speedup"] = row["episodes_per_min"] / first["episodes_per_min"]
+            row["identical"] = table == reference
+            yield row
+
+
+def timed_eval(episodes_path: Path, root: Path, agent_spec: str, backend: str, workers: int,
+               limit: int | None, address: str | None) -> tuple[dict[str, Any], bytes]:
+    """One whole evaluation into a temporary folder: its timing row and its episodes.csv."""
+    from sgolam_cli.eval.evaluate import EvalRequest, execute, prepare
+    from sgolam_cli.eval.selection import Selection
+
+    folder = Path(tempfile.mkdtemp(prefix="sgolam-bench-"))
+    try:
+        req = EvalRequest(episodes_path, agent_spec, folder / "run", root, selection=Selection(limit=limit),
+                          workers=workers, backend=backend, address=address)
+        run = prepare(req)
+        start = time.perf_counter()
+        execute(run)
+        wall = time.perf_counter() - start
+        table = (folder / "run" / "episodes.csv").read_bytes()
+        timing = pd.read_csv(folder / "run" / "timing.csv")
+    finally:
+        shutil.rmtree(folder, ignore_errors=True)
+    n = len(timing)
+    return {"backend": backend, "workers": workers, "episodes": n, "wall_s": wall,
+            "episodes_per_min": 60.0 * n / wall, "median_episode_s": float(timing["wall_time_s"].median()),
+            "steps": int(timing["steps"].sum())}, table

@@ -1,4 +1,11 @@
-"""`sgolam eval`: load episodes, run an agent on them, write the run folder."""
+"""`sgolam eval`: load episodes, run an agent on them, write the run folder.
+
+``prepare`` checks every input before any work starts (episodes, scenes, agent, backend, the run
+folder, resume compatibility); ``execute`` runs what is left on the chosen backend and writes
+each finished episode at once: its pictures (``topdown/``, ``videos/``, each written whole under
+a temporary name, then renamed), then its line in ``results.jsonl``, so a logged episode always
+has its files, and a killed run resumes from the lines it kept.
+"""
 
 from __future__ import annotations
 
@@ -32,8 +39,15 @@ class EvalRequest:
     root: Path = Path("scenes")
     agent_config: Path | None = None
     selection: Selection = Selection()
-    workers: int = 1
+    workers: int | None = 1  # None: the machine's cores (local) or the Ray cluster's CPUs (ray)
     resume: bool = False
+    topdown: bool = False
+    video: bool = False
+    backend: str = "local"
+    address: str | None = None  # of a Ray cluster
+
+
+BACKENDS = ("local", "ray")
 
 
 def _versions() -> dict[str, str]:
@@ -66,11 +80,15 @@ def run_metadata(req: EvalRequest, episode_set: EpisodeSet, selected: int) -> di
         "agent_config_text": config_text,
         "agent_config_sha256": hashlib.sha256(config_text.encode()).hexdigest(),
         "episodes_file": episode_set.path,
+        "episodes_file_resolved": str(Path(episode_set.path).resolve()),
         "episodes_sha256": episode_set.sha256,
         "episodes_selected": selected,
         "selection": req.selection.describe(),
         "seeds": [e.seed for e in episode_set.episodes[:selected]],
         "scenes_root": str(req.root),
+        "scenes_root_resolved": str(Path(req.root).resolve()),
+        "backend": req.backend,
+        "pictures": {"topdown": req.topdown, "video": req.video},
         "versions": _versions(),
         "git_commit": _git_commit(),
         "gl_backend": os.environ.get("MUJOCO_GL", ""),
@@ -113,6 +131,26 @@ def check_resumable(out_dir: Path, meta: dict[str, Any]) -> None:
                          fix="resume with the same inputs, or start a new run with another --out")
 
 
+def check_backend(backend: str, address: str | None) -> None:
+    """Refuse an unknown backend, an address without Ray, and Ray when it is not installed."""
+    if backend not in BACKENDS:
+        raise InputError("--backend", f"unknown backend {backend!r}", fix="use one of " + ", ".join(BACKENDS))
+    if address and backend != "ray":
+        raise InputError("--address", "is the address of a Ray cluster", fix="add --backend ray, or drop --address")
+    if backend == "ray":
+        from sgolam_cli.eval.ray_backend import import_ray
+
+        import_ray()
+
+
+def write_file(path: Path, data: bytes) -> None:
+    """Write a whole file or nothing: into a temporary name beside it, then renamed."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    part = path.with_name(path.name + ".part")
+    part.write_bytes(data)
+    os.replace(part, path)
+
+
 @dataclass
 class PreparedRun:
     """A run whose inputs are checked and whose folder is ready: nothing left to fail on input."""
@@ -133,6 +171,11 @@ def prepare(req: EvalRequest) -> PreparedRun:
 
     from sgolam_cli.agents.registry import load_agent
 
+    check_backend(req.backend, req.address)
+    if req.video:
+        from sgolam_cli.eval.video import check_video_writer
+
+        check_video_writer()
     episode_set = load_episodes(req.episodes, req.root)
     load_agent(req.agent, req.agent_config)
     selected = req.selection.apply(episode_set.episodes, req.episodes)
@@ -159,11 +202,19 @@ def execute(run: PreparedRun, on_done: Callable[[dict[str, Any]], None] = lambda
     """Run every episode still to do, appending each to the log; returns the summary table."""
     req = run.req
     log = ResultsLog(req.out_dir)
+    for leftover in req.out_dir.glob("*/*.part"):  # pictures a killed run was writing
+        leftover.unlink(missing_ok=True)
 
     def finished(outcome: EpisodeOutcome) -> None:
+        for name, data in outcome.files.items():  # pictures first: a logged row has its files
+            write_file(req.out_dir / name, data)
         row = outcome_row(outcome, req.agent)
         log.append(row, outcome.error)
         on_done(row)
 
-    run_all(RunSpec(req.root, req.agent, req.agent_config), run.todo, req.workers, finished)
+    spec = RunSpec(req.root, req.agent, req.agent_config, topdown=req.topdown, video=req.video)
+    workers = req.workers
+    if workers is None and req.backend == "local":
+        workers = os.cpu_count() or 1
+    run_all(spec, run.todo, workers, finished, req.backend, req.address)
     return write_tables(req.out_dir, log.rows())

@@ -3,7 +3,8 @@
 ``episodes.csv`` holds only what the agent and the episodes determine, so the same run twice
 gives byte-identical files that a regression diff can compare; wall-clock times, which vary
 from run to run, go to ``timing.csv`` beside it. While a run goes on, every finished episode is
-appended to ``results.jsonl`` at once (one flushed line each), so a killed run keeps whole rows.
+appended to ``results.jsonl`` at once (one flushed line each), so a killed run keeps whole rows;
+each line also carries the episode's actions, from which ``sgolam show`` replays it.
 """
 
 from __future__ import annotations
@@ -31,7 +32,11 @@ RESULTS_FILE = "results.jsonl"
 
 
 def outcome_row(outcome: EpisodeOutcome, agent: str) -> dict[str, Any]:
-    """One results line: the episodes.csv columns plus the file index and wall time."""
+    """One results line: the episodes.csv columns plus the file index, wall time and actions.
+
+    The actions (one digit per step, see ``runner.encode_actions``) are all ``sgolam show`` needs
+    to replay the episode: the task is deterministic, so they give back the whole trajectory.
+    """
     rec = outcome.record
     m = rec.metrics
     geodesic = float(sum(rec.legs))
@@ -43,6 +48,7 @@ def outcome_row(outcome: EpisodeOutcome, agent: str) -> dict[str, Any]:
         "goals_found": len(rec.found_at), "end_reason": rec.end_reason, "collisions": rec.collisions,
         "geodesic_euclidean_ratio": round(geodesic / rec.euclidean_distance, 6) if rec.euclidean_distance else 0.0,
         "wall_time_s": round(outcome.wall_time_s, 4),
+        "actions": outcome.actions,
     }
 
 
@@ -54,8 +60,13 @@ class ResultsLog:
         self.errors = out_dir / "errors.log"
 
     def append(self, row: dict[str, Any], error: str = "") -> None:
-        with open(self.path, "a") as f:
-            f.write(json.dumps(row, sort_keys=True) + "\n")
+        line = json.dumps(row, sort_keys=True) + "\n"
+        with open(self.path, "a+b") as f:
+            if f.tell() > 0:  # a line cut by a crash must not swallow the next one
+                f.seek(-1, os.SEEK_END)
+                if f.read(1) != b"\n":
+                    line = "\n" + line
+            f.write(line.encode())
             f.flush()
             os.fsync(f.fileno())
         if error:

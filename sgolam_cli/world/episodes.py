@@ -138,6 +138,21 @@ def scene_dir(scenes_root: str | Path, scene_id: str) -> Path:
 def load_episodes(path: str | Path, scenes_root: str | Path | None = None) -> EpisodeSet:
     """Load and validate an episode file; with scenes_root, also check that every scene exists."""
     path = Path(path)
+    raw, doc = read_document(path)
+    episodes = parse_episodes(doc, str(path))
+    if scenes_root is not None:
+        for i, ep in enumerate(episodes):
+            xml = scene_dir(scenes_root, ep.scene_id) / "scene.xml"
+            if not xml.is_file():
+                raise InputError(path, f"scene {ep.scene_id!r} not found (no {xml})",
+                                 field=f"episodes[{i}].scene_id",
+                                 fix="generate it with `sgolam scenes generate` or pass --root")
+    return EpisodeSet(str(path), tuple(episodes), hashlib.sha256(raw).hexdigest())
+
+
+def read_document(path: str | Path) -> tuple[bytes, Any]:
+    """The bytes of a JSON file (gzip-compressed or not) and the document they hold."""
+    path = Path(path)
     try:
         raw = path.read_bytes()
     except FileNotFoundError:
@@ -151,16 +166,16 @@ def load_episodes(path: str | Path, scenes_root: str | Path | None = None) -> Ep
         raise InputError(path, f"truncated or corrupt gzip data ({e})", fix="regenerate or re-download it") from None
     except (json.JSONDecodeError, UnicodeDecodeError) as e:
         raise InputError(path, f"not valid JSON ({e})", fix="regenerate it with `sgolam episodes generate`") from None
-    parser = _EpisodeParser(str(path))
-    episodes = parser.document(doc)
-    if scenes_root is not None:
-        for i, ep in enumerate(episodes):
-            xml = scene_dir(scenes_root, ep.scene_id) / "scene.xml"
-            if not xml.is_file():
-                raise InputError(path, f"scene {ep.scene_id!r} not found (no {xml})",
-                                 field=f"episodes[{i}].scene_id",
-                                 fix="generate it with `sgolam scenes generate` or pass --root")
-    return EpisodeSet(str(path), tuple(episodes), hashlib.sha256(raw).hexdigest())
+    return raw, doc
+
+
+def parse_episodes(doc: Any, source: str) -> list[Episode]:
+    """Validates an episode document (the parsed JSON of an episode file) field by field.
+
+    Raises:
+        InputError: naming ``source``, the field at fault and the fix.
+    """
+    return _EpisodeParser(source).document(doc)
 
 
 class _EpisodeParser:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+from pathlib import Path
 import tomllib
 
 import pytest
@@ -52,7 +53,7 @@ def test_unknown_section_is_refused():
 
 @pytest.mark.parametrize("section, key, value, message", [
     ("policy", "frontier_rule", "random", r"unknown value 'random'.*largest, nearest, utility"),
-    ("planner", "planner", "dijkstra", r"use one of: dstar_lite, astar"),
+    ("planner", "planner", "wavefront", r"use one of: dstar_lite, astar, dijkstra"),
     ("mapping", "occupancy_update", "max", r"use one of: sticky, logodds"),
     ("goals", "min_component", 0, r"out of range.*>= 1"),
     ("goals", "epsilon", 0.9, r"out of range.*<= 0.5"),
@@ -89,3 +90,33 @@ def test_to_dict_round_trips():
 
 def test_ints_are_accepted_for_floats():
     assert config_from_dict({"policy": {"found_distance": 1}}).policy.found_distance == 1.0
+
+
+def test_a_file_can_start_from_a_base_and_change_a_few_keys(tmp_path):
+    one = tmp_path / "one.toml"
+    one.write_text('base = "default"\n[goals]\ncache_all_colours = false\n')
+    two = tmp_path / "two.toml"
+    two.write_text('base = "one.toml"\n[planner]\nplanner = "astar"\n')
+    config, default = load_config(two), load_config("default")
+    assert config.planner.planner == "astar" and not config.goals.cache_all_colours
+    assert config.mapping == default.mapping and config.policy == default.policy
+    assert config.planner.downsample == default.planner.downsample
+
+
+def test_bad_bases_are_refused(tmp_path):
+    loop = tmp_path / "loop.toml"
+    loop.write_text('base = "loop.toml"\n')
+    with pytest.raises(InputError, match="cycle"):
+        load_config(loop)
+    number = tmp_path / "number.toml"
+    number.write_text("base = 3\n")
+    with pytest.raises(InputError, match="base must be a string"):
+        load_config(number)
+
+
+def test_shipped_ablations_load_and_differ_from_their_base_in_one_place():
+    folder = Path(__file__).resolve().parents[2] / "sgolam_cli" / "agents" / "sgolam" / "configs" / "ablations"
+    for path in sorted(folder.glob("*.toml")):
+        config, base = load_config(path).to_dict(), load_config("default").to_dict()
+        changed = [(s, k) for s in config for k in config[s] if config[s][k] != base[s][k]]
+        assert len(changed) == 1, (path.name, changed)

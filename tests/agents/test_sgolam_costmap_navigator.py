@@ -26,17 +26,48 @@ def small_map() -> OccupancyMap:
     return occupancy
 
 
-def test_one_occupied_cell_blocks_its_inflated_coarse_neighbourhood():
+def test_a_planning_cell_is_blocked_when_its_centre_is_within_the_inflation_of_an_occupied_cell():
     occupancy = small_map()
-    occupancy.evidence[30, 30] = 1.0
+    occupancy.evidence[30, 30] = 1.0  # the square x, y in [-0.05, 0.05] m
     costmap = CostMap(PlannerConfig(downsample=2, obstacle_inflation=0.1, unknown_cost=2.0), occupancy.frame)
     rows, cols = costmap.refresh(occupancy, *EVERYTHING)
-    # Inflated: map cells 29..31 in both axes, i.e. planning cells 14..15.
-    assert np.argwhere(costmap.blocked).tolist() == [[14, 14], [14, 15], [15, 14], [15, 15]]
-    assert np.isinf(costmap.cost[14:16, 14:16]).all()
+    # Planning centres sit on map-cell corners: (15, 15) at map (30.5, 30.5) touches the square;
+    # (14, 15) and (15, 14) are 0.1 m from it; (14, 14) is 0.14 m away, (16, 15) 0.2 m.
+    assert np.argwhere(costmap.blocked).tolist() == [[14, 15], [15, 14], [15, 15]]
     assert (costmap.cost[~costmap.blocked] == 1.0).all()  # known free
     assert len(rows) == 30 * 30  # every cell went from unknown (2.0) to something else
     assert costmap.refresh(occupancy, *EVERYTHING)[0].size == 0  # nothing changed since
+
+
+def test_at_full_resolution_the_rule_is_the_entrys_one_cell_dilation():
+    occupancy = small_map()
+    occupancy.evidence[30, 30] = 1.0
+    costmap = CostMap(PlannerConfig(downsample=1, obstacle_inflation=0.1), occupancy.frame)
+    costmap.refresh(occupancy, *EVERYTHING)
+    assert np.argwhere(costmap.blocked).tolist() == [[r, c] for r in (29, 30, 31) for c in (29, 30, 31)]
+
+
+def test_coarsening_keeps_a_door_open():
+    occupancy = small_map()
+    occupancy.evidence[:, 30] = 1.0  # a wall at x = 0 with a 0.8 m door: rows 26..33 open
+    occupancy.evidence[26:34, 30] = 0.0
+    costmap = CostMap(PlannerConfig(downsample=2, obstacle_inflation=0.1), occupancy.frame)
+    costmap.refresh(occupancy, *EVERYTHING)
+    assert not costmap.blocked[13:17, 15].all()  # the door's planning cells: some stay open
+    assert costmap.blocked[:12, 15].all() and costmap.blocked[18:, 15].all()
+
+
+def test_soft_inflation_adds_cost_that_falls_to_nothing_at_its_radius():
+    occupancy = small_map()
+    occupancy.evidence[:, 30] = 1.0  # a wall: its square spans x in [-0.05, 0.05] m
+    config = PlannerConfig(downsample=1, obstacle_inflation=0.1, inflation_cost_radius=0.3, inflation_cost=4.0)
+    costmap = CostMap(config, occupancy.frame)
+    costmap.refresh(occupancy, *EVERYTHING)
+    row = costmap.cost[30]
+    assert np.isinf(row[29:32]).all()  # within 0.1 m of the square: 0.05 m from it
+    # Clearance 0.15, 0.25 m: the levels (0.1, 0.2] and (0.2, 0.3] cost 4 and 2 extra; 0.35 m: nothing.
+    assert row[32] == row[28] == 5.0 and row[33] == row[27] == 3.0
+    assert row[34] == row[26] == 1.0
 
 
 def test_unknown_cells_cost_unknown_cost_and_changes_are_reported_once():
@@ -45,8 +76,8 @@ def test_unknown_cells_cost_unknown_cost_and_changes_are_reported_once():
     assert (costmap.cost == 3.0).all()
     occupancy.mark_occupied(0.0, 0.0)
     rows, cols = costmap.refresh(occupancy, *occupancy.take_dirty())
-    # Map cell (30, 30) inflated to 29..31: planning cells 14 and 15 in each axis.
-    assert set(zip(rows.tolist(), cols.tolist())) == {(14, 14), (14, 15), (15, 14), (15, 15)}
+    # Map cell (30, 30): the planning cells whose centres are within 0.1 m of its square.
+    assert set(zip(rows.tolist(), cols.tolist())) == {(14, 15), (15, 14), (15, 15)}
     assert costmap.refresh(occupancy, *occupancy.take_dirty())[0].size == 0
 
 
@@ -104,6 +135,16 @@ def test_navigator_starts_from_the_nearest_open_cell_when_the_agent_is_inside_in
     assert next(navigator.walk()) == navigator.start
 
 
+@pytest.mark.parametrize("planner", ["dstar_lite", "astar"])
+def test_navigator_with_several_goal_cells_ends_at_the_cheapest_to_reach(planner):
+    occupancy, costmap, navigator = plan_through_wall(planner)
+    near, far = (26, 10), (3, 25)
+    navigator.set_target(far, (far, near))
+    assert navigator.plan(25.0, 5.0, (0, 30, 0, 30))
+    assert list(navigator.walk())[-1] == near
+    assert navigator.goal_cells == (far, near)
+
+
 def test_navigator_window_grows_with_the_known_area():
     occupancy = OccupancyMap(MappingConfig(map_size=200), CAMERA)
     costmap = CostMap(PlannerConfig(window_margin=1.0), occupancy.frame)
@@ -116,3 +157,16 @@ def test_navigator_window_grows_with_the_known_area():
     assert navigator.plan(50.0, 50.0, (48, 52, 48, 80))  # the known area outgrew the window
     assert navigator.rebuilds == 2
     assert math.isfinite(len(list(navigator.walk())))
+
+
+def test_tight_cells_are_those_within_the_sight_clearance():
+    occupancy = small_map()
+    occupancy.evidence[:, 30] = 1.0
+    for sight in (0.0, 0.2, 0.25):  # none, a level's radius (reused), and one of its own
+        config = PlannerConfig(downsample=1, obstacle_inflation=0.1, inflation_cost_radius=0.3,
+                               inflation_cost=4.0, sight_clearance=sight)
+        costmap = CostMap(config, occupancy.frame)
+        costmap.refresh(occupancy, *EVERYTHING)
+        expected = {0.0: (29, 32), 0.2: (28, 33), 0.25: (27, 34)}[sight]  # columns, half-open
+        assert np.flatnonzero(costmap.tight[30]).tolist() == list(range(*expected))
+        assert (costmap.tight >= costmap.blocked).all()

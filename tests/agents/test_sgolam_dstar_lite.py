@@ -1,7 +1,9 @@
-"""D* Lite and A* against an independent shortest path (scipy's Dijkstra on the same graph)."""
+"""D* Lite, A* and the field planner against an independent shortest path (scipy's Dijkstra on
+the same graph, built here cell by cell)."""
 
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -9,9 +11,12 @@ import pytest
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
-from sgolam_cli.agents.sgolam.dstar_lite import AStar, DStarLite, benchmark, house_grid
+from sgolam_cli.agents.sgolam.dstar_lite import AStar, DStarLite, FieldPlanner, benchmark, house_grid
 
-PLANNERS = [DStarLite, AStar]
+SETTLED_DSTAR = functools.partial(DStarLite, settle=True)
+EAGER_FIELD = functools.partial(FieldPlanner, refresh_interval=1)  # recomputes after any change
+PLANNERS = [DStarLite, AStar, SETTLED_DSTAR, EAGER_FIELD]
+PLANNER_IDS = ["dstar_lite", "astar", "dstar_lite_settled", "field"]
 TOLERANCE = 2e-4  # integer edge costs: sqrt 2 is 1.4142, floored per edge
 
 
@@ -63,7 +68,7 @@ def agrees(value: float, truth: float) -> bool:
     return (math.isinf(value) and math.isinf(truth)) or value == pytest.approx(truth, rel=TOLERANCE)
 
 
-@pytest.mark.parametrize("planner", PLANNERS)
+@pytest.mark.parametrize("planner", PLANNERS, ids=PLANNER_IDS)
 def test_first_plan_matches_dijkstra_on_random_grids(planner):
     rng = np.random.default_rng(7)
     for _ in range(60):
@@ -82,7 +87,7 @@ def test_first_plan_matches_dijkstra_on_random_grids(planner):
             assert search.path() == []
 
 
-@pytest.mark.parametrize("planner", PLANNERS)
+@pytest.mark.parametrize("planner", PLANNERS, ids=PLANNER_IDS)
 def test_replans_match_dijkstra_after_cells_change_and_the_start_moves(planner):
     rng = np.random.default_rng(11)
     for _ in range(40):
@@ -104,6 +109,45 @@ def test_replans_match_dijkstra_after_cells_change_and_the_start_moves(planner):
             assert agrees(search.cost_to_goal(), truth)
             if math.isfinite(truth):
                 assert_valid_path(search.path(), cost, truth)
+
+
+@pytest.mark.parametrize("planner", PLANNERS, ids=PLANNER_IDS)
+def test_several_goals_end_at_the_cheapest(planner):
+    rng = np.random.default_rng(5)
+    for _ in range(40):
+        cost = random_grid(rng)
+        start = random_open_cell(rng, cost)
+        goals = list({random_open_cell(rng, cost) for _ in range(3)})
+        search = planner(cost, start, goals)
+        reachable = search.compute()
+        truth = min(reference(cost, goal)[start] for goal in goals)
+        assert reachable == math.isfinite(truth)
+        assert agrees(search.cost_to_goal(), truth)
+        if reachable:
+            path = search.path()
+            assert path[0] == start and path[-1] in goals
+            assert_valid_path(path, cost, truth)
+
+
+def test_the_field_planner_searches_again_only_when_its_path_is_blocked():
+    cost = house_grid(60, seed=3)
+    cells = np.argwhere(np.isfinite(cost))
+    start, goal = tuple(int(v) for v in cells[0]), tuple(int(v) for v in cells[-1])
+    search = FieldPlanner(cost, start, goal, refresh_interval=100)
+    search.compute()
+    path = search.path()
+    far = next((int(r), int(c)) for r, c in cells if min(abs(int(r) - pr) + abs(int(c) - pc) for pr, pc in path) > 3)
+    search.update_cells(np.array([far[0]]), np.array([far[1]]), np.array([np.inf]))  # off the path
+    for cell in path[1:4]:
+        search.move_start(cell)
+        assert search.compute() and search.path()[0] == cell
+    assert search.searches == 1
+    row, col = path[10]
+    cost[row, col] = np.inf  # on the path: search again at once
+    search.update_cells(np.array([row]), np.array([col]), np.array([np.inf]))
+    assert search.compute() and search.searches == 2
+    assert agrees(search.cost_to_goal(), reference(cost, goal)[path[3]])
+    assert (row, col) not in search.path()
 
 
 def test_walking_the_path_needs_no_new_expansions():
@@ -150,7 +194,7 @@ def test_unchanged_costs_do_nothing_and_bad_costs_are_refused():
 def test_a_blocked_goal_is_unreachable():
     cost = np.ones((6, 6))
     cost[5, 5] = np.inf
-    for planner in PLANNERS:
+    for planner in PLANNERS + [FieldPlanner]:
         search = planner(cost, (0, 0), (5, 5))
         assert not search.compute()
         assert search.path() == [] and math.isinf(search.cost_to_goal())

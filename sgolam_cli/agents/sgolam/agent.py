@@ -24,7 +24,7 @@ from typing import Any
 
 import numpy as np
 
-from sgolam_cli.agents.base import CATEGORY_RGB, FOUND, TURN_LEFT, TURN_RIGHT, TaskInfo
+from sgolam_cli.agents.base import CATEGORY_RGB, FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT, TaskInfo
 from sgolam_cli.agents.sgolam.camera import PinholeCamera, Pose
 from sgolam_cli.agents.sgolam.config import SGoLAMConfig, load_config
 from sgolam_cli.agents.sgolam.costmap import CostMap
@@ -32,12 +32,14 @@ from sgolam_cli.agents.sgolam.frontier import FrontierChoice, choose_frontier, r
 from sgolam_cli.agents.sgolam.goals import GoalLocalizer
 from sgolam_cli.agents.sgolam.mapping import OccupancyMap
 from sgolam_cli.agents.sgolam.navigator import Navigator
-from sgolam_cli.agents.sgolam.policy import choose_waypoint, collided, recovery_actions, steer, visible_prefix
+from sgolam_cli.agents.sgolam.policy import (choose_waypoint, collided, heading_number, recovery_actions, steer,
+                                             steer_around, visible_prefix)
 from sgolam_cli.agents.sgolam.profiling import StepProfiler
 
 SECTIONS = ("mapping", "goals", "costmap", "frontier", "planner", "policy")
 _GOAL_RETRY_STEPS = 20  # after an unreachable goal plan, explore this long before trying again
 _GOAL_SELF_CLEARANCE = 0.3  # [m] a cylinder's radius (0.15) plus a cell or so of its own points
+_SAME_PLACE = 0.01  # [m] blocked headings are forgotten once the agent has moved this far
 
 
 class SGoLAMAgent:
@@ -73,11 +75,15 @@ class SGoLAMAgent:
         self._frontier_offset = (0, 0)
         self._mode: str | None = None  # "goal", "frontier", "wander" or None
         self._anchor: tuple[float, float] | None = None  # the estimate the goal target was made from
+        self._failed_goal_cells: set[tuple[int, int]] = set()  # reached, but FOUND did not fire
         self._goal_retry_step = 0
         self._goal_id: int | None = None
         self._previous_action: int | None = None
         self._previous_pose: Pose | None = None
         self._step = 0
+        self._turn = math.radians(task_info.turn_angle_deg)
+        self._blocked_headings: set[int] = set()  # headings a MOVE_FORWARD was blocked along, here
+        self._blocked_at: tuple[float, float] | None = None
 
     def act(self, observations: dict[str, Any]) -> int:
         """Returns the action for one step's observations."""
@@ -113,6 +119,7 @@ class SGoLAMAgent:
             self._drop_target()
             self._excluded[:] = False
             self._goal_retry_step = 0
+            self._failed_goal_cells = set()
         estimate = self.goals.goal_map.estimate(goal_id)
         if estimate is not None and self._goal_is_found(pose, estimate):
             self._drop_target()
@@ -121,6 +128,13 @@ class SGoLAMAgent:
         if self._sweep_left > 0:
             self._sweep_left -= 1
             return TURN_LEFT
+        if policy.collision_memory:
+            if self._blocked_at is not None and math.dist(self._blocked_at, (pose.x, pose.y)) > _SAME_PLACE:
+                self._blocked_headings.clear()
+                self._blocked_at = None
+            if bumped:
+                self._blocked_headings.add(heading_number(pose.yaw, self._turn))
+                self._blocked_at = (pose.x, pose.y)
         if bumped:
             self._queue = deque(recovery_actions(self._recovery_side, policy.recovery_turns, policy.recovery_forwards))
         if self._queue:
@@ -133,21 +147,30 @@ class SGoLAMAgent:
         """Within found_distance; optionally also in sight over the occupancy map, so that a goal
         just behind a wall (close, but far by path) is not called."""
         policy = self.config.policy
-        distance = pose.distance_to(*estimate)
-        if distance > policy.found_distance:
+        if pose.distance_to(*estimate) > policy.found_distance:
             return False
-        if not policy.found_requires_line_of_sight or distance <= _GOAL_SELF_CLEARANCE:
+        if not policy.found_requires_line_of_sight:
             return True
-        # Stop short of the estimate: the last stretch is the goal's own occupied cells.
-        shorter = (distance - _GOAL_SELF_CLEARANCE) / distance
-        end = (pose.x + (estimate[0] - pose.x) * shorter, pose.y + (estimate[1] - pose.y) * shorter)
-        frame = self.occupancy.frame
-        rows, cols = self.occupancy.window_around(pose.x, pose.y, int(math.ceil(distance / frame.cell_size)) + 1)
-        start_row, start_col = frame.to_cell(pose.x, pose.y)
-        end_row, end_col = frame.to_index(*end)
-        blocked = self.occupancy.evidence[rows, cols] > 0
-        origin = (float(start_row) - rows.start, float(start_col) - cols.start)
-        return visible_prefix(origin, [(int(end_row) - rows.start, int(end_col) - cols.start)], blocked) == 1
+        return bool(self._sees_goal(np.array([[pose.x, pose.y]]), estimate)[0])
+
+    def _sees_goal(self, points: np.ndarray, estimate: tuple[float, float]) -> np.ndarray:
+        """Returns, for (k, 2) start-frame points [m], whether no occupied map cell lies on the
+        straight line to the goal estimate, stopping _GOAL_SELF_CLEARANCE short of it (the last
+        stretch is the goal's own cells)."""
+        frame, evidence = self.occupancy.frame, self.occupancy.evidence
+        goal = np.asarray(estimate, float)
+        offsets = goal - points
+        lengths = np.hypot(offsets[:, 0], offsets[:, 1])
+        usable = np.maximum(lengths - _GOAL_SELF_CLEARANCE, 0.0)
+        samples = int(math.ceil(usable.max(initial=0.0) / (frame.cell_size / 2))) + 1
+        fractions = np.linspace(0.0, 1.0, samples)[None, :] * (usable / np.maximum(lengths, 1e-9))[:, None]
+        xs = points[:, :1] + offsets[:, :1] * fractions
+        ys = points[:, 1:] + offsets[:, 1:] * fractions
+        rows, cols = frame.to_index(xs, ys)
+        inside = frame.inside(rows, cols)
+        hits = ~inside
+        hits[inside] = evidence[rows[inside], cols[inside]] > 0
+        return ~hits.any(axis=1)
 
     def _drop_target(self) -> None:
         self._mode = None
@@ -158,18 +181,16 @@ class SGoLAMAgent:
     # Goal navigation.
 
     def _go_to_goal(self, pose: Pose, estimate: tuple[float, float]) -> int:
-        costmap, tolerance = self.costmap, math.radians(self.config.policy.heading_tolerance_deg)
+        costmap = self.costmap
         target = self.navigator.target
         stale = (self._mode != "goal" or self._anchor is None or target is None
                  or math.dist(self._anchor, estimate) > costmap.cell_size / 2 or not costmap.passable(*target))
         if stale:
-            row, col = self._planning_cell(*estimate)
-            reach = int(math.ceil(self.config.policy.found_distance / costmap.cell_size)) + 1
-            cell = costmap.nearest_passable(row, col, reach)
-            if cell is None:
-                return steer(pose, estimate, tolerance)  # nothing open near it: head straight at it
+            targets = self._goal_targets(estimate)
+            if targets is None:
+                return self._steer(pose, estimate)  # nothing open near it: head straight at it
             self._drop_target()
-            self.navigator.set_target(cell)
+            self.navigator.set_target(*targets)
             self._mode, self._anchor = "goal", estimate
         planned = self._waypoint(pose)
         if planned is None:
@@ -177,7 +198,60 @@ class SGoLAMAgent:
             self._goal_retry_step = self._step + _GOAL_RETRY_STEPS
             return self._explore(pose)
         point, arrived = planned
-        return steer(pose, estimate if arrived else point, tolerance)
+        if arrived and self.config.policy.found_requires_line_of_sight and len(self.navigator.goal_cells) > 1:
+            # At a goal cell, yet FOUND did not fire: from here the goal is out of sight after
+            # all (its cell's centre saw past a corner). Drop the cells around and plan on,
+            # rather than steer straight at a goal behind a wall.
+            self._failed_goal_cells |= self._cells_around(self.navigator.start or self.navigator.target)
+            self._drop_target()
+            targets = self._goal_targets(estimate)
+            if targets is not None:
+                self.navigator.set_target(*targets)
+                self._mode, self._anchor = "goal", estimate
+                planned = self._waypoint(pose)
+                if planned is not None and not planned[1]:
+                    return self._steer(pose, planned[0])
+        return self._steer(pose, estimate if arrived else point)
+
+    def _cells_around(self, cell: tuple[int, int]) -> set[tuple[int, int]]:
+        row, col = cell
+        return {(row + dr, col + dc) for dr in (-1, 0, 1) for dc in (-1, 0, 1)}
+
+    def _goal_targets(self, estimate: tuple[float, float]) -> tuple[tuple[int, int], tuple[tuple[int, int], ...]] | None:
+        """Returns (representative, cells): the open planning cells from which FOUND would be
+        called (within found_distance of the estimate, less a cell's half diagonal, and in sight of
+        it when FOUND needs that), so the path ends where the goal first comes in reach; the
+        representative is the one nearest the estimate. Without any, the open cell nearest the
+        estimate; None if there is none."""
+        costmap, policy = self.costmap, self.config.policy
+        row, col = self._planning_cell(*estimate)
+        radius = max(policy.found_distance - costmap.cell_size * math.sqrt(0.5), 0.0) / costmap.cell_size
+        reach = int(math.ceil(radius)) + 1
+        r0, r1 = max(int(row) - reach, 0), min(int(row) + reach + 2, costmap.size)
+        c0, c1 = max(int(col) - reach, 0), min(int(col) + reach + 2, costmap.size)
+        rows, cols = np.nonzero(~costmap.blocked[r0:r1, c0:c1])
+        rows, cols = rows + r0, cols + c0
+        gaps = np.hypot(rows - row, cols - col)
+        keep = gaps <= radius
+        rows, cols, gaps = rows[keep], cols[keep], gaps[keep]
+        if rows.size and policy.found_requires_line_of_sight:
+            # In sight from the whole cell (its centre and four points a quarter cell off), as
+            # the agent may stand anywhere in it.
+            x, y = self.occupancy.frame.to_world(*costmap.map_cell(rows, cols))
+            seen = np.ones(rows.size, bool)
+            quarter = costmap.cell_size / 4
+            for dx, dy in ((0, 0), (quarter, quarter), (quarter, -quarter), (-quarter, quarter), (-quarter, -quarter)):
+                seen &= self._sees_goal(np.stack([x + dx, y + dy], axis=1), estimate)
+            rows, cols, gaps = rows[seen], cols[seen], gaps[seen]
+        if rows.size == 0:
+            reach = int(math.ceil(policy.found_distance / costmap.cell_size)) + 1
+            cell = costmap.nearest_passable(row, col, reach)
+            return None if cell is None else (cell, (cell,))
+        cells = [cell for cell in zip(rows.tolist(), cols.tolist()) if cell not in self._failed_goal_cells]
+        if not cells:
+            return None
+        gaps = np.hypot(np.array(cells)[:, 0] - row, np.array(cells)[:, 1] - col)
+        return cells[int(np.argmin(gaps))], tuple(cells)
 
     # Exploration.
 
@@ -185,7 +259,7 @@ class SGoLAMAgent:
         if not (self._mode in ("frontier", "wander") and self._target_still_useful(pose)):
             self._drop_target()
             if not self._choose_exploration_target(pose):
-                return TURN_LEFT  # nowhere to go: keep looking around
+                return self._escape(pose)  # nowhere to plan to: move where the raw map is open
         planned = self._waypoint(pose)
         if planned is None or planned[1]:
             if planned is not None and self._mode == "wander":
@@ -193,7 +267,47 @@ class SGoLAMAgent:
             self._exclude_around(self.navigator.target)
             self._drop_target()
             return TURN_LEFT
-        return steer(pose, planned[0], math.radians(self.config.policy.heading_tolerance_deg))
+        return self._steer(pose, planned[0])
+
+    def _escape(self, pose: Pose) -> int:
+        """With nothing to plan to (the agent stands in a pocket that the inflated map closes, or
+        sees no way on), turns to the heading with the longest straight run that the raw occupancy
+        map leaves clear for the body (fewest turns on ties) and moves up to 1 m along it; keeps
+        turning left if no heading is clear for a step. (The entry would turn in place for good.)"""
+        task = self._task
+        turn = math.radians(task.turn_angle_deg)
+        count = max(int(round(2 * math.pi / turn)), 1)
+        turns = [k if k <= count // 2 else k - count for k in range(count)]
+        runs = [self._clear_run(pose, pose.yaw + k * turn, 2.0) for k in turns]
+        best = max(range(count), key=lambda i: (round(runs[i], 2), -abs(turns[i])))
+        if runs[best] < task.forward_step:
+            return TURN_LEFT
+        k = turns[best]
+        forwards = max(int(min(runs[best], 1.0) / task.forward_step), 1)
+        self._queue.extend([TURN_LEFT] * k if k > 0 else [TURN_RIGHT] * -k)
+        self._queue.extend([MOVE_FORWARD] * forwards)
+        return self._queue.popleft()
+
+    def _clear_run(self, pose: Pose, heading: float, limit: float) -> float:
+        """Returns how far [m] (up to limit) the body can go straight along a heading before its
+        centre line or either side meets an occupied map cell. The sides are a body radius less a
+        cell out: an occupied cell is a whole cell, and the obstacle in it may be anywhere."""
+        frame, radius = self.occupancy.frame, self._task.agent_radius
+        steps = np.arange(0.0, limit + radius, frame.cell_size / 2)
+        cos, sin = math.cos(heading), math.sin(heading)
+        side = max(radius - frame.cell_size, 0.0)
+        sides = np.array([-side, 0.0, side])
+        xs = pose.x + steps[None, :] * cos - sides[:, None] * sin
+        ys = pose.y + steps[None, :] * sin + sides[:, None] * cos
+        rows, cols = frame.to_index(xs, ys)
+        inside = frame.inside(rows, cols)
+        hits = ~inside
+        hits[inside] = self.occupancy.evidence[rows[inside], cols[inside]] > 0
+        hits[:, steps < radius / 2] = False  # the agent's own cell
+        blocked = hits.any(axis=0)
+        if not blocked.any():
+            return limit
+        return float(max(min(steps[int(np.argmax(blocked))] - radius, limit), 0.0))
 
     def _target_still_useful(self, pose: Pose) -> bool:
         target = self.navigator.target
@@ -223,12 +337,13 @@ class SGoLAMAgent:
         local = (start[0] - r0, start[1] - c0)
         free[local] = True  # the agent stands there, whatever the map says
         near_agent = self._disc(local, free.shape, policy.frontier_reached_distance)
+        through = policy.frontier_through_unknown
         choice = choose_frontier(free, unknown, local, policy.frontier_rule, policy.frontier_min_cluster,
-                                 excluded=self._excluded[window] | near_agent)
+                                 excluded=self._excluded[window] | near_agent, through_unknown=through)
         if choice is None and self._excluded.any():
             self._excluded[:] = False  # every frontier failed once: give them another chance
             choice = choose_frontier(free, unknown, local, policy.frontier_rule, policy.frontier_min_cluster,
-                                     excluded=near_agent)
+                                     excluded=near_agent, through_unknown=through)
         if choice is not None:
             self._frontier, self._frontier_offset = choice, (r0, c0)
             self._mode = "frontier"
@@ -283,7 +398,7 @@ class SGoLAMAgent:
             cells.append(cell)
         if not cells:
             return None
-        seen = visible_prefix(self._planning_cell(pose.x, pose.y), cells, self.costmap.blocked)
+        seen = visible_prefix(self._planning_cell(pose.x, pose.y), cells, self.costmap.tight)
         if seen:
             point = self._world_of(cells[seen - 1])
             if pose.distance_to(*point) >= policy.waypoint_lookahead:
@@ -291,6 +406,12 @@ class SGoLAMAgent:
         # Nothing far enough in sight: the plain lookahead rule.
         point, arrived = choose_waypoint(pose, (self._world_of(cell) for cell in cells), policy.waypoint_lookahead)
         return point, arrived and ended
+
+    def _steer(self, pose: Pose, point: tuple[float, float]) -> int:
+        tolerance = math.radians(self.config.policy.heading_tolerance_deg)
+        if self.config.policy.collision_memory:
+            return steer_around(pose, point, tolerance, self._turn, self._blocked_headings)
+        return steer(pose, point, tolerance)
 
     def _planning_cell(self, x: float, y: float) -> tuple[float, float]:
         """Returns the fractional planning cell of a start-frame point [m]."""

@@ -20,7 +20,7 @@ from sgolam_cli.errors import InputError
 CONFIG_DIR = Path(__file__).parent / "configs"
 NAMED_CONFIGS = ("paper", "default")
 OCCUPANCY_UPDATES = ("sticky", "logodds")
-PLANNERS = ("dstar_lite", "astar")
+PLANNERS = ("dstar_lite", "astar", "dijkstra")
 FRONTIER_RULES = ("largest", "nearest", "utility")
 
 
@@ -82,11 +82,20 @@ class PlannerConfig:
     """Path planning on a coarsened, inflated copy of the occupancy map.
 
     Args:
-        planner: "dstar_lite" (incremental, Koenig and Likhachev 2002) or "astar" (from scratch).
+        planner: "dstar_lite" (incremental, Koenig and Likhachev 2002), "astar" (from scratch,
+            in Python) or "dijkstra" (a compiled full cost-to-goal field, recomputed only when
+            a change touches the path).
         downsample: planning cells are downsample x downsample map cells; a planning cell is
             blocked when any of its map cells is (conservative).
         obstacle_inflation: occupied map cells are dilated by this radius before coarsening [m].
         unknown_cost: cost factor of an unknown cell relative to a free one (>= 1).
+        inflation_cost_radius: cells with less clearance than this cost extra [m] (soft
+            inflation, not in the entry; no effect unless above obstacle_inflation).
+        inflation_cost: the extra cost just outside obstacle_inflation, falling linearly to 0
+            at inflation_cost_radius (0 = no soft inflation).
+        sight_clearance: line-of-sight shortcuts (policy.line_of_sight_waypoint) may not pass
+            cells with less clearance than this [m]; at or below obstacle_inflation, only
+            blocked cells stop them.
         window_margin: the planner searches the known area's bounding box plus this margin [m].
     """
 
@@ -94,6 +103,9 @@ class PlannerConfig:
     downsample: int = 2
     obstacle_inflation: float = 0.1
     unknown_cost: float = 1.0
+    inflation_cost_radius: float = 0.0
+    inflation_cost: float = 0.0
+    sight_clearance: float = 0.0
     window_margin: float = 3.0
 
 
@@ -116,9 +128,13 @@ class PolicyConfig:
         recovery_forwards: MOVE_FORWARD actions after those turns.
         collision_marks_obstacle: mark the map cell just ahead as occupied after a collision
             (catches obstacles outside the height band).
+        collision_memory: remember the headings that were blocked where the agent stands and
+            steer along the nearest other one (not in the entry; as the oracle baseline does).
         frontier_rule: "largest" (medoid of the largest cluster, the entry), "nearest" (closest
             cluster by path, Yamauchi 1997) or "utility" (cluster size / path distance).
         frontier_min_cluster: frontier clusters smaller than this are ignored [planning cells].
+        frontier_through_unknown: a frontier is reachable over free and unknown cells (the
+            planner's view), not over known free cells only (the entry's reachable component).
         frontier_reached_distance: a frontier target this close to the agent is done [m].
         wander_min_distance: with no frontier left, wander to a free cell at least this far [m].
     """
@@ -134,8 +150,10 @@ class PolicyConfig:
     recovery_turns: int = 1
     recovery_forwards: int = 1
     collision_marks_obstacle: bool = False
+    collision_memory: bool = False
     frontier_rule: str = "largest"
     frontier_min_cluster: int = 2
+    frontier_through_unknown: bool = False
     frontier_reached_distance: float = 0.5
     wander_min_distance: float = 2.0
 
@@ -172,6 +190,9 @@ _RANGES: dict[str, tuple[float | None, float | None, bool]] = {
     "planner.downsample": (1, 8, True),
     "planner.obstacle_inflation": (0.0, None, True),
     "planner.unknown_cost": (1.0, None, True),
+    "planner.inflation_cost_radius": (0.0, None, True),
+    "planner.inflation_cost": (0.0, None, True),
+    "planner.sight_clearance": (0.0, None, True),
     "planner.window_margin": (0.0, None, True),
     "policy.found_distance": (0.0, None, False),
     "policy.waypoint_lookahead": (0.0, None, False),
@@ -277,9 +298,19 @@ def _check_consistency(config: SGoLAMConfig, source: str) -> None:
 def load_config(name_or_path: str | Path) -> SGoLAMConfig:
     """Returns the configuration named 'paper' or 'default', or read from a TOML file.
 
+    A file may name a configuration to start from with a top-level `base = "default"` (a named
+    configuration, or a TOML path relative to the file); its tables then change only the keys
+    they list, which is how an ablation states its one difference.
+
     Raises:
         InputError: the file is missing, is not TOML, or holds a bad section, key or value.
     """
+    path, data = _read_tables(name_or_path, seen=())
+    return config_from_dict(data, source=str(path))
+
+
+def _read_tables(name_or_path: str | Path, seen: tuple[Path, ...]) -> tuple[Path, dict[str, Any]]:
+    """Returns the file and its tables, merged over those of its base (if any)."""
     if str(name_or_path) in NAMED_CONFIGS:
         path = CONFIG_DIR / f"{name_or_path}.toml"
     else:
@@ -291,4 +322,19 @@ def load_config(name_or_path: str | Path) -> SGoLAMConfig:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
     except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
         raise InputError(str(path), f"not valid TOML: {exc}", fix="check the file's syntax") from exc
-    return config_from_dict(data, source=str(path))
+    if "base" not in data:
+        return path, data
+    base = data.pop("base")
+    if not isinstance(base, str):
+        raise InputError(str(path), f"base must be a string, got {base!r}", field="base",
+                         fix=f"name one of {', '.join(NAMED_CONFIGS)} or a TOML file")
+    if path.resolve() in seen:
+        raise InputError(str(path), "the bases form a cycle", field="base", fix="remove the loop of base keys")
+    base_ref = base if base in NAMED_CONFIGS else path.parent / base
+    _, merged = _read_tables(base_ref, seen + (path.resolve(),))
+    for name, table in data.items():
+        if isinstance(table, dict) and isinstance(merged.get(name), dict):
+            merged[name] = {**merged[name], **table}
+        else:
+            merged[name] = table
+    return path, merged

@@ -1,12 +1,19 @@
 """The planner's grid: the occupancy map inflated, coarsened and turned into cell costs.
 
-The challenge entry planned on its full map with obstacles dilated by one cell; here occupied
-cells are dilated by obstacle_inflation (a disc, rounded outward by half a cell), and then
-downsample x downsample blocks of map cells become one planning cell, blocked when any of its
-map cells is (conservative: a path between planning-cell centres keeps at least half a planning
-cell, plus the inflation, from every occupied map cell). A planning cell is known when any of its
-map cells was observed. Costs: blocked inf, known free 1, unknown unknown_cost (the entry
-treated unknown as free: 1). Only the window the mapper touched is recomputed each step, and the
+The challenge entry planned on its full map with obstacles dilated by one cell. Here a planning
+cell is a downsample x downsample block of map cells, and it is blocked when its centre lies
+within obstacle_inflation of an occupied map cell (the cell taken as its square): at downsample 1
+and 0.1 m that is exactly the entry's one-cell dilation of 10 cm cells, and at downsample 2 it
+keeps the same clearance instead of adding the coarsening to it. (Dilating first and then
+blocking a coarse cell when any of its map cells is blocked adds up to a planning cell of extra
+margin on each side of a door: 0.8 m doors closed in the real houses.) A planning cell is known
+when any of its map cells was observed. Costs: blocked inf, known free 1, unknown unknown_cost (the entry
+treated unknown as free: 1), plus, optionally (not in the entry), a soft inflation: a cell whose
+clearance is under inflation_cost_radius costs up to inflation_cost more, falling linearly to
+nothing at that radius (in planning-cell steps), so paths keep to the middle of passages but can
+still squeeze through one that only the hard inflation leaves open. A third mask, tight, marks
+the cells within sight_clearance (for straight-line shortcuts that must not graze a wall). Only
+the window the mapper touched is recomputed each step, and the
 cells whose cost changed are reported, which is what D* Lite needs.
 """
 
@@ -37,11 +44,28 @@ class CostMap:
         self.cost = np.full((self.size, self.size), config.unknown_cost)
         self.blocked = np.zeros((self.size, self.size), bool)
         self.known = np.zeros((self.size, self.size), bool)
-        radius = config.obstacle_inflation / frame.cell_size
-        self._reach = int(math.ceil(radius))
-        offsets = np.arange(-self._reach, self._reach + 1)
-        disc = np.hypot(offsets[:, None], offsets[None, :]) <= radius + 0.5
-        self._kernel = disc.astype(np.uint8)
+        # Cells with less than sight_clearance: straight-line shortcuts may not cross them.
+        self.tight = np.zeros((self.size, self.size), bool)
+        # Clearance levels: the hard one, then one per planning cell out to the soft radius.
+        hard = config.obstacle_inflation
+        soft = config.inflation_cost_radius if config.inflation_cost > 0 else 0.0
+        step = self.cell_size
+        levels = max(int(math.ceil((soft - hard) / step - 1e-9)), 0)
+        radii = [hard + k * step for k in range(levels)] + ([soft] if levels else [])
+        radii = [hard] + radii[1:]
+        sight = max(config.sight_clearance, hard)
+        self._reach = int(math.ceil(max(radii + [sight]) / frame.cell_size)) + 1
+        # Map-cell offsets from a block's first cell whose squares come within a radius of the
+        # block's centre; a dilation anchored at the first cell then answers for the block.
+        offsets = np.arange(-self._reach, self.factor + self._reach) - (self.factor - 1) / 2
+        gaps = np.maximum(np.abs(offsets) - 0.5, 0.0)
+        distance = np.hypot(gaps[:, None], gaps[None, :]) * frame.cell_size
+        self._kernels = [(distance <= radius + 1e-6).astype(np.uint8) for radius in radii]
+        # The sight mask reuses a level's dilation when its radius is one of them.
+        self._sight_level = next((k for k, radius in enumerate(radii) if abs(radius - sight) < 1e-6), None)
+        self._sight_kernel = None if self._sight_level is not None else (distance <= sight + 1e-6).astype(np.uint8)
+        # Extra cost of a cell first reached at level k (k = 1 is just outside the hard radius).
+        self._extra = [config.inflation_cost * (1.0 - (k - 1) / levels) for k in range(1, len(radii))]
 
     def map_cell(self, row: int, col: int) -> tuple[float, float]:
         """Returns the fractional map cell at the centre of a planning cell."""
@@ -68,17 +92,26 @@ class CostMap:
         er0, er1 = max(fr0 - reach, 0), min(fr1 + reach, size)
         ec0, ec1 = max(fc0 - reach, 0), min(fc1 + reach, size)
         occupied = (occupancy.evidence[er0:er1, ec0:ec1] > 0).astype(np.uint8)
-        if reach:
-            occupied = cv2.dilate(occupied, self._kernel)
-        inflated = occupied[fr0 - er0:fr1 - er0, fc0 - ec0:fc1 - ec0]
+        sample = (slice(fr0 - er0, fr1 - er0, factor), slice(fc0 - ec0, fc1 - ec0, factor))
+        near = [cv2.dilate(occupied, kernel, anchor=(reach, reach))[sample] for kernel in self._kernels]
+        blocked = near[0].astype(bool)
         shape = (r1 - r0, factor, c1 - c0, factor)
-        blocked = inflated.reshape(shape).max(axis=(1, 3)).astype(bool)
         known = occupancy.seen[fr0:fr1, fc0:fc1].reshape(shape).max(axis=(1, 3))
-        cost = np.where(blocked, np.inf, np.where(known, 1.0, self.config.unknown_cost))
+        cost = np.where(known, 1.0, self.config.unknown_cost)
+        if len(near) > 1:
+            extra = np.zeros(cost.shape)
+            for level in range(len(near) - 1, 0, -1):  # outermost first, inner levels overwrite
+                extra[near[level].astype(bool)] = self._extra[level - 1]
+            cost += extra
+        cost[blocked] = np.inf
         window = (slice(r0, r1), slice(c0, c1))
         changed_rows, changed_cols = np.nonzero(cost != self.cost[window])
         self.blocked[window] = blocked
         self.known[window] = known
+        if self._sight_kernel is None:
+            self.tight[window] = near[self._sight_level].astype(bool)
+        else:
+            self.tight[window] = cv2.dilate(occupied, self._sight_kernel, anchor=(reach, reach))[sample].astype(bool)
         self.cost[window] = cost
         return changed_rows + r0, changed_cols + c0
 

@@ -13,6 +13,11 @@ cell it cuts past is blocked (no corner cutting). An edge costs its length (1 or
 times the mean cost of its two ends, so the graph is undirected. Finite costs must be >= 1: the
 octile-distance heuristic is then admissible and consistent.
 
+Goals: either planner takes one goal cell or several; the path then ends at whichever goal is
+cheapest to reach (D* Lite seeds every goal with rhs = 0, which is the textbook multi-goal form;
+A* uses the distance to the goals' enclosing circle as its heuristic). SGoLAM's agent plans to
+every cell from which it may call FOUND, so the path stops where the goal is first in reach.
+
 Speed: the grid is stored padded with a blocked border as flat Python lists (no bounds checks,
 no numpy scalars in the inner loop), and the priority queue is a heapq with lazy deletion: an
 entry is live only while it is the one recorded for its vertex.
@@ -23,9 +28,11 @@ from __future__ import annotations
 import heapq
 import math
 import time
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 
 import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import dijkstra
 
 INF = math.inf
 # Exact integer arithmetic: float sums of 1 and sqrt 2 tie-break keys by rounding noise, which
@@ -36,6 +43,16 @@ _STRAIGHT, _DIAGONAL = 10000, 14142
 _EXTRA = _DIAGONAL - _STRAIGHT
 _UNIT = 10000  # path costs are reported in cells: integer cost / _UNIT
 Cell = tuple[int, int]
+
+
+def _goal_cells(goal: Cell | Sequence[Cell]) -> list[Cell]:
+    """Returns the goal as a non-empty list of cells (one cell or a sequence of cells)."""
+    if len(goal) == 2 and all(isinstance(v, (int, np.integer)) for v in goal):
+        return [(int(goal[0]), int(goal[1]))]
+    cells = [(int(r), int(c)) for r, c in goal]
+    if not cells:
+        raise ValueError("no goal cell given")
+    return cells
 
 
 class _PaddedGrid:
@@ -53,6 +70,8 @@ class _PaddedGrid:
         padded = np.full((self.rows + 2, width), INF)
         padded[1:-1, 1:-1] = cost
         scaled = np.where(np.isfinite(padded), np.rint(padded * _CELL_SCALE), 0).astype(np.int64)
+        self.scaled, self.blocked = scaled, np.isinf(padded)  # the same grid as arrays
+        self._graph: csr_matrix | None = None  # for settled_costs, built on first use
         self.cost: list[int | float] = [INF if blocked else value for blocked, value in
                                   zip(np.isinf(padded).ravel().tolist(), scaled.ravel().tolist())]
         self.row_of = np.repeat(np.arange(self.rows + 2), width).tolist()
@@ -85,6 +104,55 @@ class _PaddedGrid:
             return INF
         return (cu + cv) * length // 2000
 
+    def settled_costs(self, goals: frozenset[int], as_floats: bool = False) -> list[int | float]:
+        """Returns every vertex's exact path cost to the nearest goal (inf if none), by one
+        compiled Dijkstra search over the whole grid (scipy.sparse.csgraph) with this graph's
+        integer edge costs, so the values equal what the Python searches would compute (as
+        ints, or as floats holding the same integers, which is quicker).
+
+        The graph is built on the first call and then kept in step by set_costs, so a search
+        costs the search alone."""
+        if self._graph is None:
+            size = self.scaled.size
+            self._heads = np.clip(np.arange(size)[:, None] + np.array([n[0] for n in self.neighbours]), 0, size - 1)
+            self._weights = self._edge_weights(np.arange(size))
+            self._graph = csr_matrix((self._weights.ravel(), self._heads.ravel(), np.arange(0, 8 * size + 1, 8)),
+                                     shape=(size, size))
+        distances = dijkstra(self._graph, directed=True, indices=sorted(goals), min_only=True)
+        if as_floats:  # sums of integers below 2**53: exact in float64
+            return distances.tolist()
+        reached = np.isfinite(distances)
+        values: list[int | float] = [INF] * distances.size
+        for index, value in zip(np.flatnonzero(reached).tolist(), np.rint(distances[reached]).astype(np.int64).tolist()):
+            values[index] = value
+        return values
+
+    def _edge_weights(self, vertices: np.ndarray) -> np.ndarray:
+        """Returns the (k, 8) costs of the edges out of vertices (in self.neighbours' order),
+        inf where blocked, as edge_cost computes them."""
+        size = self.scaled.size
+        scaled, blocked = self.scaled.ravel(), self.blocked.ravel()
+        weights = np.full((vertices.size, 8), INF)
+        inside = (vertices > self.width) & (vertices < size - self.width - 1)  # the border is blocked
+        u = vertices[inside]
+        columns = []
+        for offset, length, corner_a, corner_b in self.neighbours:
+            ok = ~blocked[u] & ~blocked[u + offset]
+            if corner_a:
+                ok &= ~blocked[u + corner_a] & ~blocked[u + corner_b]
+            columns.append(np.where(ok, (scaled[u] + scaled[u + offset]) * length // 2000, INF))
+        weights[inside] = np.stack(columns, axis=1)
+        return weights
+
+    def _refresh_edges(self, changed: list[int]) -> None:
+        """Recomputes the kept graph's edges that touch changed vertices (as ends or corners)."""
+        if self._graph is None:
+            return
+        around = np.array([0] + [n[0] for n in self.neighbours])
+        vertices = np.unique((np.array(changed)[:, None] + around).ravel())
+        vertices = vertices[(vertices >= 0) & (vertices < self.scaled.size)]
+        self._graph.data.reshape(-1, 8)[vertices] = self._edge_weights(vertices)
+
     def heuristic(self, a: int, b: int) -> int:
         """The octile distance, in the integer cost unit."""
         dr, dc = abs(self.row_of[a] - self.row_of[b]), abs(self.col_of[a] - self.col_of[b])
@@ -103,31 +171,46 @@ class _PaddedGrid:
             if cost[index] != value:
                 cost[index] = value
                 changed.append(index)
+        if changed:  # keep the array copy in step, for settled_costs
+            flat = np.array(changed)
+            values = np.array([cost[i] for i in changed], dtype=float)
+            self.blocked.ravel()[flat] = np.isinf(values)
+            self.scaled.ravel()[flat] = np.where(np.isinf(values), 0, values).astype(np.int64)
+            self._refresh_edges(changed)
         return changed
 
 
 class DStarLite:
-    """Incremental shortest paths from a moving start to a fixed goal (Koenig and Likhachev 2002).
+    """Incremental shortest paths from a moving start to fixed goals (Koenig and Likhachev 2002).
 
     Args:
         cost: (rows, cols) cell costs, inf = blocked, finite values >= 1.
         start: the robot's (row, col).
-        goal: the target (row, col).
+        goal: the target (row, col), or a sequence of target cells (the nearest one counts).
+        settle: start from every vertex's exact cost, found by one compiled Dijkstra search
+            (g = rhs everywhere, an empty queue: a consistent state, so D* Lite's invariants
+            hold and later changes are repaired incrementally as usual), instead of the first
+            ComputeShortestPath in Python; the same path costs, a fraction of the time.
     """
 
-    def __init__(self, cost: np.ndarray, start: Cell, goal: Cell):
+    def __init__(self, cost: np.ndarray, start: Cell, goal: Cell | Sequence[Cell], settle: bool = False):
         self.grid = grid = _PaddedGrid(cost)
         size = len(grid.cost)
-        self._g = [INF] * size
-        self._rhs = [INF] * size
         self._queued: dict[int, list] = {}  # vertex -> its live heap entry [k1, k2, vertex]
         self._heap: list[list] = []
         self._km = 0
         self._start = grid.index(start)
-        self._goal = grid.index(goal)
+        self._goals = frozenset(grid.index(cell) for cell in _goal_cells(goal))
         self.expansions = 0
-        self._rhs[self._goal] = 0
-        self._push(self._goal, grid.heuristic(self._start, self._goal), 0)
+        if settle:
+            self._g = grid.settled_costs(self._goals)
+            self._rhs = list(self._g)
+            return
+        self._g = [INF] * size
+        self._rhs = [INF] * size
+        for index in self._goals:
+            self._rhs[index] = 0
+            self._push(index, grid.heuristic(self._start, index), 0)
 
     def _push(self, vertex: int, k1: float, k2: float) -> None:
         entry = [k1, k2, vertex]
@@ -175,11 +258,11 @@ class DStarLite:
         for x in changed:
             for offset, _, _, _ in self.grid.neighbours:
                 affected.add(x + offset)
-        rhs, goal, interior = self._rhs, self._goal, self.grid.interior
+        rhs, goals, interior = self._rhs, self._goals, self.grid.interior
         for u in affected:
             if not interior(u):
                 continue  # the padding stays blocked
-            if u != goal:
+            if u not in goals:
                 rhs[u] = self._best_successor_value(u)
             self._update_vertex(u)
         return len(changed)
@@ -192,7 +275,7 @@ class DStarLite:
             heapq.heapify(self._heap)
         grid, g, rhs, heap, queued = self.grid, self._g, self._rhs, self._heap, self._queued
         cost, neighbours, heuristic = grid.cost, grid.neighbours, grid.heuristic
-        start, goal, km = self._start, self._goal, self._km
+        start, goals, km = self._start, self._goals, self._km
         row_of, col_of = grid.row_of, grid.col_of
         start_row, start_col = row_of[start], col_of[start]
         while True:
@@ -223,7 +306,7 @@ class DStarLite:
                 for offset, length, corner_a, corner_b in neighbours:
                     s = u + offset
                     cs = cost[s]
-                    if cs == INF or s == goal:
+                    if cs == INF or s in goals:
                         continue
                     if corner_a and (cost[u + corner_a] == INF or cost[u + corner_b] == INF):
                         continue
@@ -246,7 +329,7 @@ class DStarLite:
                 g[u] = INF
                 for offset, length, corner_a, corner_b in neighbours:
                     s = u + offset
-                    if s == goal or cost[s] == INF:
+                    if cost[s] == INF or s in goals:
                         continue  # a blocked vertex's rhs is inf whatever g(u) is
                     if rhs[s] == grid.edge_cost(u, offset, length, corner_a, corner_b) + g_old:
                         rhs[s] = self._best_successor_value(s)
@@ -259,7 +342,7 @@ class DStarLite:
         return self._rhs[self._start] / _UNIT
 
     def walk(self) -> Iterator[Cell]:
-        """Yields the cells of the current shortest path, start first, goal last (after compute).
+        """Yields the cells of the current shortest path, start first, a goal last (after compute).
 
         Each step goes to the neighbour minimising edge cost plus g, as D* Lite moves the robot.
         """
@@ -269,7 +352,7 @@ class DStarLite:
             return
         yield grid.cell(u)
         for _ in range(len(g)):
-            if u == self._goal:
+            if u in self._goals:
                 return
             best, best_value = -1, INF
             for offset, length, corner_a, corner_b in grid.neighbours:
@@ -295,13 +378,19 @@ class AStar:
     Args:
         cost: (rows, cols) cell costs, inf = blocked, finite values >= 1.
         start: the robot's (row, col).
-        goal: the target (row, col).
+        goal: the target (row, col), or a sequence of target cells (the nearest one counts).
     """
 
-    def __init__(self, cost: np.ndarray, start: Cell, goal: Cell):
-        self.grid = _PaddedGrid(cost)
-        self._start = self.grid.index(start)
-        self._goal = self.grid.index(goal)
+    def __init__(self, cost: np.ndarray, start: Cell, goal: Cell | Sequence[Cell]):
+        self.grid = grid = _PaddedGrid(cost)
+        self._start = grid.index(start)
+        cells = _goal_cells(goal)
+        self._goals = frozenset(grid.index(cell) for cell in cells)
+        self._single_goal = next(iter(self._goals)) if len(self._goals) == 1 else None
+        # The goals' enclosing circle (centroid, farthest goal) for the multi-goal heuristic.
+        rows, cols = np.array(cells, float).T + 1.0
+        self._centre = (float(rows.mean()), float(cols.mean()))
+        self._radius = float(np.hypot(rows - self._centre[0], cols - self._centre[1]).max())
         self._path: list[int] = []
         self._cost = INF
         self._dirty = True
@@ -342,15 +431,24 @@ class AStar:
                     total += grid.edge_cost(u, offset, length, corner_a, corner_b)
         return total
 
+    def _heuristic(self, u: int) -> int:
+        """A lower bound on the cost from u to the nearest goal, in the integer cost unit."""
+        if self._single_goal is not None:
+            return self.grid.heuristic(u, self._single_goal)
+        grid = self.grid
+        gap = math.hypot(grid.row_of[u] - self._centre[0], grid.col_of[u] - self._centre[1]) - self._radius
+        # Straight steps cost _STRAIGHT per cell and diagonals just under sqrt 2 of it: scale down.
+        return int(gap * _STRAIGHT * 0.9999) if gap > 0 else 0
+
     def _search(self) -> tuple[list[int], float]:
         grid = self.grid
-        cost, neighbours, heuristic = grid.cost, grid.neighbours, grid.heuristic
-        start, goal = self._start, self._goal
-        if cost[start] == INF or cost[goal] == INF:
+        cost, neighbours, heuristic = grid.cost, grid.neighbours, self._heuristic
+        start, goals = self._start, self._goals
+        if cost[start] == INF or all(cost[goal] == INF for goal in goals):
             return [], INF
         g = {start: 0}
         parent = {start: start}
-        heap = [(heuristic(start, goal), 0, start)]
+        heap = [(heuristic(start), 0, start)]
         closed = set()
         while heap:
             _, g_u, u = heapq.heappop(heap)
@@ -358,7 +456,7 @@ class AStar:
                 continue
             closed.add(u)
             self.expansions += 1
-            if u == goal:
+            if u in goals:
                 path = [u]
                 while u != start:
                     u = parent[u]
@@ -376,7 +474,7 @@ class AStar:
                 if g_v < g.get(v, INF):
                     g[v] = g_v
                     parent[v] = u
-                    heapq.heappush(heap, (g_v + heuristic(v, goal), g_v, v))
+                    heapq.heappush(heap, (g_v + heuristic(v), g_v, v))
         return [], INF
 
     def cost_to_goal(self) -> float:
@@ -393,7 +491,122 @@ class AStar:
         return list(self.walk())
 
 
-PLANNERS = {"dstar_lite": DStarLite, "astar": AStar}
+class FieldPlanner:
+    """Shortest paths read off a full cost-to-goal field that is recomputed only when needed.
+
+    The field is one compiled Dijkstra search from the goals (scipy.sparse.csgraph, the graph and
+    integer costs of the other planners), so the path from any start is a walk down it. It is
+    recomputed at once when a cell on or beside the current path becomes blocked (the path is
+    broken) or the walk down it fails; after any other cost change (the path may only have
+    become a little worse than another) at most every refresh_interval computes. The same
+    interface as DStarLite and AStar.
+
+    Args:
+        cost: (rows, cols) cell costs, inf = blocked, finite values >= 1.
+        start: the robot's (row, col).
+        goal: the target (row, col), or a sequence of target cells (the nearest one counts).
+        refresh_interval: computes between recomputations for changes that leave the path open.
+    """
+
+    def __init__(self, cost: np.ndarray, start: Cell, goal: Cell | Sequence[Cell], refresh_interval: int = 10):
+        self.grid = grid = _PaddedGrid(cost)
+        self._start = grid.index(start)
+        self._goals = frozenset(grid.index(cell) for cell in _goal_cells(goal))
+        self._field: list[float] = []
+        self._path: list[int] = []
+        self._near_path = np.zeros(len(grid.cost), bool)
+        self._broken, self._stale, self._since = True, False, 0
+        self._refresh_interval = refresh_interval
+        self.expansions = 0  # vertices reached over all searches
+        self.searches = 0
+
+    def move_start(self, start: Cell) -> None:
+        """Moves the robot; the path is trimmed if the robot is on it, else walked anew."""
+        index = self.grid.index(start)
+        if index == self._start:
+            return
+        self._start = index
+        if index in self._path:
+            self._path = self._path[self._path.index(index):]
+        else:
+            self._path = []
+
+    def retarget(self, goal: Cell | Sequence[Cell]) -> None:
+        """Aims at new goals on the same grid; the next compute searches again."""
+        self._goals = frozenset(self.grid.index(cell) for cell in _goal_cells(goal))
+        self._broken, self._path = True, []
+
+    def update_cells(self, rows: np.ndarray, cols: np.ndarray, costs: np.ndarray) -> int:
+        """Applies new cell costs; returns how many cells really changed."""
+        changed = self.grid.set_costs(rows, cols, costs)
+        if changed:
+            cost = self.grid.cost
+            if any(cost[index] == INF for index in np.array(changed)[self._near_path[np.array(changed)]].tolist()):
+                self._broken = True
+            else:
+                self._stale = True
+        return len(changed)
+
+    def compute(self) -> bool:
+        """Recomputes the field if needed and walks the path; returns whether a goal is reachable."""
+        self._since += 1
+        if self._broken or not self._field or (self._stale and self._since >= self._refresh_interval):
+            self._search()
+        if not self._path:
+            self._path = self._walk_field()
+            if not self._path and self._since > 0:  # the field no longer fits the costs
+                self._search()
+                self._path = self._walk_field()
+            self._mark_path()
+        return bool(self._path)
+
+    def _search(self) -> None:
+        self._field = self.grid.settled_costs(self._goals, as_floats=True)
+        self.searches += 1
+        self._broken, self._stale, self._since = False, False, 0
+        self._path = []
+
+    def _mark_path(self) -> None:
+        self._near_path[:] = False
+        if self._path:
+            width = self.grid.width
+            cells = np.array(self._path)
+            for offset in (0, -1, 1, -width, width, -width - 1, -width + 1, width - 1, width + 1):
+                self._near_path[cells + offset] = True
+
+    def _walk_field(self) -> list[int]:
+        grid, field = self.grid, self._field
+        u = self._start
+        if field[u] == INF:
+            return []
+        path = [u]
+        while u not in self._goals:
+            best, best_value = -1, INF
+            for offset, length, corner_a, corner_b in grid.neighbours:
+                value = grid.edge_cost(u, offset, length, corner_a, corner_b) + field[u + offset]
+                if value < best_value:
+                    best, best_value = u + offset, value
+            if best < 0 or field[best] >= field[u]:
+                return []  # blocked since the search, or not downhill: never loop
+            u = best
+            path.append(u)
+        return path
+
+    def cost_to_goal(self) -> float:
+        """Returns the field's cost from the start [cells] (after compute), inf if unreachable."""
+        return self._field[self._start] / _UNIT if self._field else INF
+
+    def walk(self) -> Iterator[Cell]:
+        """Yields the current path's cells, start first (after compute)."""
+        for u in self._path:
+            yield self.grid.cell(u)
+
+    def path(self) -> list[Cell]:
+        """Returns the whole current path; empty if unreachable."""
+        return list(self.walk())
+
+
+PLANNERS = {"dstar_lite": DStarLite, "astar": AStar, "dijkstra": FieldPlanner}
 
 
 def house_grid(size: int, seed: int = 0) -> np.ndarray:

@@ -9,6 +9,8 @@ into 8-connected clusters, and one cluster is chosen by a rule:
   * "nearest": the cluster with the cell closest by path, aiming at that cell (Yamauchi);
   * "utility": the largest size / path distance to the medoid (a common middle ground).
 Path distances are 8-connected grid distances over the reachable free cells (scipy's Dijkstra).
+Optionally reachability runs through unknown cells too (the planner's view, when it treats unknown
+as free): inflated obstacles often cut the known free space into pieces that unknown joins.
 """
 
 from __future__ import annotations
@@ -94,7 +96,8 @@ def medoid(cells: np.ndarray) -> tuple[int, int]:
 
 
 def choose_frontier(free: np.ndarray, unknown: np.ndarray, start: tuple[int, int], rule: str,
-                    min_cluster: int = 1, excluded: np.ndarray | None = None) -> FrontierChoice | None:
+                    min_cluster: int = 1, excluded: np.ndarray | None = None,
+                    through_unknown: bool = False) -> FrontierChoice | None:
     """Returns the exploration target by a rule, or None when no frontier is reachable.
 
     Args:
@@ -104,8 +107,10 @@ def choose_frontier(free: np.ndarray, unknown: np.ndarray, start: tuple[int, int
         rule: "largest", "nearest" or "utility".
         min_cluster: ignore clusters with fewer cells.
         excluded: mask of cells never to choose (e.g. targets that failed).
+        through_unknown: reach (and measure paths) over free and unknown cells, as a planner
+            that treats unknown as traversable does, not over known free cells only.
     """
-    reachable = reachable_from(free, start)
+    reachable = reachable_from(free | unknown if through_unknown else free, start)
     frontier = frontier_cells(free, unknown) & reachable
     if excluded is not None:
         frontier &= ~excluded

@@ -16,7 +16,7 @@ import numpy as np
 
 from sgolam_cli.agents.sgolam.config import PlannerConfig
 from sgolam_cli.agents.sgolam.costmap import CostMap
-from sgolam_cli.agents.sgolam.dstar_lite import PLANNERS, AStar, DStarLite
+from sgolam_cli.agents.sgolam.dstar_lite import PLANNERS, AStar, DStarLite, FieldPlanner
 
 Cell = tuple[int, int]
 _START_SEARCH = 3  # planning cells searched for an open start when the agent's own is blocked
@@ -37,24 +37,36 @@ class Navigator:
         self._planner: DStarLite | AStar | None = None
         self._region = (0, 0, 0, 0)  # r0, r1, c0, c1 of the planner's window, half-open
         self.target: Cell | None = None
+        self.goal_cells: tuple[Cell, ...] = ()  # every cell the path may end at (target among them)
         self.start: Cell | None = None
         self.rebuilds = 0
+        # A planner that can take new goals (FieldPlanner) is kept when its target is dropped,
+        # and reused for the next target if its window still fits: no new grid to build.
+        self._spare: DStarLite | AStar | FieldPlanner | None = None
+        self._spare_region = (0, 0, 0, 0)
+        self.retargets = 0
 
-    def set_target(self, cell: Cell | None) -> None:
-        """Aims at a planning cell (None: no target); a new target means a new search."""
-        if cell != self.target:
+    def set_target(self, cell: Cell | None, cells: tuple[Cell, ...] | None = None) -> None:
+        """Aims at a planning cell (None: no target), or at any of several cells (the path ends at
+        the cheapest to reach; cell is then their representative); a new target means a new search."""
+        goal_cells = () if cell is None else (tuple(cells) if cells else (cell,))
+        if cell != self.target or goal_cells != self.goal_cells:
             self.target = cell
+            self.goal_cells = goal_cells
+            if self._planner is not None and hasattr(self._planner, "retarget"):
+                self._spare, self._spare_region = self._planner, self._region
             self._planner = None
 
     def apply_changes(self, rows: np.ndarray, cols: np.ndarray) -> None:
         """Forwards the cost changes of one step (planning cells) to the planner."""
-        if self._planner is None or rows.size == 0:
+        if rows.size == 0:
             return
-        r0, r1, c0, c1 = self._region
-        inside = (rows >= r0) & (rows < r1) & (cols >= c0) & (cols < c1)
-        if inside.any():
-            rows, cols = rows[inside], cols[inside]
-            self._planner.update_cells(rows - r0, cols - c0, self.costmap.cost[rows, cols])
+        for planner, (r0, r1, c0, c1) in ((self._planner, self._region), (self._spare, self._spare_region)):
+            if planner is None:
+                continue
+            inside = (rows >= r0) & (rows < r1) & (cols >= c0) & (cols < c1)
+            if inside.any():
+                planner.update_cells(rows[inside] - r0, cols[inside] - c0, self.costmap.cost[rows[inside], cols[inside]])
 
     def plan(self, row: float, col: float, known_box: tuple[int, int, int, int]) -> bool:
         """Plans from the agent at fractional planning cell (row, col); returns reachability.
@@ -69,7 +81,7 @@ class Navigator:
         self.start = start
         if start is None:
             return False
-        needed = _union(_grow(known_box, 1), _grow(_box_of(start), 2), _grow(_box_of(self.target), 2))
+        needed = _union(_grow(known_box, 1), _grow(_box_of(start), 2), _grow(self._goal_box, 2))
         needed = _clip(needed, self.costmap.size)
         if self._planner is None or not _contains(self._region, needed):
             self._rebuild(needed)
@@ -93,13 +105,26 @@ class Navigator:
         # Inflation can cover the agent's own cell near walls: leave by the nearest open one.
         return self.costmap.nearest_passable(row, col, _START_SEARCH)
 
+    @property
+    def _goal_box(self) -> tuple[int, int, int, int]:
+        rows = [cell[0] for cell in self.goal_cells]
+        cols = [cell[1] for cell in self.goal_cells]
+        return min(rows), max(rows) + 1, min(cols), max(cols) + 1
+
     def _rebuild(self, needed: tuple[int, int, int, int]) -> None:
+        spare, self._spare = self._spare, None
+        if spare is not None and _contains(self._spare_region, needed):
+            self._planner, self._region = spare, self._spare_region
+            r0, _, c0, _ = self._region
+            spare.retarget([(row - r0, col - c0) for row, col in self.goal_cells])
+            self.retargets += 1
+            return
         self._region = _clip(_grow(needed, self._margin), self.costmap.size)
         r0, r1, c0, c1 = self._region
         planner = PLANNERS[self.config.planner]
-        start, target = self.start, self.target
-        self._planner = planner(self.costmap.cost[r0:r1, c0:c1], (start[0] - r0, start[1] - c0),
-                                (target[0] - r0, target[1] - c0))
+        start = self.start
+        goals = [(row - r0, col - c0) for row, col in self.goal_cells]
+        self._planner = planner(self.costmap.cost[r0:r1, c0:c1], (start[0] - r0, start[1] - c0), goals)
         self.rebuilds += 1
 
 

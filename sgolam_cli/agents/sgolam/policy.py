@@ -77,6 +77,40 @@ def steer(pose: Pose, point: Point, tolerance: float) -> int:
     return TURN_LEFT if error > 0 else TURN_RIGHT
 
 
+def steer_around(pose: Pose, point: Point, tolerance: float, turn: float, blocked: set[int]) -> int:
+    """Like steer, but never forward along a heading that was blocked where the agent stands.
+
+    Headings are the ones the turns reach, numbered k = round(yaw / turn) modulo the turns in a
+    circle. The current heading is kept while within tolerance of the point and unblocked; else
+    the unblocked heading nearest the point's bearing is turned to (fewest turns on ties), as
+    the oracle baseline does after a collision.
+
+    Args:
+        pose: the agent.
+        point: start-frame target [m].
+        tolerance: [rad].
+        turn: the turn angle [rad].
+        blocked: heading numbers that were blocked here.
+    """
+    error = pose.bearing_error(*point)
+    count = max(int(round(2 * math.pi / turn)), 1)
+    here = int(round(pose.yaw / turn)) % count
+    if here not in blocked and abs(error) <= tolerance:
+        return MOVE_FORWARD
+    options = [m for m in range(-((count - 1) // 2), count // 2 + 1) if (here + m) % count not in blocked]
+    if not options:
+        return TURN_LEFT
+    best = min(options, key=lambda m: (abs(math.remainder(error - m * turn, 2 * math.pi)), abs(m)))
+    if best == 0:
+        return MOVE_FORWARD
+    return TURN_LEFT if best > 0 else TURN_RIGHT
+
+
+def heading_number(yaw: float, turn: float) -> int:
+    """Returns the number of a reachable heading (see steer_around)."""
+    return int(round(yaw / turn)) % max(int(round(2 * math.pi / turn)), 1)
+
+
 def collided(previous_action: int | None, previous: Pose | None, pose: Pose, reported: bool,
              threshold: float) -> bool:
     """Returns whether the last MOVE_FORWARD was blocked: reported so, or it moved under

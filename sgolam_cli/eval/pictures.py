@@ -1,0 +1,177 @@
+"""Top-down pictures of an episode as it ran: the ground-truth house with what the agent did.
+
+``sgolam eval --topdown`` writes one per episode (``topdown/<episode_id>.png``), and ``sgolam
+show`` draws the same picture again from the stored actions. On the house (``world.topdown``:
+rooms, navigable area, furniture, the start arrow, the goals numbered in their colours) it draws
+the trajectory (blue), a ring in goal j's colour labelled ``Fj`` where FOUND found goal j, a red
+cross at every collision, a black X at a wrong FOUND, the last pose (indigo), and above the house
+a legend with the episode's metrics.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+
+import cv2
+import numpy as np
+
+from sgolam_cli.task.multion import EpisodeRecord
+from sgolam_cli.world.episodes import Episode
+from sgolam_cli.world.layout import Layout
+from sgolam_cli.world.topdown import GOAL_BGR, Canvas, draw_episode, draw_layout
+
+TRAJECTORY_BGR = (200, 90, 20)
+COLLISION_BGR = (0, 0, 210)
+AGENT_BGR = (130, 0, 75)  # indigo: no goal has this colour
+FONT = cv2.FONT_HERSHEY_SIMPLEX
+PICTURE_SCALE = 40.0  # [px / m] of topdown/<id>.png
+MIN_PICTURE_WIDTH = 520  # [px], so that the legend has room beside a small house
+
+
+class ScenePictures:
+    """Pictures of one scene's episodes; the drawn house is kept per scale, as it takes 0.1-0.5 s.
+
+    Args:
+        layout: the scene's layout.
+        navigable: the navigable region (shapely), drawn hatched green.
+    """
+
+    def __init__(self, layout: Layout, navigable):
+        self.layout, self.navigable = layout, navigable
+        self._houses: dict[float, Canvas] = {}
+
+    def canvas(self, episode: Episode, scale: float = PICTURE_SCALE) -> Canvas:
+        """A fresh canvas of the house at this scale [px / m] with the episode's start and goals."""
+        if scale not in self._houses:
+            self._houses[scale] = draw_layout(self.layout, self.navigable, scale)
+        canvas = copy.copy(self._houses[scale])
+        canvas.image = canvas.image.copy()
+        draw_episode(canvas, episode)
+        return canvas
+
+    def video_scale(self, height: int, max_width: int) -> float:
+        """The scale [px / m] at which the house fits in height x max_width pixels."""
+        x0, y0, x1, y1 = self.layout.bounds()
+        return min(height / (y1 - y0 + 1.0), max_width / (x1 - x0 + 1.0)) * 0.999
+
+    def topdown(self, episode: Episode, record: EpisodeRecord, agent: str = "") -> np.ndarray:
+        """The BGR picture of a finished (or errored) episode, with the legend above the house."""
+        canvas = self.canvas(episode)
+        draw_record(canvas, episode, record)
+        draw_pose(canvas, record.trajectory[-1] if record.trajectory else None)
+        return with_legend(canvas.image, legend_lines(record, agent))
+
+    def topdown_file(self, episode: Episode, record: EpisodeRecord, agent: str = "") -> dict[str, bytes]:
+        """{"topdown/<episode_id>.png": PNG bytes}."""
+        return {f"topdown/{episode.episode_id}.png": encode_png(self.topdown(episode, record, agent))}
+
+
+def goal_colour(category: str) -> tuple[int, int, int]:
+    return GOAL_BGR[category.removeprefix("cylinder_")]
+
+
+def cross(canvas: Canvas, p, half_px: int, bgr, thickness: int = 1) -> None:
+    x, y = (int(v) for v in canvas.px(p)[0])
+    cv2.line(canvas.image, (x - half_px, y - half_px), (x + half_px, y + half_px), bgr, thickness, cv2.LINE_AA)
+    cv2.line(canvas.image, (x - half_px, y + half_px), (x + half_px, y - half_px), bgr, thickness, cv2.LINE_AA)
+
+
+def draw_path(canvas: Canvas, trajectory, start: int = 0) -> None:
+    """The trajectory [(x, y, yaw)] from index start on, as a polyline."""
+    pts = [(x, y) for x, y, _ in trajectory[max(0, start - 1):]]
+    canvas.polyline(pts, TRAJECTORY_BGR, 2)
+
+
+def draw_collision(canvas: Canvas, p) -> None:
+    cross(canvas, p, max(3, int(0.08 * canvas.scale)), COLLISION_BGR, 2 if canvas.scale >= 25 else 1)
+
+
+def draw_found(canvas: Canvas, episode: Episode, record: EpisodeRecord, goal: int) -> None:
+    """A ring in goal j's colour, labelled Fj, where FOUND found it (goal: 0-based)."""
+    step = record.found_steps[goal]
+    x, y, _ = record.trajectory[min(step - 1, len(record.trajectory) - 1)]  # FOUND does not move
+    c = tuple(int(v) for v in canvas.px((x, y))[0])
+    r = max(4, int(round(0.3 * canvas.scale)))
+    colour = goal_colour(episode.goals[goal].category)
+    cv2.circle(canvas.image, c, r + 1, (30, 30, 30), 1, cv2.LINE_AA)
+    cv2.circle(canvas.image, c, r, colour, max(2, r // 4), cv2.LINE_AA)
+    size = 0.4 if canvas.scale >= 25 else 0.3
+    cv2.putText(canvas.image, f"F{goal + 1}", (c[0] + r + 2, c[1] - r // 2), FONT, size, (20, 20, 20), 1, cv2.LINE_AA)
+
+
+def draw_wrong_found(canvas: Canvas, p) -> None:
+    cross(canvas, p, max(5, int(0.25 * canvas.scale)), (0, 0, 0), 3)
+    x, y = (int(v) for v in canvas.px(p)[0])
+    cv2.putText(canvas.image, "wrong FOUND", (x + 8, y + 4), FONT, 0.4, (0, 0, 0), 1, cv2.LINE_AA)
+
+
+def draw_record(canvas: Canvas, episode: Episode, record: EpisodeRecord) -> None:
+    """The whole trajectory, collisions, FOUND calls and a wrong FOUND of a record."""
+    draw_path(canvas, record.trajectory)
+    for p in record.collision_points:
+        draw_collision(canvas, p)
+    for goal in range(len(record.found_steps)):
+        draw_found(canvas, episode, record, goal)
+    if record.end_reason == "wrong_found" and record.trajectory:
+        draw_wrong_found(canvas, record.trajectory[-1][:2])
+
+
+def draw_pose(canvas: Canvas, pose) -> None:
+    """The agent: a disc of its radius and an arrow along its heading."""
+    if pose is None:
+        return
+    x, y, yaw = pose
+    canvas.disc((x, y), 0.12, AGENT_BGR, outline=(0, 0, 0))
+    canvas.arrow((x, y), yaw, 0.45, AGENT_BGR)
+
+
+def legend_lines(record: EpisodeRecord, agent: str) -> list[str]:
+    m = record.metrics
+    geodesic = float(sum(record.legs))
+    return [
+        f"{record.episode_id}  {record.scene_id}  agent {agent}  end: {record.end_reason or 'running'}",
+        f"Success {int(m.success)}  Progress {m.progress:.2f}  SPL {m.spl:.2f}  PPL {m.ppl:.2f}",
+        f"steps {record.steps}  path {record.path_length:.1f} m  geodesic {geodesic:.1f} m  "
+        f"goals found {len(record.found_at)}/{record.num_goals}  collisions {record.collisions}",
+        "orange: start  blue line: trajectory  indigo: last pose  x: collision  "
+        "Fj ring: FOUND of goal j  numbered discs: goals in order",
+    ]
+
+
+def wrap(lines: list[str], width: int, size: float) -> list[str]:
+    """Lines broken at spaces so that each fits in width pixels at this font size."""
+    out = []
+    for line in lines:
+        current = ""
+        for word in line.split(" "):
+            trial = f"{current} {word}" if current else word
+            if current and cv2.getTextSize(trial, FONT, size, 1)[0][0] > width:
+                out.append(current)
+                current = word.lstrip()
+            else:
+                current = trial
+        out.append(current)
+    return out
+
+
+def with_legend(image: np.ndarray, lines: list[str], size: float = 0.45) -> np.ndarray:
+    """The image widened to MIN_PICTURE_WIDTH and a white strip above it holding the lines."""
+    h, w = image.shape[:2]
+    if w < MIN_PICTURE_WIDTH:
+        pad = np.full((h, MIN_PICTURE_WIDTH - w, 3), 255, np.uint8)
+        image = np.hstack([image, pad])
+        w = MIN_PICTURE_WIDTH
+    lines = wrap(lines, w - 16, size)
+    step = int(math.ceil(22 * size / 0.45))
+    strip = np.full((step * len(lines) + 10, w, 3), 255, np.uint8)
+    for i, line in enumerate(lines):
+        cv2.putText(strip, line, (8, step * (i + 1)), FONT, size, (20, 20, 20), 1, cv2.LINE_AA)
+    return np.vstack([strip, image])
+
+
+def encode_png(image: np.ndarray) -> bytes:
+    ok, data = cv2.imencode(".png", image)
+    if not ok:
+        raise RuntimeError("OpenCV could not encode a PNG")
+    return data.tobytes()

@@ -1,0 +1,210 @@
+"""`sgolam show RUN_DIR EPISODE_ID`: draw a finished episode again by replaying its stored actions.
+
+A run stores, on each episode's line of ``results.jsonl``, the actions it applied as one digit
+per step (``"actions": "1121130..."``, at most 2,500 bytes an episode). That is the cheapest
+record that gives the whole episode back: the task is deterministic (kinematic motion, exact
+geodesics, the episode's own seed), so the same actions from the same start give the same
+trajectory, collisions and FOUND calls, and with a renderer the same frames. It is also the most
+robust: it is written in the same flushed line as the episode's metrics, so a row never exists
+without its actions, and it needs no second file that a killed run could leave half-written.
+
+The replay runs through the same ``EpisodeRunner`` as ``sgolam eval``, with a ``ReplayAgent``
+that plays the actions back, so the pictures are drawn by the same code. For a video the run's
+own agent is rebuilt and fed the same observations alongside, to draw its map; its actions are
+compared with the stored ones, and its map is dropped if they ever differ (the stored actions
+always drive the replay). The replayed row is checked against the stored one.
+"""
+
+from __future__ import annotations
+
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from sgolam_cli.errors import InputError
+from sgolam_cli.eval.reports import RESULTS_FILE, ResultsLog, outcome_row
+from sgolam_cli.eval.run_files import read_meta
+from sgolam_cli.eval.runner import ACTION_DIGITS, EpisodeOutcome, EpisodeRunner, RunSpec
+from sgolam_cli.world.episodes import Episode, load_episodes
+
+CHECKED = ("steps", "path_length", "collisions", "goals_found", "end_reason", "success", "progress", "spl", "ppl")
+
+
+class ReplayEnded(RuntimeError):
+    """The stored actions ran out before the episode ended (the run's episode ended in an error)."""
+
+
+def decode_actions(text: str, source: str = "actions") -> list[int]:
+    """'1123' -> [1, 1, 2, 3]; anything but the digits 0-3 is an InputError."""
+    bad = set(text) - set(ACTION_DIGITS)
+    if bad:
+        raise InputError(source, f"holds {''.join(sorted(bad))!r}, not actions 0-3", fix="re-run the episode")
+    return [int(c) for c in text]
+
+
+class ReplayAgent:
+    """Plays stored actions back; optionally shadows the run's agent to show its map.
+
+    Args:
+        actions: the stored actions, one per step.
+        shadow: the run's agent, rebuilt; it sees every observation and its debug_state() is
+            shown while its actions agree with the stored ones.
+    """
+
+    def __init__(self, actions: list[int], shadow: Any = None):
+        self.actions, self.shadow = actions, shadow
+        self.diverged_at: int | None = None  # step at which the shadow acted otherwise
+        self.rebuild_error = ""  # why the run's agent could not be rebuilt as a shadow, if it could not
+        self.uses_ground_truth = bool(getattr(shadow, "uses_ground_truth", False))
+        if callable(getattr(shadow, "debug_state", None)):
+            self.debug_state = self._shadow_state
+
+    def reset(self, task_info: Any, ground_truth: Any = None) -> None:
+        self.step = 0
+        if self.shadow is not None:
+            if self.uses_ground_truth:
+                self.shadow.reset(task_info, ground_truth=ground_truth)
+            else:
+                self.shadow.reset(task_info)
+
+    def act(self, observations: dict) -> int:
+        if self.step >= len(self.actions):
+            raise ReplayEnded(f"the run stored {len(self.actions)} actions and the episode was not over")
+        action = self.actions[self.step]
+        self.step += 1
+        if self.shadow is not None:
+            if int(self.shadow.act(observations)) != action:
+                self.shadow, self.diverged_at = None, self.step
+        return action
+
+    def _shadow_state(self) -> dict | None:
+        return self.shadow.debug_state() if self.shadow is not None else None
+
+
+@dataclass
+class ShowResult:
+    """What `sgolam show` did: the files written, how the replay differs from the run, notes."""
+
+    files: list[Path] = field(default_factory=list)
+    mismatches: list[str] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+    outcome: EpisodeOutcome | None = None
+
+
+def _first_existing(*candidates: str | None) -> Path:
+    paths = [Path(c) for c in candidates if c]
+    return next((p for p in paths if p.exists()), paths[0])
+
+
+def find_row(run_dir: Path, episode_id: str) -> dict[str, Any]:
+    """The results line of one episode of a run, with its actions."""
+    rows = ResultsLog(Path(run_dir)).rows()
+    row = next((r for r in rows if r.get("episode_id") == episode_id), None)
+    source = Path(run_dir) / RESULTS_FILE
+    if row is None:
+        known = ", ".join(r["episode_id"] for r in sorted(rows, key=lambda r: r["index"])[:5])
+        raise InputError(source, f"no episode {episode_id!r} in this run",
+                         fix=f"use an id the run holds ({known}{', ...' if len(rows) > 5 else ''})" if rows
+                         else "run `sgolam eval` first")
+    if "actions" not in row:
+        raise InputError(source, f"the line of {episode_id} stores no actions (written by an older sgolam?)",
+                         fix="re-run the episode with `sgolam eval ... --ids " + episode_id + "`")
+    return row
+
+
+def run_episode_of(meta: dict[str, Any], row: dict[str, Any], episodes: Path | None,
+                   root: Path | None) -> tuple[Episode, Path]:
+    """The run's episode of a row (checked against the run's episode file hash) and the scenes root."""
+    root = Path(root) if root else _first_existing(meta.get("scenes_root"), meta.get("scenes_root_resolved"))
+    path = Path(episodes) if episodes else _first_existing(meta.get("episodes_file"),
+                                                            meta.get("episodes_file_resolved"))
+    episode_set = load_episodes(path, root)
+    if meta.get("episodes_sha256") and episode_set.sha256 != meta["episodes_sha256"]:
+        raise InputError(path, "is not the episode file of the run (its sha256 differs from run.json's)",
+                         fix="give the run's episode file with --episodes")
+    index = int(row["index"])
+    if index >= len(episode_set.episodes) or episode_set.episodes[index].episode_id != row["episode_id"]:
+        raise InputError(path, f"holds no episode {row['episode_id']} at index {index}",
+                         fix="give the run's episode file with --episodes")
+    return episode_set.episodes[index], root
+
+
+def load_run_agent(meta: dict[str, Any]) -> Any:
+    """The run's agent, built again from run.json (its config text is written to a temporary file)."""
+    from sgolam_cli.agents.registry import load_agent
+
+    config = None
+    if meta.get("agent_config_text"):
+        suffix = Path(meta.get("agent_config") or "config.toml").suffix
+        with tempfile.NamedTemporaryFile("w", suffix=suffix, prefix="sgolam-config-", delete=False) as f:
+            f.write(meta["agent_config_text"])
+        config = Path(f.name)
+    try:
+        return load_agent(meta["agent"], config)
+    finally:
+        if config is not None:
+            config.unlink(missing_ok=True)
+
+
+def replay(run_dir: Path, episode_id: str, video: bool = False, episodes: Path | None = None,
+           root: Path | None = None) -> tuple[EpisodeOutcome, dict[str, Any], ReplayAgent]:
+    """Replay one episode of a run; returns the replayed outcome (with its pictures), the stored
+    row and the replay agent (whose ``diverged_at`` tells whether the agent's map was kept)."""
+    run_dir = Path(run_dir)
+    meta = read_meta(run_dir, required=("agent",))
+    row = find_row(run_dir, episode_id)
+    actions = decode_actions(row["actions"], f"{run_dir / RESULTS_FILE}: {episode_id}")
+    episode, root = run_episode_of(meta, row, episodes, root)
+    shadow, rebuild_error = None, ""
+    if video:  # only an agent with a map to show is worth running alongside
+        try:
+            shadow = load_run_agent(meta)
+        except InputError as e:
+            rebuild_error = str(e)
+        if not callable(getattr(shadow, "debug_state", None)):
+            shadow = None
+    agent = ReplayAgent(actions, shadow)
+    agent.rebuild_error = rebuild_error
+    runner = EpisodeRunner(RunSpec(root, meta["agent"], topdown=True, video=video), render=video)
+    try:
+        outcome = runner.run(int(row["index"]), episode, agent=agent)
+    finally:
+        runner.close()
+    return outcome, row, agent
+
+
+def differences(replayed: dict[str, Any], stored: dict[str, Any]) -> list[str]:
+    """The checked fields where a replayed row differs from the stored one, one line each."""
+    return [f"{k}: {stored.get(k)!r} in the run, {replayed.get(k)!r} replayed"
+            for k in CHECKED if k in stored and stored.get(k) != replayed.get(k)]
+
+
+def show_episode(run_dir: Path, episode_id: str, video: bool = False, out_dir: Path | None = None,
+                 episodes: Path | None = None, root: Path | None = None) -> ShowResult:
+    """Replay an episode of a finished run and write its top-down picture (and video) again.
+
+    Writes ``OUT/topdown/<episode_id>.png`` and, with video, ``OUT/videos/<episode_id>.mp4``;
+    OUT is the run folder unless out_dir is given.
+    """
+    from sgolam_cli.eval.evaluate import write_file
+
+    outcome, row, agent = replay(run_dir, episode_id, video, episodes, root)
+    meta = read_meta(Path(run_dir))
+    result = ShowResult(outcome=outcome)
+    replayed = outcome_row(outcome, meta["agent"])
+    result.mismatches = differences(replayed, row)
+    if outcome.error and row.get("end_reason") != "error":
+        result.mismatches.append("the replay failed: " + outcome.error.strip().splitlines()[-1])
+    if video:
+        if agent.rebuild_error:
+            result.notes.append("no agent map in the video: the run's agent cannot be built here "
+                                f"({agent.rebuild_error})")
+        elif agent.diverged_at is not None:
+            result.notes.append(f"the agent's map stops at step {agent.diverged_at}: the rebuilt agent acted "
+                                "otherwise than the stored actions from there (changed code or config?)")
+    target = Path(out_dir) if out_dir else Path(run_dir)
+    for name, data in outcome.files.items():
+        write_file(target / name, data)
+        result.files.append(target / name)
+    return result

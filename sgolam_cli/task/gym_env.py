@@ -1,0 +1,268 @@
+"""MultiON as a Gymnasium environment, ``sgolam/MultiON-v0``, over the same ``MultiONTask``.
+
+Importing this module registers the id, so either of these works:
+
+    import gymnasium, sgolam_cli.task.gym_env
+    env = gymnasium.make("sgolam/MultiON-v0", episodes="episodes/minival.json", root="scenes")
+
+    env = gymnasium.make("sgolam_cli.task.gym_env:sgolam/MultiON-v0", episodes=..., root=...)
+
+(Gymnasium 1.x no longer loads ``gymnasium.envs`` entry points, so the ``module:id`` form is the
+way to make the env without importing this module first.)
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+from collections import OrderedDict
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import gymnasium
+import numpy as np
+from gymnasium import spaces
+
+from sgolam_cli.agents.base import ACTIONS
+from sgolam_cli.agents.gym_policy import gym_observation
+from sgolam_cli.categories import CATEGORIES
+from sgolam_cli.world.episodes import Episode, load_episodes
+
+if TYPE_CHECKING:
+    from sgolam_cli.task.multion import MultiONTask
+    from sgolam_cli.task.scene import CameraSpec, LoadedScene
+
+ENV_ID = "sgolam/MultiON-v0"
+GPS_LIMIT = 1000.0  # [m]: a bound on |gps|, far beyond any house
+
+
+@dataclass(frozen=True)
+class RewardConfig:
+    """The reward of MultiON's PPO baselines (``NavRLEnv``); defaults are its challenge values.
+
+    Args:
+        slack: added at every step (a time penalty).
+        goal_found: added for each goal correctly FOUND (MultiON's SUBSUCCESS_REWARD and, for the
+            last goal, SUCCESS_REWARD: both 3.0).
+        wrong_found: subtracted for a FOUND out of range, which ends the episode (MultiON's
+            FALSE_FOUND_PENALTY is off by default; 2.5 when on).
+        distance: weight of the decrease of the geodesic distance to the current goal [1/m].
+    """
+
+    slack: float = -0.01
+    goal_found: float = 3.0
+    wrong_found: float = 0.0
+    distance: float = 1.0
+
+
+class MultiONEnv(gymnasium.Env):
+    """## Description
+
+    Multi-Object Goal Navigation (MultiON) in a MuJoCo-rendered house: find the goal cylinders in
+    order and call FOUND within 1.5 m (geodesic) of each. Every rule, observation and metric is
+    that of ``MultiONTask``, which this env wraps; ``sgolam eval`` runs the same task.
+
+    ## Action Space
+
+    ``Discrete(4)``: 0 FOUND, 1 MOVE_FORWARD (0.25 m), 2 TURN_LEFT (30 deg), 3 TURN_RIGHT (30 deg).
+
+    ## Observation Space
+
+    ``Dict`` of ``rgb`` Box(0, 255, (H, W, 3), uint8); ``depth`` Box(0, 10, (H, W, 1), float32)
+    z-depth [m]; ``gps`` Box(-1000, 1000, (2,), float32), (forward, left) from the start pose in
+    the start frame [m]; ``compass`` Box(-pi, pi, (1,), float32), heading from the start heading,
+    counter-clockwise [rad]; ``objectgoal`` Discrete(8), the current goal's category id (red,
+    green, blue, cyan, magenta, yellow, black, white). Every call returns new arrays.
+
+    ## Rewards
+
+    MultiON's baseline shaping (``NavRLEnv`` with its ``ppo_multinav`` values, see
+    :class:`RewardConfig`), per step:
+
+        reward = slack                                   (-0.01)
+               + distance * (d_before - d_after)         d: geodesic distance to the current goal [m]
+               + goal_found   if the step's FOUND was correct         (+3.0)
+               - wrong_found  if the step's FOUND was out of range    (0.0 by default)
+
+    where d comes from ``MultiONTask.goal_distance()``, the same exact geodesic that judges
+    FOUND. After a correct FOUND, d restarts from the distance to the next goal, so switching
+    goals gives no jump. A step taken from an unreachable position has no distance term.
+
+    ## Episode End
+
+    ``terminated`` when all goals are found or a FOUND is wrong; ``truncated`` at the step limit
+    (2500, or ``max_steps``). ``info`` holds ``episode_id``, ``scene_id``, ``goals_found`` and
+    ``collided`` at every call, and at the episode's end also ``metrics``: success, progress,
+    spl, ppl, steps, path_length, geodesic_distance, goals_found, collisions and end_reason,
+    exactly as ``sgolam eval`` reports them.
+
+    ## Episode Choice
+
+    ``reset(seed=s)`` draws a new order of the file's episodes from ``s`` (a permutation, or file
+    order with ``shuffle=False``) and starts its first one; ``reset()`` takes the next one, and a
+    new order follows each full pass. ``reset(options={"episode_id": ID})`` starts that episode
+    and leaves the order where it was.
+
+    ## Arguments
+
+    - ``episodes``: an episode file (.json or .json.gz).
+    - ``root``: the scenes folder.
+    - ``render_mode``: None or "rgb_array" (the agent's camera image).
+    - ``shuffle``: seeded random episode order (True) or the file's order (False).
+    - ``max_steps``: the step limit; None keeps MultiON's 2500.
+    - ``reward``: a :class:`RewardConfig`.
+    - ``camera``: a ``CameraSpec`` (image size, field of view); None for MultiON's.
+    - ``scene_cache``: how many loaded scenes (renderer, navigation) to keep.
+    """
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 4}
+
+    def __init__(self, episodes: str | Path = "episodes/minival.json", root: str | Path = "scenes",
+                 render_mode: str | None = None, shuffle: bool = True, max_steps: int | None = None,
+                 reward: RewardConfig = RewardConfig(), camera: CameraSpec | None = None, scene_cache: int = 2):
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode {render_mode!r} is not supported; expected None or 'rgb_array'")
+        if max_steps is not None and max_steps < 1:
+            raise ValueError(f"max_steps must be at least 1, got {max_steps}")
+        if scene_cache < 1:
+            raise ValueError(f"scene_cache must be at least 1, got {scene_cache}")
+        _choose_gl_backend()
+        from sgolam_cli.task.multion import TaskConfig
+        from sgolam_cli.task.scene import CameraSpec
+
+        self.root = Path(root)
+        self.episodes: tuple[Episode, ...] = load_episodes(episodes, self.root).episodes
+        self._by_id = {ep.episode_id: ep for ep in self.episodes}
+        self.render_mode, self.shuffle, self.reward_config = render_mode, shuffle, reward
+        self.camera = camera if camera is not None else CameraSpec()
+        self.task_config = TaskConfig() if max_steps is None else TaskConfig(max_steps=max_steps)
+        self.scene_cache = scene_cache
+        h, w = self.camera.height, self.camera.width
+        self.observation_space = spaces.Dict({
+            "rgb": spaces.Box(0, 255, (h, w, 3), np.uint8),
+            "depth": spaces.Box(0.0, self.camera.max_depth, (h, w, 1), np.float32),
+            "gps": spaces.Box(-GPS_LIMIT, GPS_LIMIT, (2,), np.float32),
+            "compass": spaces.Box(-math.pi, math.pi, (1,), np.float32),
+            "objectgoal": spaces.Discrete(len(CATEGORIES)),
+        })
+        self.action_space = spaces.Discrete(len(ACTIONS))
+        self._scenes: OrderedDict[str, LoadedScene] = OrderedDict()
+        self._task: MultiONTask | None = None
+        self._order: np.ndarray | None = None
+        self._next = 0
+        self._distance = math.inf
+        self._frame: np.ndarray | None = None
+
+    # --- the Gymnasium contract ---
+
+    def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None
+              ) -> tuple[dict[str, Any], dict[str, Any]]:
+        """Starts an episode; returns (observation, info). See the class docstring for the choice."""
+        super().reset(seed=seed)
+        options = options or {}
+        if seed is not None or self._order is None:
+            self._new_order()
+        if "episode_id" in options:
+            episode_id = str(options["episode_id"])
+            if episode_id not in self._by_id:
+                raise ValueError(f"no episode {episode_id!r} in the episode file; "
+                                 f"it has {', '.join(list(self._by_id)[:5])}{'...' if len(self._by_id) > 5 else ''}")
+            episode = self._by_id[episode_id]
+        else:
+            if self._next >= len(self.episodes):
+                self._new_order()
+            episode = self.episodes[int(self._order[self._next])]
+            self._next += 1
+        self._task = self._task_for(episode.scene_id)
+        obs = self._task.reset(episode)
+        self._distance = self._task.goal_distance()
+        return self._observation(obs), self._info()
+
+    def step(self, action: Any) -> tuple[dict[str, Any], float, bool, bool, dict[str, Any]]:
+        """Applies one action; returns (observation, reward, terminated, truncated, info)."""
+        task = self._task
+        if task is None:
+            raise RuntimeError("call reset() before step()")
+        if task.done:
+            raise RuntimeError("the episode is over; call reset()")
+        action = int(action)
+        if not self.action_space.contains(action):
+            raise ValueError(f"invalid action {action!r}; expected 0 FOUND, 1 MOVE_FORWARD, 2 TURN_LEFT, 3 TURN_RIGHT")
+        cfg, found_before = self.reward_config, task.goal_index
+        obs, done = task.step(action)
+        reward = cfg.slack
+        if task.goal_index > found_before:
+            reward += cfg.goal_found
+            self._distance = task.goal_distance() if not done else 0.0
+        elif task.record.end_reason == "wrong_found":
+            reward -= cfg.wrong_found
+        else:
+            distance = task.goal_distance()
+            if math.isfinite(distance) and math.isfinite(self._distance):
+                reward += cfg.distance * (self._distance - distance)
+            self._distance = distance
+        terminated = done and task.record.end_reason in ("success", "wrong_found")
+        truncated = done and not terminated
+        observation = self._observation(task.observe() if obs is None else obs)
+        return observation, float(reward), terminated, truncated, self._info()
+
+    def render(self) -> np.ndarray | None:
+        """The agent's last camera image (H, W, 3) uint8 in "rgb_array" mode, else None."""
+        if self.render_mode != "rgb_array" or self._frame is None:
+            return None
+        return self._frame.copy()
+
+    def close(self) -> None:
+        """Frees every loaded scene's renderer; safe to call twice."""
+        while self._scenes:
+            _, scene = self._scenes.popitem()
+            scene.close()
+        self._task = None
+
+    # --- helpers ---
+
+    def _new_order(self) -> None:
+        n = len(self.episodes)
+        self._order = self.np_random.permutation(n) if self.shuffle else np.arange(n)
+        self._next = 0
+
+    def _task_for(self, scene_id: str) -> MultiONTask:
+        from sgolam_cli.task.multion import MultiONTask
+        from sgolam_cli.task.scene import LoadedScene
+
+        if scene_id in self._scenes:
+            self._scenes.move_to_end(scene_id)
+        else:
+            while len(self._scenes) >= self.scene_cache:
+                _, old = self._scenes.popitem(last=False)
+                old.close()
+            self._scenes[scene_id] = LoadedScene.from_disk(self.root, scene_id, self.camera)
+        return MultiONTask(self._scenes[scene_id], self.task_config)
+
+    def _observation(self, obs: dict[str, Any]) -> dict[str, Any]:
+        self._frame = obs["rgb"]
+        return gym_observation(obs)
+
+    def _info(self) -> dict[str, Any]:
+        task = self._task
+        rec = task.record
+        info: dict[str, Any] = {"episode_id": rec.episode_id, "scene_id": rec.scene_id,
+                                "goals_found": len(rec.found_at), "collided": bool(task.collided)}
+        if task.done:
+            info["metrics"] = {**asdict(rec.metrics), "steps": rec.steps, "path_length": rec.path_length,
+                               "geodesic_distance": float(sum(rec.legs)), "goals_found": len(rec.found_at),
+                               "collisions": rec.collisions, "end_reason": rec.end_reason}
+        return info
+
+
+def _choose_gl_backend() -> None:
+    """Chooses the OpenGL backend unless mujoco is loaded already (then its user chose one)."""
+    if "mujoco" not in sys.modules:
+        from sgolam_cli.sim.gl_backend import configure
+
+        configure()
+
+
+if ENV_ID not in gymnasium.registry:
+    gymnasium.register(id=ENV_ID, entry_point="sgolam_cli.task.gym_env:MultiONEnv")

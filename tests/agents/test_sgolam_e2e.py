@@ -1,0 +1,36 @@
+"""End to end: the SGoLAM agent in the real simulator (MuJoCo rendering, the MultiON task).
+
+One shipped minival episode through the batch runner, as `sgolam eval` runs it, with a step cap
+that keeps the test short: the agent must find at least one goal and make no wrong FOUND.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from sgolam_cli.eval.runner import EpisodeRunner, RunSpec
+from sgolam_cli.task.multion import TaskConfig
+from sgolam_cli.world.episodes import load_episodes
+
+ROOT = Path(__file__).resolve().parents[2]
+EPISODES = ROOT / "episodes" / "minival.json"
+SCENES = ROOT / "scenes"
+MAX_STEPS = 400  # the agent finds the first goal of minival-0003 within about 100 steps
+
+
+@pytest.mark.skipif(not EPISODES.is_file(), reason="the shipped minival episodes are missing")
+def test_agent_finds_a_goal_of_a_minival_episode():
+    episodes = load_episodes(EPISODES, SCENES).episodes
+    index, episode = next((i, e) for i, e in enumerate(episodes) if e.episode_id == "minival-0003")
+    runner = EpisodeRunner(RunSpec(root=SCENES, agent="sgolam", task_config=TaskConfig(max_steps=MAX_STEPS)))
+    try:
+        outcome = runner.run(index, episode)
+    finally:
+        runner.close()
+    record = outcome.record
+    assert outcome.error == "", outcome.error
+    assert record.end_reason in ("success", "max_steps"), record.end_reason
+    assert len(record.found_at) >= 1, f"no goal found in {record.steps} steps ({record.end_reason})"
+    assert record.metrics.progress > 0

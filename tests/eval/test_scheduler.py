@@ -1,0 +1,81 @@
+"""The scene-affine scheduler of the workers, and the agent-map panel of the videos (no renderer)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from sgolam_cli.eval.runner import SceneScheduler
+from sgolam_cli.eval.video import MAP_FRONTIER, agent_map_panel, map_window
+
+
+@dataclass(frozen=True)
+class FakeEpisode:
+    episode_id: str
+    scene_id: str
+
+
+def items(scenes: str) -> list:
+    """'aab' -> [(0, a), (1, a), (2, b)]."""
+    return [(i, FakeEpisode(f"e{i}", s)) for i, s in enumerate(scenes)]
+
+
+def drain(scheduler: SceneScheduler, order: list[int]) -> list[tuple[int, str]]:
+    """Ask for work for workers in this order until nothing is left: (worker, scene) per hand-out."""
+    out = []
+    for worker in order:
+        item = scheduler.next_for(worker)
+        if item is not None:
+            out.append((worker, item[1].scene_id))
+    return out
+
+
+def test_each_worker_keeps_its_scene_while_it_has_episodes():
+    s = SceneScheduler(items("abab" + "cc"))
+    handed = drain(s, [0, 1, 0, 1, 0, 1, 0, 1])
+    assert handed == [(0, "a"), (1, "b"), (0, "a"), (1, "b"), (0, "c"), (1, "c")]
+    assert s.next_for(0) is None
+
+
+def test_idle_workers_share_the_largest_scene_at_the_end():
+    s = SceneScheduler(items("aaaa" + "b"))
+    assert drain(s, [0, 1, 1, 0, 1, 0]) == [(0, "a"), (1, "b"), (1, "a"), (0, "a"), (1, "a")]
+
+
+def test_every_item_is_handed_out_once_in_file_order_within_a_scene():
+    rng = np.random.default_rng(3)
+    its = items("".join(rng.choice(list("abcde"), 40)))
+    s = SceneScheduler(its)
+    got = []
+    while (item := s.next_for(int(rng.integers(3)))) is not None:
+        got.append(item)
+    assert sorted(i for i, _ in got) == list(range(40))
+    for scene in "abcde":
+        indices = [i for i, e in got if e.scene_id == scene]
+        assert indices == sorted(indices)
+
+
+def test_agent_map_panel_crops_to_the_seen_cells_and_marks_the_frontier():
+    m, factor = 120, 4
+    occupancy = np.zeros((m, m), np.uint8)
+    occupancy[40:70, 50:95] = 1
+    occupancy[40, 50:95] = 2
+    frontier = np.zeros((m // factor, m // factor), bool)
+    frontier[12, 20] = frontier[16, 14] = True
+    goal_map = np.zeros((m, m, 8), bool)
+    goal_map[60:63, 80:83, 0] = True  # red
+    state = {"occupancy": occupancy, "frontier": frontier, "downsample": factor, "goal_map": goal_map,
+             "path": np.array([[55.0, 60.0], [50.0, 70.0]]), "target": np.array([50.0, 70.0]),
+             "agent_cell": np.array([55, 60])}
+    panel = agent_map_panel(state, 256)
+    assert panel.shape == (256, 256, 3)
+    r0, c0, side = map_window(occupancy, np.array([55.0, 60.0]), state["path"])
+    assert r0 <= 40 and r0 + side >= 70 and c0 <= 50 and c0 + side >= 95 and side < m
+    expected = np.repeat(np.repeat(frontier, factor, 0), factor, 1)[r0:r0 + side, c0:c0 + side]
+    expected = cv2.resize(expected.astype(np.uint8), (256, 256), interpolation=cv2.INTER_NEAREST).astype(bool)
+    drawn = (panel == MAP_FRONTIER).all(axis=2)
+    assert drawn.sum() > 0 and (drawn <= expected).all() and drawn.sum() >= 0.9 * expected.sum()
+    assert (panel == (0, 0, 255)).all(axis=2).sum() > 20  # the red goal cells, in BGR
+    assert agent_map_panel(None, 256).shape == (256, 256, 3)
