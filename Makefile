@@ -31,7 +31,7 @@ data:
 	rm -rf scenes/minival scenes/val
 	sgolam scenes generate --split minival --count 2 --seed $(SEEDS_MINIVAL) --max-footprint 95
 	sgolam scenes generate --split val --count 10 --seed $(SEEDS_VAL)
-	sgolam scenes import ../shared/data/houseexpo/house_expo_room_0000.json --format houseexpo --split val --furnish-seed $(SEEDS_VAL)
+	sgolam scenes import data/houseexpo/house_expo_room_0000.json --format houseexpo --split val --furnish-seed $(SEEDS_VAL)
 	sgolam episodes generate --split minival --goals 3 --count 4 --seed $(SEEDS_MINIVAL) --out episodes/minival.json
 	sgolam episodes generate --split val --goals 3 --count 110 --seed $(SEEDS_VAL) --out episodes/val.json
 	sgolam episodes generate --split val --goals 1 --count 110 --seed $(SEEDS_VAL)1 --out episodes/1_ON/val.json
