@@ -103,7 +103,12 @@ def yaw_rotation(yaw: float) -> tuple[float, float, float, float]:
 
 def save_episodes(episodes: list[Episode], path: str | Path) -> None:
     """Write episodes as JSON, gzip-compressed when the name ends in .gz (byte-stable)."""
-    doc = {"episodes": [e.to_dict() for e in episodes], "category_to_task_category_id": CATEGORY_IDS}
+    write_document({"episodes": [e.to_dict() for e in episodes], "category_to_task_category_id": CATEGORY_IDS}, path)
+
+
+def write_document(doc: dict, path: str | Path) -> Path:
+    """Write a JSON document, gzip-compressed when the name ends in .gz, with no timestamp in the
+    gzip header so the same document gives the same bytes."""
     text = json.dumps(doc, indent=1) + "\n"
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
@@ -112,6 +117,7 @@ def save_episodes(episodes: list[Episode], path: str | Path) -> None:
             f.write(text.encode())
     else:
         path.write_text(text)
+    return path
 
 
 def check_scene_id(scene_id: str, source: str, fld: str) -> str:

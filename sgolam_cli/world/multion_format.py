@@ -34,8 +34,6 @@ loader knows no such field, so drop it for that version.
 
 from __future__ import annotations
 
-import gzip
-import json
 import math
 import zlib
 from collections.abc import Callable, Mapping, Sequence
@@ -44,7 +42,8 @@ from typing import Any
 
 from sgolam_cli.categories import CATEGORIES
 from sgolam_cli.errors import InputError
-from sgolam_cli.world.episodes import CATEGORY_IDS, CYLINDER_RADIUS, Episode, Goal, check_scene_id, parse_episodes
+from sgolam_cli.world.episodes import (CATEGORY_IDS, CYLINDER_RADIUS, Episode, Goal, check_scene_id, parse_episodes,
+                                       write_document)
 
 MULTION_CATEGORY_IDS = {"cylinder_red": 0, "cylinder_green": 1, "cylinder_blue": 2, "cylinder_yellow": 3,
                         "cylinder_white": 4, "cylinder_pink": 5, "cylinder_black": 6, "cylinder_cyan": 7}
@@ -113,15 +112,7 @@ def to_multion(episodes: Sequence[Episode]) -> dict[str, Any]:
 
 def save_multion(episodes: Sequence[Episode], path: str | Path) -> Path:
     """Writes episodes in MultiON's layout, gzip-compressed when the name ends in .gz (byte-stable)."""
-    text = json.dumps(to_multion(episodes), indent=1) + "\n"
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    if path.name.endswith(".gz"):
-        with open(path, "wb") as raw, gzip.GzipFile(fileobj=raw, mode="wb", mtime=0, filename="") as f:
-            f.write(text.encode())
-    else:
-        path.write_text(text)
-    return path
+    return write_document(to_multion(episodes), path)
 
 
 # --- import ---
