@@ -403,7 +403,7 @@ def _bench_eval(episodes: Path, root: Path, agent: str, workers: str, backends: 
     out.print(f"eval throughput of {agent} on {episodes} ({os.cpu_count()} cores, load average {load}); "
               "each run includes starting its workers", markup=False, highlight=False)
     out.print(f"{'round':>5} {'backend':8} {'workers':>7} {'episodes':>8} {'steps':>7} {'wall [s]':>9} "
-              f"{'episodes/min':>13} {'speed-up':>9} {'median episode [s]':>19}  episodes.csv",
+              f"{'episodes/min':>13} {'speed-up':>9} {'episode wall [s]':>17} {'episode CPU [s]':>16}  episodes.csv",
               markup=False, highlight=False)
     configs = [(b, w) for b in names for w in counts]
     runs = []
@@ -412,7 +412,8 @@ def _bench_eval(episodes: Path, root: Path, agent: str, workers: str, backends: 
         same = "reference" if i == 0 else ("identical" if r["identical"] else "DIFFERENT")
         out.print(f"{r['round'] + 1:>5} {r['backend']:8} {r['workers']:>7} {r['episodes']:>8} {r['steps']:>7} "
                   f"{r['wall_s']:>9.1f} {r['episodes_per_min']:>13.1f} {r['speedup']:>8.2f}x "
-                  f"{r['median_episode_s']:>19.2f}  {same}", markup=False, highlight=False)
+                  f"{r['median_episode_s']:>17.2f} {r['median_episode_cpu_s']:>16.2f}  {same}",
+                  markup=False, highlight=False)
     if rounds > 1:
         for backend, count in configs:
             mine = [r for r in runs if (r["backend"], r["workers"]) == (backend, count)]

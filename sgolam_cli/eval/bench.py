@@ -79,7 +79,10 @@ def bench_eval(episodes_path: Path, root: Path, agent_spec: str, configs: list[t
     take turns (1, 2, 1, 2...), so on a shared machine a change of load hits them alike. Yields
     one row per run as it finishes: ``round``, ``wall_s``, ``episodes_per_min``, ``speedup`` over
     the first configuration of the same round, ``median_episode_s`` (per-episode wall time in the
-    workers) and ``identical`` (whether its episodes.csv equals the very first run's, byte for byte).
+    workers), ``median_episode_cpu_s`` (the CPU time the worker spent on it: when it is about
+    the same for 1 and 2 workers while the wall time per episode grows, the workers are waiting
+    for cores that others use) and ``identical`` (whether its episodes.csv equals the very first
+    run's, byte for byte).
     """
     reference: bytes | None = None
     for round_ in range(rounds):
@@ -115,4 +118,4 @@ def timed_eval(episodes_path: Path, root: Path, agent_spec: str, backend: str, w
     n = len(timing)
     return {"backend": backend, "workers": workers, "episodes": n, "wall_s": wall,
             "episodes_per_min": 60.0 * n / wall, "median_episode_s": float(timing["wall_time_s"].median()),
-            "steps": int(timing["steps"].sum())}, table
+            "median_episode_cpu_s": float(timing["cpu_time_s"].median()), "steps": int(timing["steps"].sum())}, table

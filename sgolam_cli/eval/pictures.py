@@ -140,15 +140,15 @@ def legend_lines(record: EpisodeRecord, agent: str) -> list[str]:
 
 
 def wrap(lines: list[str], width: int, size: float) -> list[str]:
-    """Lines broken at spaces so that each fits in width pixels at this font size."""
+    """Lines broken between their items (separated by two spaces) to fit in width pixels."""
     out = []
     for line in lines:
         current = ""
-        for word in line.split(" "):
-            trial = f"{current} {word}" if current else word
+        for item in line.split("  "):
+            trial = f"{current}  {item}" if current else item
             if current and cv2.getTextSize(trial, FONT, size, 1)[0][0] > width:
                 out.append(current)
-                current = word.lstrip()
+                current = item
             else:
                 current = trial
         out.append(current)

@@ -48,6 +48,7 @@ def outcome_row(outcome: EpisodeOutcome, agent: str) -> dict[str, Any]:
         "goals_found": len(rec.found_at), "end_reason": rec.end_reason, "collisions": rec.collisions,
         "geodesic_euclidean_ratio": round(geodesic / rec.euclidean_distance, 6) if rec.euclidean_distance else 0.0,
         "wall_time_s": round(outcome.wall_time_s, 4),
+        "cpu_time_s": round(outcome.cpu_time_s, 4),
         "actions": outcome.actions,
     }
 
@@ -115,7 +116,10 @@ def write_tables(out_dir: Path, rows: list[dict[str, Any]]) -> pd.DataFrame:
     """Write episodes.csv, timing.csv and summary.csv from results rows; returns the summary."""
     df = pd.DataFrame(rows).sort_values("index", kind="stable")
     df[EPISODE_COLUMNS].to_csv(out_dir / "episodes.csv", index=False, float_format="%.6f", lineterminator="\n")
-    df[["episode_id", "wall_time_s", "steps"]].to_csv(out_dir / "timing.csv", index=False, lineterminator="\n")
+    if "cpu_time_s" not in df:  # lines of a run started by an older sgolam
+        df["cpu_time_s"] = float("nan")
+    df[["episode_id", "wall_time_s", "cpu_time_s", "steps"]].to_csv(out_dir / "timing.csv", index=False,
+                                                                    lineterminator="\n")
     summary = summarize(df)
     summary.to_csv(out_dir / "summary.csv", index=False, float_format="%.6f", lineterminator="\n")
     return summary

@@ -51,6 +51,7 @@ class EpisodeOutcome:
     error: str = ""
     actions: str = ""
     files: dict[str, bytes] = field(default_factory=dict)
+    cpu_time_s: float = 0.0  # of the worker process, all its threads (llvmpipe renders on several)
 
 
 @dataclass(frozen=True)
@@ -131,7 +132,7 @@ class EpisodeRunner:
 
     def run(self, index: int, episode: Episode, agent: Any = None) -> EpisodeOutcome:
         """Run one episode; ``agent`` replaces the run's own agent for this episode (replays)."""
-        t = time.perf_counter()
+        t, cpu = time.perf_counter(), time.process_time()
         task = video = None
         actions: list[int] = []
         try:
@@ -152,7 +153,7 @@ class EpisodeRunner:
             record = task.record if task is not None and task.episode is episode else EpisodeRecord.empty(episode)
             record.end_reason = "error"
             self.agent = None  # a clean agent for the next episode
-        wall_time = time.perf_counter() - t
+        wall_time, cpu_time = time.perf_counter() - t, time.process_time() - cpu
         files: dict[str, bytes] = {}
         if task is not None and task.episode is episode and (self.spec.topdown or video is not None):
             try:
@@ -160,7 +161,7 @@ class EpisodeRunner:
             except Exception:  # a picture that cannot be drawn is a fault of this episode's run
                 error += traceback.format_exc()
                 record.end_reason = "error"
-        return EpisodeOutcome(index, record, wall_time, error, encode_actions(actions), files)
+        return EpisodeOutcome(index, record, wall_time, error, encode_actions(actions), files, cpu_time)
 
     def _draw(self, episode: Episode, record: EpisodeRecord, video: Any) -> dict[str, bytes]:
         files = {}
