@@ -86,3 +86,15 @@ def test_without_caching_the_second_goal_is_searched_anew():
     episode = ToyEpisode(two_rooms(), task, start=(1.5, 1.0, math.pi)).run(watched)
     assert episode.found == 2 and not episode.wrong_found
     assert watched.localized_at_found[0] == {RED}  # blue was seen early but not kept
+
+
+def test_the_default_agent_finds_both_goals_in_order():
+    task = TaskInfo(goals=(RED, BLUE), image_size=(128, 128), max_steps=400, seed=5)
+    watched = Watched(SGoLAMAgent(load_config("default")))
+    episode = ToyEpisode(two_rooms(), task, start=(1.5, 1.0, math.pi)).run(watched)
+    assert not episode.wrong_found
+    assert episode.found == 2, f"found {episode.found} in {episode.steps} steps"
+    for _, distance in episode.found_at:
+        assert distance <= 1.5  # FOUND at 1.3 m from the estimate, with the goal in sight
+    assert BLUE in watched.localized_at_found[0]
+    assert episode.path_length < 15.0

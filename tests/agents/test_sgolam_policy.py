@@ -11,7 +11,8 @@ import pytest
 from sgolam_cli.agents.base import FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT, Agent, TaskInfo
 from sgolam_cli.agents.sgolam import SGoLAMAgent, load_config
 from sgolam_cli.agents.sgolam.camera import PinholeCamera, Pose
-from sgolam_cli.agents.sgolam.policy import choose_waypoint, collided, recovery_actions, steer, visible_prefix
+from sgolam_cli.agents.sgolam.policy import (choose_waypoint, collided, heading_number, recovery_actions, steer,
+                                             steer_around, visible_prefix)
 
 TASK = TaskInfo(goals=(0, 2), seed=3)
 CAMERA = PinholeCamera.from_task(TASK)
@@ -169,3 +170,75 @@ def test_found_through_a_wall_only_without_the_line_of_sight_check(line_of_sight
         agent.occupancy.mark_occupied(0.3, float(y))
     blind = {**observation(), "depth": np.zeros((256, 256), np.float32)}  # a frame that says nothing
     assert agent.act(blind) == expected
+
+
+def variant(name: str = "paper", **sections) -> SGoLAMAgent:
+    config = load_config(name)
+    config = dataclasses.replace(config, **{section: dataclasses.replace(getattr(config, section), **values)
+                                            for section, values in sections.items()})
+    agent = SGoLAMAgent(config)
+    agent.reset(TASK)
+    return agent
+
+
+@pytest.mark.parametrize("bearing_deg, blocked, action", [
+    (0, set(), MOVE_FORWARD),
+    (0, {0}, TURN_LEFT),         # straight ahead was blocked here: ties go left...
+    (10, {0}, TURN_LEFT),        # ...and so does the side nearer the point
+    (-10, {0}, TURN_RIGHT),
+    (-10, {0, 11}, TURN_LEFT),   # right (heading 11) blocked too: left is next nearest
+    (0, set(range(12)), TURN_LEFT),
+])
+def test_steer_around_never_drives_along_a_blocked_heading(bearing_deg, blocked, action):
+    pose = Pose(0.0, 0.0, 0.0)
+    point = (math.cos(math.radians(bearing_deg)), math.sin(math.radians(bearing_deg)))
+    assert steer_around(pose, point, TOLERANCE, math.radians(30), blocked) == action
+    assert heading_number(-math.radians(30), math.radians(30)) == 11
+
+
+def test_collision_memory_turns_away_from_the_blocked_heading_and_forgets_it_after_moving():
+    agent = variant("paper", policy={"startup_turns": 0, "collision_memory": True, "recovery_turns": 0,
+                                     "recovery_forwards": 0})
+    assert agent.act(observation()) == MOVE_FORWARD
+    turn = agent.act(observation())  # the same gps: blocked
+    assert turn in (TURN_LEFT, TURN_RIGHT) and agent._blocked_headings == {0}
+    agent.act(observation(x=0.25, yaw=math.radians(30 if turn == TURN_LEFT else -30)))
+    assert agent._blocked_headings == set()  # it moved on: the heading may be tried again
+
+
+def test_escape_leaves_a_pocket_along_the_longest_clear_run():
+    agent = variant("paper", policy={"startup_turns": 0})
+    # Walls all around at 0.3 m, except a corridor along +y (left of the agent).
+    for angle in np.radians(np.arange(0, 360, 3)):
+        if not 60 <= math.degrees(angle) <= 120:
+            agent.occupancy.mark_occupied(0.3 * math.cos(angle), 0.3 * math.sin(angle))
+    assert agent._clear_run(Pose(0, 0, math.pi / 2), math.pi / 2, 2.0) == pytest.approx(2.0)
+    assert agent._clear_run(Pose(0, 0, 0), 0.0, 2.0) < 0.25
+    actions = [agent._escape(Pose(0.0, 0.0, 0.0))] + list(agent._queue)
+    assert actions[:3] == [TURN_LEFT] * 3 and set(actions[3:]) == {MOVE_FORWARD}
+
+
+def test_a_look_around_every_so_many_metres_while_searching():
+    agent = variant("paper", policy={"startup_turns": 0, "sweep_interval": 0.5})
+    actions = []
+    x = 0.0
+    for _ in range(20):
+        action = agent.act(observation(x=x))
+        actions.append(action)
+        x += 0.25 if action == MOVE_FORWARD else 0.0
+    first = actions.index(TURN_LEFT)
+    assert actions[:first] == [MOVE_FORWARD] * 2  # 0.5 m travelled...
+    assert actions[first:first + 12] == [TURN_LEFT] * 12  # ...then a full turn in place
+
+
+def test_goal_targets_are_the_cells_that_see_the_goal_within_found_distance():
+    agent = variant("default", policy={"startup_turns": 0})
+    agent.goals.goal_map.add(0, np.array([1.0]), np.array([0.0]))
+    for y in np.arange(-1.0, 1.01, 0.05):  # a wall at x = 0.5 m from y = -1 to 1 m
+        agent.occupancy.mark_occupied(0.5, float(y))
+    agent.costmap.refresh(agent.occupancy, *agent.occupancy.take_dirty())
+    representative, cells = agent._goal_targets((1.0, 0.0))
+    xs, ys = agent.occupancy.frame.to_world(*agent.costmap.map_cell(*np.array(cells).T))
+    assert (np.hypot(xs - 1.0, ys) <= 1.3).all()
+    assert (xs > 0.5).all()  # none behind the wall, though many there are within 1.3 m
+    assert representative in cells

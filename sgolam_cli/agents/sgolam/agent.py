@@ -5,13 +5,23 @@ Multi-Object Goal Navigation" (2021), with the details of the authors' CVPR 2021
 entry (spec/sgolam.md). Each step the depth is registered into the occupancy map, the colours
 into the goal map, and the planning grid is refreshed; then the first rule that applies acts:
   1. FOUND when the current goal's estimate is within found_distance of the agent (optionally
-     only with a clear line of sight to it);
+     only with a clear line of sight to it, or a short way round over open cells);
   2. the start-up sweep: startup_turns TURN_LEFT (the entry's full turn) to seed the maps;
-  3. after a collision, the recovery actions;
-  4. the current goal is localized: plan (D* Lite) to the planning cell nearest its estimate and
-     follow the path; where the path ends, steer straight at the estimate;
-  5. otherwise explore: plan to a frontier target chosen by frontier_rule; with no frontier
-     left, wander to a random reachable free cell and sweep there.
+  3. after a collision, the recovery actions (optionally, collision_memory instead: never
+     forward again along a heading just blocked where the agent stands);
+  4. the current goal is localized: plan (planner.planner) to every open planning cell from
+     which rule 1 would fire (within found_distance of the estimate, in sight of it when
+     required), so the path ends where the goal first comes in reach, and follow it (to the
+     first path point past waypoint_lookahead, or with line_of_sight_waypoint to the farthest
+     one in straight sight); where the path ends, steer straight at the estimate (with the
+     line-of-sight rule, a cell reached without FOUND is dropped and the plan goes on);
+  5. optionally, while the current goal is not localized, a full turn in place every
+     sweep_interval metres travelled: turns cost no path length, and a look around often
+     shows the goal before the agent walks to a frontier for it;
+  6. otherwise explore: plan to a frontier target chosen by frontier_rule; with no frontier
+     left, wander to a random reachable free cell and sweep there; with nowhere to plan to at
+     all (the agent stands in a pocket that the inflated map closes), escape along the
+     heading that the raw map leaves clear longest.
 The agent sees observations only (agents/base.py) and imports nothing of the simulator.
 """
 
@@ -28,7 +38,7 @@ from sgolam_cli.agents.base import CATEGORY_RGB, FOUND, MOVE_FORWARD, TURN_LEFT,
 from sgolam_cli.agents.sgolam.camera import PinholeCamera, Pose
 from sgolam_cli.agents.sgolam.config import SGoLAMConfig, load_config
 from sgolam_cli.agents.sgolam.costmap import CostMap
-from sgolam_cli.agents.sgolam.frontier import FrontierChoice, choose_frontier, reachable_from
+from sgolam_cli.agents.sgolam.frontier import FrontierChoice, choose_frontier, path_distances, reachable_from
 from sgolam_cli.agents.sgolam.goals import GoalLocalizer
 from sgolam_cli.agents.sgolam.mapping import OccupancyMap
 from sgolam_cli.agents.sgolam.navigator import Navigator
@@ -82,6 +92,9 @@ class SGoLAMAgent:
         self._previous_pose: Pose | None = None
         self._step = 0
         self._turn = math.radians(task_info.turn_angle_deg)
+        self._turns_per_circle = max(int(round(2 * math.pi / self._turn)), 1)
+        self._travelled = 0.0  # [m] since the last look around (sweep_interval)
+        self._look_left = 0
         self._blocked_headings: set[int] = set()  # headings a MOVE_FORWARD was blocked along, here
         self._blocked_at: tuple[float, float] | None = None
 
@@ -140,18 +153,56 @@ class SGoLAMAgent:
         if self._queue:
             return self._queue.popleft()
         if estimate is not None and self._step >= self._goal_retry_step:
+            self._look_left = 0
             return self._go_to_goal(pose, estimate)
+        if policy.sweep_interval > 0:
+            # Turning is free in path length: while searching, look all around every so often
+            # (stopped as soon as the goal is seen: then the branch above takes over).
+            if self._previous_pose is not None:
+                self._travelled += math.hypot(pose.x - self._previous_pose.x, pose.y - self._previous_pose.y)
+            if self._look_left == 0 and self._travelled >= policy.sweep_interval:
+                self._look_left, self._travelled = self._turns_per_circle, 0.0
+            if self._look_left > 0:
+                self._look_left -= 1
+                return TURN_LEFT
         return self._explore(pose)
 
     def _goal_is_found(self, pose: Pose, estimate: tuple[float, float]) -> bool:
         """Within found_distance; optionally also in sight over the occupancy map, so that a goal
         just behind a wall (close, but far by path) is not called."""
         policy = self.config.policy
-        if pose.distance_to(*estimate) > policy.found_distance:
+        distance = pose.distance_to(*estimate)
+        if distance > policy.found_distance:
             return False
         if not policy.found_requires_line_of_sight:
             return True
-        return bool(self._sees_goal(np.array([[pose.x, pose.y]]), estimate)[0])
+        if self._sees_goal(np.array([[pose.x, pose.y]]), estimate)[0]:
+            return True
+        # Out of straight sight (a furniture corner's cells may clip the line): a short way
+        # round, through open planning cells, will do as well.
+        return self._path_to_goal(pose, estimate) <= policy.found_distance
+
+    def _path_to_goal(self, pose: Pose, estimate: tuple[float, float]) -> float:
+        """Returns the shortest path [m] from the agent over open planning cells near it to the
+        goal estimate (the last _GOAL_SELF_CLEARANCE and a bit as the crow flies), inf if none
+        within found_distance."""
+        costmap, reach_m = self.costmap, self.config.policy.found_distance
+        row, col = self._planning_cell(pose.x, pose.y)
+        reach = int(math.ceil(reach_m / costmap.cell_size)) + 1
+        r0, r1 = max(int(round(row)) - reach, 0), min(int(round(row)) + reach + 1, costmap.size)
+        c0, c1 = max(int(round(col)) - reach, 0), min(int(round(col)) + reach + 1, costmap.size)
+        start = self.navigator.start_cell(row, col)
+        if start is None or not (r0 <= start[0] < r1 and c0 <= start[1] < c1):
+            return math.inf
+        passable = ~costmap.blocked[r0:r1, c0:c1]
+        local = (start[0] - r0, start[1] - c0)
+        distances = path_distances(passable, local) * costmap.cell_size
+        distances += math.hypot(row - start[0], col - start[1]) * costmap.cell_size
+        goal_row, goal_col = self._planning_cell(*estimate)
+        rows, cols = np.ogrid[r0:r1, c0:c1]
+        to_goal = np.hypot(rows - goal_row, cols - goal_col) * costmap.cell_size
+        near = to_goal <= _GOAL_SELF_CLEARANCE + costmap.cell_size
+        return float((distances + to_goal)[near].min(initial=math.inf))
 
     def _sees_goal(self, points: np.ndarray, estimate: tuple[float, float]) -> np.ndarray:
         """Returns, for (k, 2) start-frame points [m], whether no occupied map cell lies on the
@@ -390,15 +441,17 @@ class SGoLAMAgent:
     def _visible_waypoint(self, pose: Pose) -> tuple[tuple[float, float], bool] | None:
         """The farthest path point within the horizon in straight-line sight of the agent."""
         policy = self.config.policy
-        cells, ended = [], True
-        for cell in self.navigator.walk():
-            if pose.distance_to(*self._world_of(cell)) > policy.line_of_sight_horizon:
-                ended = False
-                break
-            cells.append(cell)
+        path = list(self.navigator.walk())
+        if not path:
+            return None
+        origin = self._planning_cell(pose.x, pose.y)
+        gaps = np.hypot(*(np.array(path, float) - np.array(origin)).T) * self.costmap.cell_size
+        beyond = np.flatnonzero(gaps > policy.line_of_sight_horizon)
+        ended = beyond.size == 0
+        cells = path if ended else path[:int(beyond[0])]
         if not cells:
             return None
-        seen = visible_prefix(self._planning_cell(pose.x, pose.y), cells, self.costmap.tight)
+        seen = visible_prefix(origin, cells, self.costmap.tight)
         if seen:
             point = self._world_of(cells[seen - 1])
             if pose.distance_to(*point) >= policy.waypoint_lookahead:

@@ -123,6 +123,8 @@ class PolicyConfig:
         line_of_sight_horizon: path points farther than this are not considered [m].
         heading_tolerance_deg: move forward when the heading error is within this [deg].
         startup_turns: TURN_LEFT actions before anything else (12 x 30 deg = a full turn).
+        sweep_interval: while the current goal is not localized, turn a full circle in place
+            after every this many metres travelled (0 = never; not in the entry).
         collision_distance: a MOVE_FORWARD that moved less than this is a collision [m].
         recovery_turns: turns (to a random side drawn once per episode) after a collision.
         recovery_forwards: MOVE_FORWARD actions after those turns.
@@ -146,6 +148,7 @@ class PolicyConfig:
     line_of_sight_horizon: float = 3.0
     heading_tolerance_deg: float = 20.0
     startup_turns: int = 12
+    sweep_interval: float = 0.0
     collision_distance: float = 0.03
     recovery_turns: int = 1
     recovery_forwards: int = 1
@@ -199,6 +202,7 @@ _RANGES: dict[str, tuple[float | None, float | None, bool]] = {
     "policy.line_of_sight_horizon": (0.0, None, False),
     "policy.heading_tolerance_deg": (0.0, 180.0, False),
     "policy.startup_turns": (0, None, True),
+    "policy.sweep_interval": (0.0, None, True),
     "policy.collision_distance": (0.0, None, True),
     "policy.recovery_turns": (0, None, True),
     "policy.recovery_forwards": (0, None, True),

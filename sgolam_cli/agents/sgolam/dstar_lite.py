@@ -42,6 +42,8 @@ _CELL_SCALE = 1000
 _STRAIGHT, _DIAGONAL = 10000, 14142
 _EXTRA = _DIAGONAL - _STRAIGHT
 _UNIT = 10000  # path costs are reported in cells: integer cost / _UNIT
+# FieldPlanner's first try searches up to this times the straight-line cost, plus this slack.
+_LIMIT_FACTOR, _LIMIT_SLACK = 4.0, 30 * _STRAIGHT * _CELL_SCALE // 1000
 Cell = tuple[int, int]
 
 
@@ -104,21 +106,23 @@ class _PaddedGrid:
             return INF
         return (cu + cv) * length // 2000
 
-    def settled_costs(self, goals: frozenset[int], as_floats: bool = False) -> list[int | float]:
+    def settled_costs(self, goals: frozenset[int], as_floats: bool = False, limit: float = INF) -> list[int | float]:
         """Returns every vertex's exact path cost to the nearest goal (inf if none), by one
         compiled Dijkstra search over the whole grid (scipy.sparse.csgraph) with this graph's
         integer edge costs, so the values equal what the Python searches would compute (as
         ints, or as floats holding the same integers, which is quicker).
 
         The graph is built on the first call and then kept in step by set_costs, so a search
-        costs the search alone."""
+        costs the search alone. With a limit, vertices costlier than it are left at inf (the
+        search stops there)."""
         if self._graph is None:
             size = self.scaled.size
             self._heads = np.clip(np.arange(size)[:, None] + np.array([n[0] for n in self.neighbours]), 0, size - 1)
             self._weights = self._edge_weights(np.arange(size))
             self._graph = csr_matrix((self._weights.ravel(), self._heads.ravel(), np.arange(0, 8 * size + 1, 8)),
                                      shape=(size, size))
-        distances = dijkstra(self._graph, directed=True, indices=sorted(goals), min_only=True)
+        distances = dijkstra(self._graph, directed=True, indices=sorted(goals), min_only=True,
+                             limit=limit if math.isfinite(limit) else np.inf)
         if as_floats:  # sums of integers below 2**53: exact in float64
             return distances.tolist()
         reached = np.isfinite(distances)
@@ -561,7 +565,17 @@ class FieldPlanner:
         return bool(self._path)
 
     def _search(self) -> None:
-        self._field = self.grid.settled_costs(self._goals, as_floats=True)
+        """Searches out from the goals only as far as a few times the straight-line cost to the
+        start (most targets are near), and over the whole grid if that did not reach it."""
+        grid = self.grid
+        row, col = divmod(self._start, grid.width)
+        rows, cols = np.divmod(np.array(sorted(self._goals)), grid.width)
+        dr, dc = np.abs(rows - row), np.abs(cols - col)
+        straight = float((_STRAIGHT * np.maximum(dr, dc) + _EXTRA * np.minimum(dr, dc)).min())
+        limit = _LIMIT_FACTOR * straight + _LIMIT_SLACK
+        self._field = grid.settled_costs(self._goals, as_floats=True, limit=limit)
+        if self._field[self._start] == INF:
+            self._field = grid.settled_costs(self._goals, as_floats=True)
         self.searches += 1
         self._broken, self._stale, self._since = False, False, 0
         self._path = []

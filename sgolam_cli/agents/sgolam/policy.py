@@ -82,7 +82,8 @@ def steer_around(pose: Pose, point: Point, tolerance: float, turn: float, blocke
 
     Headings are the ones the turns reach, numbered k = round(yaw / turn) modulo the turns in a
     circle. The current heading is kept while within tolerance of the point and unblocked; else
-    the unblocked heading nearest the point's bearing is turned to (fewest turns on ties), as
+    the unblocked heading nearest the point's bearing is turned to (fewest turns, then left, on
+    ties), as
     the oracle baseline does after a collision.
 
     Args:
@@ -100,7 +101,7 @@ def steer_around(pose: Pose, point: Point, tolerance: float, turn: float, blocke
     options = [m for m in range(-((count - 1) // 2), count // 2 + 1) if (here + m) % count not in blocked]
     if not options:
         return TURN_LEFT
-    best = min(options, key=lambda m: (abs(math.remainder(error - m * turn, 2 * math.pi)), abs(m)))
+    best = min(options, key=lambda m: (round(abs(math.remainder(error - m * turn, 2 * math.pi)), 9), abs(m), -m))
     if best == 0:
         return MOVE_FORWARD
     return TURN_LEFT if best > 0 else TURN_RIGHT
