@@ -24,3 +24,16 @@ class InputError(SgolamError):
 
     def __reduce__(self):  # so that an error raised in a worker process arrives whole
         return (type(self), (self.source, self.problem, self.field, self.fix))
+
+
+class InvalidAction(SgolamError, ValueError):
+    """An agent's act() returned something that is not one of the four actions: a fault of the
+    agent's code, not of one episode, so an evaluation stops on it (exit 2) instead of logging an
+    error row for every episode."""
+
+    def __init__(self, action: object):
+        self.action = action
+        super().__init__(f"invalid action {action!r:.60}; expected 0 FOUND, 1 MOVE_FORWARD, 2 TURN_LEFT, 3 TURN_RIGHT")
+
+    def __reduce__(self):  # picklable, for errors raised in worker processes
+        return (type(self), (self.action,))

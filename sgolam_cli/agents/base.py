@@ -14,12 +14,19 @@ Actions: 0 FOUND, 1 MOVE_FORWARD, 2 TURN_LEFT, 3 TURN_RIGHT.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from numbers import Integral
 from typing import Any, Protocol, runtime_checkable
 
 from sgolam_cli.categories import CATEGORY_RGB, COLOURS  # noqa: F401  (re-exported for agents)
 
 FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT = 0, 1, 2, 3
 ACTIONS = (FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT)
+
+
+def is_action(value: Any) -> bool:
+    """Whether value is one of the four action ids: an int or numpy integer, not a bool or a
+    float (1.0 or True would hide a bug in the agent)."""
+    return isinstance(value, Integral) and not isinstance(value, bool) and int(value) in ACTIONS
 
 
 @dataclass(frozen=True)

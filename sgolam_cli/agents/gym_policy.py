@@ -29,6 +29,7 @@ from typing import Any
 import numpy as np
 
 from sgolam_cli.agents.base import ACTIONS, TaskInfo
+from sgolam_cli.errors import InvalidAction
 
 GYM_OBSERVATION_KEYS = ("rgb", "depth", "gps", "compass", "objectgoal")
 
@@ -48,19 +49,18 @@ def gym_observation(observations: Mapping[str, Any]) -> dict[str, Any]:
 
 
 def as_action(value: Any) -> int:
-    """An action id (0 FOUND, 1 MOVE_FORWARD, 2 TURN_LEFT, 3 TURN_RIGHT) from a policy's output.
+    """An action id (0 FOUND, 1 MOVE_FORWARD, 2 TURN_LEFT, 3 TURN_RIGHT) from a policy's output:
+    one number of integer value (2, 2.0, np.int64(2), an argmax array holding one).
 
     Raises:
-        ValueError: the value is not one number, or not one of the four actions.
+        InvalidAction: the value is not one number, or not one of the four actions.
     """
     array = np.asarray(value)
-    if array.size != 1 or not np.issubdtype(array.dtype, np.number) or array.dtype == np.bool_:
-        raise ValueError(f"a policy must return one action id 0..3, got {value!r:.60}")
-    number = array.reshape(()).item()
-    if number not in ACTIONS:
-        raise ValueError(f"a policy returned the action {number!r}; "
-                         "expected 0 FOUND, 1 MOVE_FORWARD, 2 TURN_LEFT, 3 TURN_RIGHT")
-    return int(number)
+    if array.size == 1 and array.dtype != np.bool_ and np.issubdtype(array.dtype, np.number):
+        number = array.reshape(()).item()
+        if number in ACTIONS:
+            return int(number)
+    raise InvalidAction(value)
 
 
 class GymPolicyAgent:

@@ -13,6 +13,7 @@ import hashlib
 import json
 import os
 import platform
+import shutil
 import subprocess
 import sys
 from collections.abc import Callable
@@ -27,8 +28,10 @@ from sgolam_cli.errors import InputError
 from sgolam_cli.eval.reports import ResultsLog, outcome_row, write_tables
 from sgolam_cli.eval.runner import EpisodeOutcome, RunSpec, run_all
 from sgolam_cli.eval.selection import Selection
-from sgolam_cli.world.episodes import EpisodeSet, load_episodes
-from sgolam_cli.world.scene_store import scene_xml
+from sgolam_cli.world.episode_checks import placement_problems
+from sgolam_cli.world.episodes import Episode, EpisodeSet, load_episodes
+from sgolam_cli.world.navigation import navigable_region
+from sgolam_cli.world.scene_store import load_layout, scene_xml
 
 
 @dataclass(frozen=True)
@@ -114,6 +117,21 @@ def prepare_out_dir(out_dir: Path, resume: bool) -> None:
         raise InputError(out_dir, "holds no run to resume", fix="drop --resume to start one here")
 
 
+# Disk a run needs per episode, generously: its results line (the actions of up to 2500 steps),
+# a top-down PNG, an MP4 of a long episode; and a margin for the tables.
+ROW_BYTES, TOPDOWN_BYTES, VIDEO_BYTES, MARGIN_BYTES = 4_000, 200_000, 8_000_000, 16_000_000
+
+
+def check_free_space(out_dir: Path, episodes: int, topdown: bool, video: bool) -> None:
+    """Refuse to start a run whose results (and pictures) would not fit on the disk."""
+    need = MARGIN_BYTES + episodes * (ROW_BYTES + TOPDOWN_BYTES * topdown + VIDEO_BYTES * video)
+    free = shutil.disk_usage(out_dir).free
+    if free < need:
+        raise InputError(out_dir, f"only {free / 1e6:.0f} MB free on its disk; {episodes} episode(s) "
+                         f"{'with pictures ' if topdown or video else ''}need about {need / 1e6:.0f} MB",
+                         fix="free some disk space, choose another --out, or run fewer episodes (--limit)")
+
+
 RESUME_KEYS = {"agent": "agent", "agent_config_sha256": "agent config", "episodes_sha256": "episode file",
                "selection": "episode selection", "scenes_root": "scenes folder"}
 
@@ -151,6 +169,19 @@ def write_file(path: Path, data: bytes) -> None:
     os.replace(part, path)
 
 
+def check_placements(req: EvalRequest, selected: list[tuple[int, Episode]]) -> None:
+    """Refuse episodes whose start or goals are off the navigable floor or out of reach, before
+    any work starts (an unreachable goal would make its leg's distance, and so SPL, meaningless)."""
+    regions: dict[str, Any] = {}
+    for i, ep in selected:
+        if ep.scene_id not in regions:
+            regions[ep.scene_id] = navigable_region(load_layout(req.root, ep.scene_id).free_floor())
+        for fld, problem in placement_problems(ep, regions[ep.scene_id]):
+            raise InputError(req.episodes, f"{problem} (episode {ep.episode_id}, scene {ep.scene_id})",
+                             field=f"episodes[{i}].{fld}",
+                             fix=f"fix or drop the episode; `sgolam episodes check {req.episodes}` lists every problem")
+
+
 @dataclass
 class PreparedRun:
     """A run whose inputs are checked and whose folder is ready: nothing left to fail on input."""
@@ -186,7 +217,9 @@ def prepare(req: EvalRequest) -> PreparedRun:
         except ValueError as e:
             raise InputError(xml, f"MJCF does not compile: {str(e).splitlines()[0]}",
                              fix=f"regenerate the scene {scene_id}") from None
+    check_placements(req, selected)
     prepare_out_dir(req.out_dir, req.resume)
+    check_free_space(req.out_dir, len(selected), req.topdown, req.video)
     meta = run_metadata(req, episode_set, len(selected))
     done: set[int] = set()
     if req.resume:
@@ -206,6 +239,10 @@ def execute(run: PreparedRun, on_done: Callable[[dict[str, Any]], None] = lambda
         leftover.unlink(missing_ok=True)
 
     def finished(outcome: EpisodeOutcome) -> None:
+        if outcome.invalid_action:  # stops the workers; the episodes logged so far stay
+            raise InputError(f"--agent {req.agent}", outcome.invalid_action,
+                             fix="return 0 FOUND, 1 MOVE_FORWARD, 2 TURN_LEFT or 3 TURN_RIGHT from act(), then "
+                                 f"rerun with --resume to keep the {len(log.rows())} episode(s) finished")
         for name, data in outcome.files.items():  # pictures first: a logged row has its files
             write_file(req.out_dir / name, data)
         row = outcome_row(outcome, req.agent)

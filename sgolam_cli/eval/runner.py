@@ -6,7 +6,8 @@ Ray actors (``sgolam_cli.eval.ray_backend``); either way a ``SceneScheduler`` ha
 worker its next episode, preferring one more episode of the scene it has loaded, so a scene is
 loaded about once per worker that needs it. An agent that raises turns its episode into an
 ``error`` row with the traceback, and the run goes on; so does a worker process that dies (it is
-replaced). Every finished episode is handed to a callback at once, in completion order; reports
+replaced). An agent that returns something other than an action is broken for every episode:
+its outcome says so (``invalid_action``) and the caller stops the run. Every finished episode is handed to a callback at once, in completion order; reports
 sort rows back into the episode file's order.
 
 Besides its record, an episode brings back the actions it took (a digit string, for replay) and,
@@ -30,6 +31,7 @@ from pathlib import Path
 from typing import Any, Protocol
 
 from sgolam_cli.agents.registry import load_agent
+from sgolam_cli.errors import InvalidAction
 from sgolam_cli.task.multion import EpisodeRecord, MultiONTask, TaskConfig
 from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.world.episodes import Episode
@@ -52,6 +54,7 @@ class EpisodeOutcome:
     actions: str = ""
     files: dict[str, bytes] = field(default_factory=dict)
     cpu_time_s: float = 0.0  # of the worker process, all its threads (llvmpipe renders on several)
+    invalid_action: str = ""  # what the agent returned instead of an action: the run must stop
 
 
 @dataclass(frozen=True)
@@ -148,6 +151,11 @@ class EpisodeRunner:
                 video = EpisodeVideo(self._scene_pictures(), episode, task, agent, self.spec.agent)
                 on_act = video.add
             record, error = run_episode(task, agent, episode, actions, on_act), ""
+        except InvalidAction as e:  # a fault of the agent's code, not of this episode
+            self.agent = None
+            return EpisodeOutcome(index, EpisodeRecord.empty(episode), time.perf_counter() - t,
+                                  invalid_action=f"act() returned {e.action!r:.60} at step {len(actions) + 1} "
+                                                 f"of episode {episode.episode_id}")
         except Exception:  # the agent's or the renderer's fault: keep the row, log, go on
             error = traceback.format_exc()
             record = task.record if task is not None and task.episode is episode else EpisodeRecord.empty(episode)

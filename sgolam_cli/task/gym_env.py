@@ -186,9 +186,8 @@ class MultiONEnv(gymnasium.Env):
             raise RuntimeError("call reset() before step()")
         if task.done:
             raise RuntimeError("the episode is over; call reset()")
-        action = int(action)
-        if not self.action_space.contains(action):
-            raise ValueError(f"invalid action {action!r}; expected 0 FOUND, 1 MOVE_FORWARD, 2 TURN_LEFT, 3 TURN_RIGHT")
+        if isinstance(action, np.ndarray) and action.shape == ():  # what Discrete.sample() gives in some versions
+            action = action.item()
         cfg, found_before = self.reward_config, task.goal_index
         obs, done = task.step(action)
         reward = cfg.slack

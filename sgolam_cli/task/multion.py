@@ -12,7 +12,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from sgolam_cli.agents.base import FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT, TaskInfo
+from sgolam_cli.agents.base import FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT, TaskInfo, is_action
+from sgolam_cli.errors import InvalidAction
 from sgolam_cli.task.metrics import EpisodeMetrics, episode_metrics
 from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.world.episodes import Episode, Goal
@@ -139,8 +140,8 @@ class MultiONTask:
         """Apply one action; returns (observations, done). Observations are None once done."""
         if self.done:
             raise RuntimeError("episode is over; call reset(episode)")
-        if action not in (FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT):
-            raise ValueError(f"invalid action {action!r}; expected 0 FOUND, 1 MOVE_FORWARD, 2 TURN_LEFT, 3 TURN_RIGHT")
+        if not is_action(action):
+            raise InvalidAction(action)
         rec = self.record
         rec.steps += 1
         self.collided = False

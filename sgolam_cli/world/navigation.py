@@ -33,7 +33,7 @@ AGENT_RADIUS = 0.1
 ARC_SEGMENTS = 6  # per quarter circle in the eroded region
 DISC_SIDES = 24  # polygon that approximates a cylinder's inflated disc from outside
 _EPS = 1e-9
-_SNAP = 0.02  # a query point this close outside the region is moved onto it [m]
+SNAP_DISTANCE = 0.02  # a query point this close outside the region is moved onto it [m]
 
 
 @dataclass(frozen=True)
@@ -176,6 +176,24 @@ class _Graph:
         return dist[:m], np.where(pred[:m] == m, -1, pred[:m])
 
 
+def navigable_region(free_floor: Polygon | MultiPolygon, agent_radius: float = AGENT_RADIUS) -> Polygon | MultiPolygon:
+    """Where the agent's centre can be: the free floor eroded by the agent radius (valid, prepared)."""
+    region = free_floor.buffer(-agent_radius, quad_segs=ARC_SEGMENTS)
+    region = shapely.make_valid(region) if not region.is_valid else region
+    shapely.prepare(region)
+    return region
+
+
+def without_discs(region: Polygon | MultiPolygon, discs: tuple[Disc, ...],
+                  agent_radius: float = AGENT_RADIUS) -> Polygon | MultiPolygon:
+    """The region less the cylinders' discs, each grown by the agent radius (as in is_navigable)."""
+    if not discs:
+        return region
+    blocked = shapely.union_all([Point(d.x, d.y).buffer(d.radius + agent_radius, quad_segs=ARC_SEGMENTS)
+                                 for d in discs])
+    return region.difference(blocked)
+
+
 class NavigationMap:
     """Navigable space of one layout and geodesic distances in it.
 
@@ -186,9 +204,7 @@ class NavigationMap:
 
     def __init__(self, free_floor: Polygon | MultiPolygon, agent_radius: float = AGENT_RADIUS):
         self.agent_radius = agent_radius
-        region = free_floor.buffer(-agent_radius, quad_segs=ARC_SEGMENTS)
-        self.region = shapely.make_valid(region) if not region.is_valid else region
-        shapely.prepare(self.region)
+        self.region = navigable_region(free_floor, agent_radius)
         self.components = sorted(getattr(self.region, "geoms", [self.region]), key=lambda g: -g.area)
         self.nodes, self.node_prev, self.node_next = _reflex_vertices(self.region)
         rings = _rings(self.region)
@@ -278,7 +294,7 @@ class NavigationMap:
         if self.region.is_empty:
             return None
         q = np.asarray(shapely.ops.nearest_points(self.region, Point(p))[0].coords[0])
-        if math.dist(p, q) > _SNAP:
+        if math.dist(p, q) > SNAP_DISTANCE:
             return None
         return q if self.is_navigable(q[None], discs)[0] else None
 

@@ -142,6 +142,25 @@ def test_an_agent_that_raises_gives_an_error_row_and_exit_3(clean_run, tmp_path)
         (out / "topdown" / "minival-0002.png").read_bytes()
 
 
+@pytest.mark.parametrize("workers", ["1", "2"])
+def test_an_invalid_action_stops_the_run_with_one_line_and_exit_2(tmp_path, workers):
+    config = tmp_path / "invalid.txt"
+    config.write_text(f"{seeds()['minival-0002']} invalid\n")
+    out = tmp_path / "invalid"
+    r = sgolam(*eval_args(out, "--workers", workers, "--agent-config", str(config), agent=FAILING_WALK))
+    assert r.returncode == 2, r.stderr
+    lines = [line for line in r.stderr.splitlines() if line.startswith("error:")]  # the rest is the bar
+    assert len(lines) == 1 and "Traceback" not in r.stderr, r.stderr
+    assert f"--agent {FAILING_WALK}: act() returned 7 at step 5 of episode minival-0002" in lines[0]
+    assert "return 0 FOUND, 1 MOVE_FORWARD, 2 TURN_LEFT or 3 TURN_RIGHT from act()" in lines[0]
+    kept = results_lines(out)  # the episodes finished before it stay, whole, and are counted
+    assert f"keep the {len(kept)} episode(s) finished" in lines[0]
+    assert "minival-0002" not in {row["episode_id"] for row in kept}
+    assert all(row["end_reason"] != "error" for row in kept)
+    if workers == "1":  # serial runs go in scene order: minival-0000 (same scene) came first
+        assert [row["episode_id"] for row in kept] == ["minival-0000"]
+
+
 def test_a_worker_that_dies_becomes_an_error_row_and_the_run_goes_on(tmp_path):
     config = tmp_path / "die.txt"
     config.write_text(f"{seeds()['minival-0001']} exit\n")
