@@ -1,0 +1,53 @@
+"""Regression: the shipped agents on the shipped minival episodes give the golden metrics.
+
+The golden files (tests/golden/minival-<agent>.csv) are the episodes.csv of serial runs; here
+sgolam runs on two workers and the oracle on one, so a pass also shows that results do not
+depend on the number of workers. A change that moves any number fails with the episodes and
+columns that moved. When a change of behaviour is intended, rewrite the files with
+``SGOLAM_UPDATE_GOLDEN=1 pytest tests/test_golden_runs.py`` and commit them with the reason.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+GOLDEN = REPO / "tests" / "golden"
+
+
+def differences(got: pd.DataFrame, want: pd.DataFrame) -> list[str]:
+    """Every (episode, column) whose value moved: exact for counts and names, 1e-6 for floats."""
+    if list(got.columns) != list(want.columns) or list(got["episode_id"]) != list(want["episode_id"]):
+        return [f"columns or episodes differ: {list(got.columns)} {list(got['episode_id'])}"]
+    moved = []
+    for column in want.columns:
+        a, b = got[column].to_numpy(), want[column].to_numpy()
+        if want[column].dtype.kind == "f":
+            same = np.isclose(a.astype(float), b, rtol=0.0, atol=1e-6)
+        else:
+            same = a == b
+        moved += [f"{got['episode_id'][i]}.{column}: {b[i]} -> {a[i]}" for i in np.flatnonzero(~same)]
+    return moved
+
+
+@pytest.mark.parametrize("agent, workers", [("sgolam", "2"), ("oracle", "1")])
+def test_minival_metrics_equal_the_golden_values(tmp_path, agent, workers):
+    out = tmp_path / agent
+    done = subprocess.run([sys.executable, "-m", "sgolam_cli.cli", "eval", "episodes/minival.json", "--agent", agent,
+                           "--workers", workers, "--out", str(out)], cwd=REPO, capture_output=True, text=True,
+                          timeout=900)
+    assert done.returncode == 0, done.stderr
+    golden = GOLDEN / f"minival-{agent}.csv"
+    if os.environ.get("SGOLAM_UPDATE_GOLDEN"):
+        shutil.copyfile(out / "episodes.csv", golden)
+        pytest.skip(f"rewrote {golden}")
+    moved = differences(pd.read_csv(out / "episodes.csv"), pd.read_csv(golden))
+    assert not moved, f"{agent} on minival moved from {golden.name}:\n" + "\n".join(moved)
