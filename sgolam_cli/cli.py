@@ -365,6 +365,7 @@ def bench_command(
     episodes per minute, the speed-up over the first, and whether every run's episodes.csv is the same.
 
     Example: sgolam bench --steps 2000
+    Example: sgolam bench --agent sgolam --episodes episodes/val.json --steps 3000
     Example: sgolam bench --workers 1,2 --backend local,ray --episodes episodes/val.json --limit 20 --agent oracle
     """
     from sgolam_cli.sim.gl_backend import configure
@@ -379,7 +380,10 @@ def bench_command(
     out.print(f"render        {r['render_ms']:.2f} ms per RGB-D frame (median)")
     out.print(f"task          {r['task_ms']:.3f} ms per step besides rendering (median), "
               f"{100 * r['task_overhead']:.0f} % of a frame (target < 25 %)")
-    out.print(f"agent         {r['agent_ms']:.3f} ms per step ({agent}, median)")
+    out.print(f"agent         {r['agent_ms']:.3f} ms per step ({agent}, median; p95 {r['agent_p95_ms']:.3f} ms)")
+    for section, t in r["agent_sections"].items():
+        out.print(f"  {section:11s} {t['median_ms']:.3f} ms median, {t['p95_ms']:.3f} ms p95, {t['mean_ms']:.3f} ms mean",
+                  markup=False, highlight=False)
     out.print(f"overall       {r['steps_per_s']:.0f} steps per second over {int(r['steps'])} steps")
 
 

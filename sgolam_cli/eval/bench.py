@@ -23,8 +23,10 @@ def bench_loop(episodes_path: Path, root: Path, steps: int = 1000, agent_spec: s
     """Run an agent for a number of steps over the first episodes of a file and time each part.
 
     Returns medians per step [ms]: ``render_ms`` (one RGB-D frame), ``task_ms`` (the rest of
-    task.step: motion, collisions, rules, observations), ``agent_ms``, and ``steps_per_s``
-    overall with ``task_overhead`` = task_ms / render_ms.
+    task.step: motion, collisions, rules, observations), ``agent_ms`` (act(), with its 95th
+    percentile ``agent_p95_ms``), and ``steps_per_s`` overall with ``task_overhead`` =
+    task_ms / render_ms. ``agent_sections`` is the agent's own breakdown by module
+    ({section: {median_ms, p95_ms, mean_ms, max_ms}}) when it has a ``timings()`` method.
     """
     episodes = load_episodes(episodes_path, root).episodes
     scene = LoadedScene.from_disk(root, episodes[0].scene_id)
@@ -65,9 +67,11 @@ def bench_loop(episodes_path: Path, root: Path, steps: int = 1000, agent_spec: s
     rendered = frame > 0
     render_ms = float(np.median(frame[rendered])) * 1e3
     task_ms = float(np.median(step[rendered] - frame[rendered])) * 1e3
+    timings = getattr(agent, "timings", None)
     return {"steps": float(steps), "render_ms": render_ms, "task_ms": task_ms,
-            "agent_ms": float(np.median(agent_times)) * 1e3, "task_overhead": task_ms / render_ms,
-            "steps_per_s": steps / total}
+            "agent_ms": float(np.median(agent_times)) * 1e3,
+            "agent_p95_ms": float(np.percentile(agent_times, 95)) * 1e3, "task_overhead": task_ms / render_ms,
+            "steps_per_s": steps / total, "agent_sections": timings() if callable(timings) else {}}
 
 
 def bench_eval(episodes_path: Path, root: Path, agent_spec: str, configs: list[tuple[str, int]],
