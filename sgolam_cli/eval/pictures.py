@@ -5,17 +5,21 @@ show`` draws the same picture again from the stored actions. On the house (``wor
 rooms, navigable area, furniture, the start arrow, the goals numbered in their colours) it draws
 the trajectory (blue), a ring in goal j's colour labelled ``Fj`` where FOUND found goal j, a red
 cross at every collision, a black X at a wrong FOUND, the last pose (indigo), and above the house
-a legend with the episode's metrics.
+a legend with the episode's metrics. For an agent with a ``debug_state()`` (SGoLAM) its map at
+the episode's end stands to the right (``eval.agent_map``: unknown grey, free white, occupied
+dark, goal cells in their colours, frontier orange, path blue, target a red cross).
 """
 
 from __future__ import annotations
 
 import copy
 import math
+from typing import Any
 
 import cv2
 import numpy as np
 
+from sgolam_cli.eval.agent_map import AGENT_BGR, FONT, agent_map_panel
 from sgolam_cli.task.multion import EpisodeRecord
 from sgolam_cli.world.episodes import Episode
 from sgolam_cli.world.layout import Layout
@@ -23,9 +27,8 @@ from sgolam_cli.world.topdown import GOAL_BGR, Canvas, draw_episode, draw_layout
 
 TRAJECTORY_BGR = (200, 90, 20)
 COLLISION_BGR = (0, 0, 210)
-AGENT_BGR = (130, 0, 75)  # indigo: no goal has this colour
-FONT = cv2.FONT_HERSHEY_SIMPLEX
 PICTURE_SCALE = 40.0  # [px / m] of topdown/<id>.png
+MAP_TITLE_PX = 24  # [px] above the agent's map in a top-down picture
 MIN_PICTURE_WIDTH = 520  # [px], so that the legend has room beside a small house
 
 
@@ -55,16 +58,34 @@ class ScenePictures:
         x0, y0, x1, y1 = self.layout.bounds()
         return min(height / (y1 - y0 + 1.0), max_width / (x1 - x0 + 1.0)) * 0.999
 
-    def topdown(self, episode: Episode, record: EpisodeRecord, agent: str = "") -> np.ndarray:
-        """The BGR picture of a finished (or errored) episode, with the legend above the house."""
+    def topdown(self, episode: Episode, record: EpisodeRecord, agent: str = "",
+                agent_state: dict[str, Any] | None = None) -> np.ndarray:
+        """The BGR picture of a finished (or errored) episode, with the legend above the house
+        and, given the agent's ``debug_state()`` at the end, its map beside the house."""
         canvas = self.canvas(episode)
         draw_record(canvas, episode, record)
         draw_pose(canvas, record.trajectory[-1] if record.trajectory else None)
-        return with_legend(canvas.image, legend_lines(record, agent))
+        image = canvas.image if agent_state is None else beside_agent_map(canvas.image, agent_state)
+        return with_legend(image, legend_lines(record, agent))
 
-    def topdown_file(self, episode: Episode, record: EpisodeRecord, agent: str = "") -> dict[str, bytes]:
+    def topdown_file(self, episode: Episode, record: EpisodeRecord, agent: str = "",
+                     agent_state: dict[str, Any] | None = None) -> dict[str, bytes]:
         """{"topdown/<episode_id>.png": PNG bytes}."""
-        return {f"topdown/{episode.episode_id}.png": encode_png(self.topdown(episode, record, agent))}
+        return {f"topdown/{episode.episode_id}.png": encode_png(self.topdown(episode, record, agent, agent_state))}
+
+
+def beside_agent_map(house: np.ndarray, state: dict[str, Any]) -> np.ndarray:
+    """The house picture with the agent's map to its right, as tall as the house (at least
+    MAP_TITLE_PX + 256 px), titled; both on white."""
+    h, w = house.shape[:2]
+    side = max(h - MAP_TITLE_PX, 256)
+    panel = agent_map_panel(state, side)
+    out = np.full((max(h, side + MAP_TITLE_PX), w + 12 + side, 3), 255, np.uint8)
+    out[:h, :w] = house
+    out[MAP_TITLE_PX:MAP_TITLE_PX + side, w + 12:] = panel
+    cv2.putText(out, "the agent's map at the end", (w + 12, 16),
+                FONT, 0.42, (60, 60, 60), 1, cv2.LINE_AA)
+    return out
 
 
 def goal_colour(category: str) -> tuple[int, int, int]:

@@ -165,18 +165,20 @@ class EpisodeRunner:
         files: dict[str, bytes] = {}
         if task is not None and task.episode is episode and (self.spec.topdown or video is not None):
             try:
-                files = self._draw(episode, record, video)
+                files = self._draw(episode, record, video, agent)
             except Exception:  # a picture that cannot be drawn is a fault of this episode's run
                 error += traceback.format_exc()
                 record.end_reason = "error"
         return EpisodeOutcome(index, record, wall_time, error, encode_actions(actions), files, cpu_time)
 
-    def _draw(self, episode: Episode, record: EpisodeRecord, video: Any) -> dict[str, bytes]:
+    def _draw(self, episode: Episode, record: EpisodeRecord, video: Any, agent: Any) -> dict[str, bytes]:
         files = {}
         if video is not None:
             files.update(video.finish())
         if self.spec.topdown:
-            files.update(self._scene_pictures().topdown_file(episode, record, self.spec.agent))
+            debug_state = getattr(agent, "debug_state", None)
+            state = debug_state() if callable(debug_state) else None
+            files.update(self._scene_pictures().topdown_file(episode, record, self.spec.agent, state))
         return files
 
     def close(self) -> None:

@@ -14,7 +14,6 @@ if this OpenCV cannot, Motion-JPEG in .avi is written instead (``videos/<episode
 
 from __future__ import annotations
 
-import math
 import os
 import tempfile
 from pathlib import Path
@@ -23,21 +22,17 @@ from typing import Any
 import cv2
 import numpy as np
 
-from sgolam_cli.categories import CATEGORY_RGB
 from sgolam_cli.errors import InputError
-from sgolam_cli.eval.pictures import (AGENT_BGR, FONT, ScenePictures, draw_collision, draw_found, draw_path,
-                                      draw_pose)
+from sgolam_cli.eval.agent_map import MAP_PX, agent_map_panel, blank
+from sgolam_cli.eval.pictures import FONT, ScenePictures, draw_collision, draw_found, draw_path, draw_pose
 from sgolam_cli.task.multion import MultiONTask
 from sgolam_cli.world.episodes import Episode
 
 FPS = 10
 HEADER_PX = 40
-MAP_PX = 256  # side of the agent-map panel
 FORMATS = (("mp4v", ".mp4"), ("MJPG", ".avi"))  # preferred first
 ACTION_NAMES = ("FOUND", "FORWARD", "LEFT", "RIGHT")
 
-MAP_UNKNOWN, MAP_FREE, MAP_OCCUPIED = (150, 150, 150), (250, 250, 250), (50, 50, 50)
-MAP_FRONTIER, MAP_PATH, MAP_TARGET = (0, 150, 255), (220, 110, 0), (0, 0, 230)
 
 
 def open_writer(stem: Path, size: tuple[int, int], fps: float = FPS) -> tuple[cv2.VideoWriter, Path]:
@@ -82,81 +77,6 @@ def rgb_panel(rgb: np.ndarray | None, size: tuple[int, int]) -> np.ndarray:
     if rgb is None:
         return blank(size, "no image")
     return np.ascontiguousarray(rgb[..., ::-1])
-
-
-def blank(size: tuple[int, int], label: str) -> np.ndarray:
-    """A grey (height, width) panel with a label in the middle."""
-    h, w = size
-    panel = np.full((h, w, 3), 90, np.uint8)
-    (tw, th), _ = cv2.getTextSize(label, FONT, 0.5, 1)
-    cv2.putText(panel, label, ((w - tw) // 2, (h + th) // 2), FONT, 0.5, (230, 230, 230), 1, cv2.LINE_AA)
-    return panel
-
-
-def map_window(occupancy: np.ndarray, agent: np.ndarray, path: np.ndarray, margin: int = 6,
-               least: int = 24) -> tuple[int, int, int]:
-    """(row0, col0, side) of the square of map cells that holds every known cell, the agent and
-    the path, with a margin, inside the map."""
-    m = occupancy.shape[0]
-    known = occupancy != 0
-    rows, cols = np.flatnonzero(known.any(1)), np.flatnonzero(known.any(0))
-    r_all = np.concatenate([rows[:1], rows[-1:], agent[:1], path[:, 0]])
-    c_all = np.concatenate([cols[:1], cols[-1:], agent[1:], path[:, 1]])
-    r0, r1 = int(r_all.min()) - margin, int(math.ceil(r_all.max())) + margin + 1
-    c0, c1 = int(c_all.min()) - margin, int(math.ceil(c_all.max())) + margin + 1
-    side = min(max(r1 - r0, c1 - c0, least), m)
-    r0, c0 = (r0 + r1 - side) // 2, (c0 + c1 - side) // 2  # centre the square on the seen box
-    return min(max(r0, 0), m - side), min(max(c0, 0), m - side), side
-
-
-def agent_map_panel(state: dict[str, Any] | None, size: int = MAP_PX) -> np.ndarray:
-    """The agent's map from ``debug_state()``, cropped to what it has seen, as a size x size image.
-
-    Occupancy (unknown grey, free white, occupied dark), frontier cells orange, goal cells in
-    their colours, the planned path blue, the target a red cross, the agent a ring.
-    """
-    if state is None:
-        return blank((size, size), "no agent map")
-    occupancy = np.asarray(state["occupancy"])
-    m = occupancy.shape[0]
-    agent = np.asarray(state.get("agent_cell", (m // 2, m // 2)), float).reshape(2)
-    path = np.asarray(state.get("path", np.zeros((0, 2))), float).reshape(-1, 2)
-    r0, c0, side = map_window(occupancy, agent, path)
-    window = (slice(r0, r0 + side), slice(c0, c0 + side))
-
-    colours = np.array([MAP_UNKNOWN, MAP_FREE, MAP_OCCUPIED], np.uint8)[:, ::-1]
-    image = colours[np.clip(occupancy[window], 0, 2)]
-    frontier = state.get("frontier")
-    factor = int(state.get("downsample", 1))
-    if frontier is not None:
-        f0r, f0c = r0 // factor, c0 // factor  # the planning cells over the window, then map cells
-        coarse = np.asarray(frontier, bool)[f0r:(r0 + side) // factor + 1, f0c:(c0 + side) // factor + 1]
-        if coarse.any():
-            fine = np.repeat(np.repeat(coarse, factor, 0), factor, 1)
-            fine = fine[r0 - f0r * factor:, c0 - f0c * factor:][:image.shape[0], :image.shape[1]]
-            image[:fine.shape[0], :fine.shape[1]][fine] = MAP_FRONTIER
-    goal_map = state.get("goal_map")
-    if goal_map is not None:
-        cells = np.asarray(goal_map, bool)[window]
-        for category in range(min(cells.shape[-1], len(CATEGORY_RGB))):
-            image[cells[..., category]] = CATEGORY_RGB[category][::-1]
-    k = size / image.shape[0]
-    image = cv2.resize(image, (size, size), interpolation=cv2.INTER_NEAREST)
-
-    def px(cells: np.ndarray) -> np.ndarray:
-        cells = np.asarray(cells, float).reshape(-1, 2)
-        return np.stack([(cells[:, 1] - c0 + 0.5) * k, (cells[:, 0] - r0 + 0.5) * k], 1).round().astype(np.int32)
-
-    if len(path) > 1:
-        cv2.polylines(image, [px(path)], False, MAP_PATH, 2, cv2.LINE_AA)
-    target = np.asarray(state.get("target", ()), float)
-    if target.size == 2:
-        x, y = px(target)[0]
-        cv2.drawMarker(image, (int(x), int(y)), MAP_TARGET, cv2.MARKER_CROSS, 12, 2)
-    x, y = px(agent)[0]
-    cv2.circle(image, (int(x), int(y)), 5, AGENT_BGR, -1, cv2.LINE_AA)
-    cv2.circle(image, (int(x), int(y)), 5, (0, 0, 0), 1, cv2.LINE_AA)
-    return image
 
 
 class TopdownTrail:

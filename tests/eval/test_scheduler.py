@@ -8,7 +8,8 @@ import cv2
 import numpy as np
 
 from sgolam_cli.eval.runner import SceneScheduler
-from sgolam_cli.eval.video import MAP_FRONTIER, agent_map_panel, map_window
+from sgolam_cli.eval.agent_map import MAP_FRONTIER, agent_map_panel, map_window
+from sgolam_cli.eval.pictures import MAP_TITLE_PX, beside_agent_map
 
 
 @dataclass(frozen=True)
@@ -57,7 +58,7 @@ def test_every_item_is_handed_out_once_in_file_order_within_a_scene():
         assert indices == sorted(indices)
 
 
-def test_agent_map_panel_crops_to_the_seen_cells_and_marks_the_frontier():
+def map_state() -> dict:
     m, factor = 120, 4
     occupancy = np.zeros((m, m), np.uint8)
     occupancy[40:70, 50:95] = 1
@@ -69,6 +70,12 @@ def test_agent_map_panel_crops_to_the_seen_cells_and_marks_the_frontier():
     state = {"occupancy": occupancy, "frontier": frontier, "downsample": factor, "goal_map": goal_map,
              "path": np.array([[55.0, 60.0], [50.0, 70.0]]), "target": np.array([50.0, 70.0]),
              "agent_cell": np.array([55, 60])}
+    return state
+
+
+def test_agent_map_panel_crops_to_the_seen_cells_and_marks_the_frontier():
+    state = map_state()
+    occupancy, frontier, factor, m = state["occupancy"], state["frontier"], state["downsample"], 120
     panel = agent_map_panel(state, 256)
     assert panel.shape == (256, 256, 3)
     r0, c0, side = map_window(occupancy, np.array([55.0, 60.0]), state["path"])
@@ -79,3 +86,14 @@ def test_agent_map_panel_crops_to_the_seen_cells_and_marks_the_frontier():
     assert drawn.sum() > 0 and (drawn <= expected).all() and drawn.sum() >= 0.9 * expected.sum()
     assert (panel == (0, 0, 255)).all(axis=2).sum() > 20  # the red goal cells, in BGR
     assert agent_map_panel(None, 256).shape == (256, 256, 3)
+
+
+def test_the_topdown_picture_shows_the_agent_map_beside_the_house():
+    house = np.full((400, 300, 3), 7, np.uint8)
+    picture = beside_agent_map(house, map_state())
+    side = 400 - MAP_TITLE_PX
+    assert picture.shape == (400, 300 + 12 + side, 3)
+    assert (picture[:, :300] == house).all()  # the house untouched, the map to its right
+    np.testing.assert_array_equal(picture[MAP_TITLE_PX:, 312:], agent_map_panel(map_state(), side))
+    small = beside_agent_map(np.zeros((100, 120, 3), np.uint8), map_state())
+    assert small.shape == (MAP_TITLE_PX + 256, 120 + 12 + 256, 3)  # a small house gets a readable map
