@@ -28,8 +28,8 @@ class InputError(SgolamError):
 
 class InvalidAction(SgolamError, ValueError):
     """An agent's act() returned something that is not one of the four actions: a fault of the
-    agent's code, not of one episode, so an evaluation stops on it (exit 2) instead of logging an
-    error row for every episode."""
+    agent's code, not of one episode, so ``sgolam eval`` stops on it (as bad input, exit 2: see
+    eval/evaluate.py) instead of logging an error row for every episode."""
 
     def __init__(self, action: object):
         self.action = action

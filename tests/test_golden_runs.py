@@ -2,7 +2,8 @@
 
 The golden files (tests/golden/minival-<agent>.csv) are the episodes.csv of serial runs; here
 sgolam runs on two workers and the oracle on one, so a pass also shows that results do not
-depend on the number of workers. A change that moves any number fails with the episodes and
+depend on the number of workers; and `sgolam show` must draw an episode's picture again byte for
+byte from the stored actions (for sgolam, with the agent's map rebuilt alongside). A change that moves any number fails with the episodes and
 columns that moved. When a change of behaviour is intended, rewrite the files with
 ``SGOLAM_UPDATE_GOLDEN=1 pytest tests/test_golden_runs.py`` and commit them with the reason.
 """
@@ -41,13 +42,24 @@ def differences(got: pd.DataFrame, want: pd.DataFrame) -> list[str]:
 @pytest.mark.parametrize("agent, workers", [("sgolam", "2"), ("oracle", "1")])
 def test_minival_metrics_equal_the_golden_values(tmp_path, agent, workers):
     out = tmp_path / agent
-    done = subprocess.run([sys.executable, "-m", "sgolam_cli.cli", "eval", "episodes/minival.json", "--agent", agent,
-                           "--workers", workers, "--out", str(out)], cwd=REPO, capture_output=True, text=True,
-                          timeout=900)
+    update = bool(os.environ.get("SGOLAM_UPDATE_GOLDEN"))
+    workers = "1" if update else workers  # golden files come from serial runs
+    done = sgolam("eval", "episodes/minival.json", "--agent", agent, "--workers", workers, "--out", str(out),
+                  "--topdown")
     assert done.returncode == 0, done.stderr
     golden = GOLDEN / f"minival-{agent}.csv"
-    if os.environ.get("SGOLAM_UPDATE_GOLDEN"):
+    if update:
         shutil.copyfile(out / "episodes.csv", golden)
         pytest.skip(f"rewrote {golden}")
     moved = differences(pd.read_csv(out / "episodes.csv"), pd.read_csv(golden))
     assert not moved, f"{agent} on minival moved from {golden.name}:\n" + "\n".join(moved)
+    # `sgolam show` replays an episode to the same picture, the agent's map beside the house included
+    shown = sgolam("show", str(out), "minival-0002", "--out", str(tmp_path / "shown"))
+    assert shown.returncode == 0, shown.stderr + shown.stdout
+    picture = "topdown/minival-0002.png"
+    assert (tmp_path / "shown" / picture).read_bytes() == (out / picture).read_bytes()
+
+
+def sgolam(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "sgolam_cli.cli", *args], cwd=REPO, capture_output=True, text=True,
+                          timeout=900)

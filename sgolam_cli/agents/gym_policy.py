@@ -56,7 +56,7 @@ def as_action(value: Any) -> int:
         InvalidAction: the value is not one number, or not one of the four actions.
     """
     array = np.asarray(value)
-    if array.size == 1 and array.dtype != np.bool_ and np.issubdtype(array.dtype, np.number):
+    if array.size == 1 and (np.issubdtype(array.dtype, np.integer) or np.issubdtype(array.dtype, np.floating)):
         number = array.reshape(()).item()
         if number in ACTIONS:
             return int(number)

@@ -47,14 +47,14 @@ def map_window(occupancy: np.ndarray, agent: np.ndarray, path: np.ndarray, margi
     return min(max(r0, 0), m - side), min(max(c0, 0), m - side), side
 
 
-def agent_map_panel(state: dict[str, Any] | None, size: int = MAP_PX) -> np.ndarray:
+def agent_map_panel(state: dict[str, Any] | None, size: int = MAP_PX, missing: str = "no agent map") -> np.ndarray:
     """The agent's map from ``debug_state()``, cropped to what it has seen, as a size x size image.
 
     Occupancy (unknown grey, free white, occupied dark), frontier cells orange, goal cells in
     their colours, the planned path blue, the target a red cross, the agent a ring.
     """
     if state is None:
-        return blank((size, size), "no agent map")
+        return blank((size, size), missing)
     occupancy = np.asarray(state["occupancy"])
     m = occupancy.shape[0]
     agent = np.asarray(state.get("agent_cell", (m // 2, m // 2)), float).reshape(2)

@@ -26,11 +26,11 @@ import pandas as pd
 
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.reports import ResultsLog, outcome_row, write_tables
-from sgolam_cli.eval.runner import EpisodeOutcome, RunSpec, run_all
+from sgolam_cli.eval.runner import EpisodeOutcome, RunSpec, RunStopped, run_all
 from sgolam_cli.eval.selection import Selection
 from sgolam_cli.world.episode_checks import placement_problems
 from sgolam_cli.world.episodes import Episode, EpisodeSet, load_episodes
-from sgolam_cli.world.navigation import navigable_region
+from sgolam_cli.world.navigation import NavigationMap
 from sgolam_cli.world.scene_store import load_layout, scene_xml
 
 
@@ -172,14 +172,16 @@ def write_file(path: Path, data: bytes) -> None:
 def check_placements(req: EvalRequest, selected: list[tuple[int, Episode]]) -> None:
     """Refuse episodes whose start or goals are off the navigable floor or out of reach, before
     any work starts (an unreachable goal would make its leg's distance, and so SPL, meaningless)."""
-    regions: dict[str, Any] = {}
+    navs: dict[str, NavigationMap] = {}
+    root = "" if req.root == Path("scenes") else f" --root {req.root}"
     for i, ep in selected:
-        if ep.scene_id not in regions:
-            regions[ep.scene_id] = navigable_region(load_layout(req.root, ep.scene_id).free_floor())
-        for fld, problem in placement_problems(ep, regions[ep.scene_id]):
+        if ep.scene_id not in navs:
+            navs[ep.scene_id] = NavigationMap(load_layout(req.root, ep.scene_id).free_floor())
+        for fld, problem in placement_problems(ep, navs[ep.scene_id]):
             raise InputError(req.episodes, f"{problem} (episode {ep.episode_id}, scene {ep.scene_id})",
                              field=f"episodes[{i}].{fld}",
-                             fix=f"fix or drop the episode; `sgolam episodes check {req.episodes}` lists every problem")
+                             fix=f"fix or drop the episode; `sgolam episodes check {req.episodes}{root}` lists "
+                                 "every problem")
 
 
 @dataclass
@@ -218,16 +220,22 @@ def prepare(req: EvalRequest) -> PreparedRun:
             raise InputError(xml, f"MJCF does not compile: {str(e).splitlines()[0]}",
                              fix=f"regenerate the scene {scene_id}") from None
     check_placements(req, selected)
+    made = not req.out_dir.exists()
     prepare_out_dir(req.out_dir, req.resume)
-    check_free_space(req.out_dir, len(selected), req.topdown, req.video)
     meta = run_metadata(req, episode_set, len(selected))
     done: set[int] = set()
     if req.resume:
         check_resumable(req.out_dir, meta)
         done = {row["index"] for row in ResultsLog(req.out_dir).rows()}
-    else:
-        (req.out_dir / "run.json").write_text(json.dumps(meta, indent=1) + "\n")
     todo = [(i, ep) for i, ep in selected if i not in done]
+    try:
+        check_free_space(req.out_dir, len(todo), req.topdown, req.video)
+    except InputError:
+        if made:
+            req.out_dir.rmdir()  # leave no empty run folder behind
+        raise
+    if not req.resume:
+        (req.out_dir / "run.json").write_text(json.dumps(meta, indent=1) + "\n")
     return PreparedRun(req, episode_set, todo, len(selected) - len(todo))
 
 
@@ -239,10 +247,8 @@ def execute(run: PreparedRun, on_done: Callable[[dict[str, Any]], None] = lambda
         leftover.unlink(missing_ok=True)
 
     def finished(outcome: EpisodeOutcome) -> None:
-        if outcome.invalid_action:  # stops the workers; the episodes logged so far stay
-            raise InputError(f"--agent {req.agent}", outcome.invalid_action,
-                             fix="return 0 FOUND, 1 MOVE_FORWARD, 2 TURN_LEFT or 3 TURN_RIGHT from act(), then "
-                                 f"rerun with --resume to keep the {len(log.rows())} episode(s) finished")
+        if outcome.invalid_action:  # no new episode starts; those running finish and are logged
+            raise RunStopped(outcome.invalid_action)
         for name, data in outcome.files.items():  # pictures first: a logged row has its files
             write_file(req.out_dir / name, data)
         row = outcome_row(outcome, req.agent)
@@ -253,5 +259,10 @@ def execute(run: PreparedRun, on_done: Callable[[dict[str, Any]], None] = lambda
     workers = req.workers
     if workers is None and req.backend == "local":
         workers = os.cpu_count() or 1
-    run_all(spec, run.todo, workers, finished, req.backend, req.address)
+    try:
+        run_all(spec, run.todo, workers, finished, req.backend, req.address)
+    except RunStopped as e:
+        raise InputError(f"--agent {req.agent}", str(e),
+                         fix="return 0 FOUND, 1 MOVE_FORWARD, 2 TURN_LEFT or 3 TURN_RIGHT from act(), then rerun "
+                             f"with --resume to keep the {len(log.rows())} episode(s) finished") from None
     return write_tables(req.out_dir, log.rows())

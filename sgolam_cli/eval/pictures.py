@@ -59,27 +59,31 @@ class ScenePictures:
         return min(height / (y1 - y0 + 1.0), max_width / (x1 - x0 + 1.0)) * 0.999
 
     def topdown(self, episode: Episode, record: EpisodeRecord, agent: str = "",
-                agent_state: dict[str, Any] | None = None) -> np.ndarray:
+                agent_state: dict[str, Any] | None = None, map_note: str = "") -> np.ndarray:
         """The BGR picture of a finished (or errored) episode, with the legend above the house
-        and, given the agent's ``debug_state()`` at the end, its map beside the house."""
+        and, given the agent's ``debug_state()`` at the end, its map beside the house (or, with
+        a map_note instead, a grey panel saying why there is none)."""
         canvas = self.canvas(episode)
         draw_record(canvas, episode, record)
         draw_pose(canvas, record.trajectory[-1] if record.trajectory else None)
-        image = canvas.image if agent_state is None else beside_agent_map(canvas.image, agent_state)
+        image = canvas.image
+        if agent_state is not None or map_note:
+            image = beside_agent_map(image, agent_state, map_note)
         return with_legend(image, legend_lines(record, agent))
 
     def topdown_file(self, episode: Episode, record: EpisodeRecord, agent: str = "",
-                     agent_state: dict[str, Any] | None = None) -> dict[str, bytes]:
+                     agent_state: dict[str, Any] | None = None, map_note: str = "") -> dict[str, bytes]:
         """{"topdown/<episode_id>.png": PNG bytes}."""
-        return {f"topdown/{episode.episode_id}.png": encode_png(self.topdown(episode, record, agent, agent_state))}
+        image = self.topdown(episode, record, agent, agent_state, map_note)
+        return {f"topdown/{episode.episode_id}.png": encode_png(image)}
 
 
-def beside_agent_map(house: np.ndarray, state: dict[str, Any]) -> np.ndarray:
-    """The house picture with the agent's map to its right, as tall as the house (at least
-    MAP_TITLE_PX + 256 px), titled; both on white."""
+def beside_agent_map(house: np.ndarray, state: dict[str, Any] | None, note: str = "") -> np.ndarray:
+    """The house picture with the agent's map (or a grey panel with the note) to its right, as
+    tall as the house (at least MAP_TITLE_PX + 256 px), titled; both on white."""
     h, w = house.shape[:2]
     side = max(h - MAP_TITLE_PX, 256)
-    panel = agent_map_panel(state, side)
+    panel = agent_map_panel(state, side, note or "no agent map")
     out = np.full((max(h, side + MAP_TITLE_PX), w + 12 + side, 3), 255, np.uint8)
     out[:h, :w] = house
     out[MAP_TITLE_PX:MAP_TITLE_PX + side, w + 12:] = panel

@@ -9,8 +9,9 @@ robust: it is written in the same flushed line as the episode's metrics, so a ro
 without its actions, and it needs no second file that a killed run could leave half-written.
 
 The replay runs through the same ``EpisodeRunner`` as ``sgolam eval``, with a ``ReplayAgent``
-that plays the actions back, so the pictures are drawn by the same code. For a video the run's
-own agent is rebuilt and fed the same observations alongside, to draw its map; its actions are
+that plays the actions back, so the pictures are drawn by the same code. When the run's agent
+has a map (``debug_state()``), it is rebuilt and fed the same rendered observations alongside,
+so that the top-down picture and the video show its map as the run's did; its actions are
 compared with the stored ones, and its map is dropped if they ever differ (the stored actions
 always drive the replay). The replayed row is checked against the stored one.
 """
@@ -157,16 +158,16 @@ def replay(run_dir: Path, episode_id: str, video: bool = False, episodes: Path |
     actions = decode_actions(row["actions"], f"{run_dir / RESULTS_FILE}: {episode_id}")
     episode, root = run_episode_of(meta, row, episodes, root)
     shadow, rebuild_error = None, ""
-    if video:  # only an agent with a map to show is worth running alongside
-        try:
-            shadow = load_run_agent(meta)
-        except InputError as e:
-            rebuild_error = str(e)
-        if not callable(getattr(shadow, "debug_state", None)):
-            shadow = None
+    try:  # the run's agent again, to show its map as the run's pictures do
+        shadow = load_run_agent(meta)
+    except InputError as e:
+        rebuild_error = str(e)
+    if not callable(getattr(shadow, "debug_state", None)):
+        shadow = None  # only an agent with a map to show is worth running alongside
     agent = ReplayAgent(actions, shadow)
     agent.rebuild_error = rebuild_error
-    runner = EpisodeRunner(RunSpec(root, meta["agent"], topdown=True, video=video), render=video)
+    render = video or shadow is not None  # a shadow agent needs the images it saw
+    runner = EpisodeRunner(RunSpec(root, meta["agent"], topdown=True, video=video), render=render)
     try:
         outcome = runner.run(int(row["index"]), episode, agent=agent)
     finally:
@@ -196,13 +197,12 @@ def show_episode(run_dir: Path, episode_id: str, video: bool = False, out_dir: P
     result.mismatches = differences(replayed, row)
     if outcome.error and row.get("end_reason") != "error":
         result.mismatches.append("the replay failed: " + outcome.error.strip().splitlines()[-1])
-    if video:
-        if agent.rebuild_error:
-            result.notes.append("no agent map in the video: the run's agent cannot be built here "
-                                f"({agent.rebuild_error})")
-        elif agent.diverged_at is not None:
-            result.notes.append(f"the agent's map stops at step {agent.diverged_at}: the rebuilt agent acted "
-                                "otherwise than the stored actions from there (changed code or config?)")
+    if agent.rebuild_error:
+        result.notes.append("no agent map in the pictures: the run's agent cannot be built here "
+                            f"({agent.rebuild_error})")
+    elif agent.diverged_at is not None:
+        result.notes.append(f"the agent's map stops at step {agent.diverged_at}: the rebuilt agent acted "
+                            "otherwise than the stored actions from there (changed code or config?)")
     target = Path(out_dir) if out_dir else Path(run_dir)
     for name, data in outcome.files.items():
         write_file(target / name, data)

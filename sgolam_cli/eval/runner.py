@@ -30,6 +30,7 @@ from multiprocessing.connection import Connection, wait
 from pathlib import Path
 from typing import Any, Protocol
 
+from sgolam_cli.agents.base import is_action
 from sgolam_cli.agents.registry import load_agent
 from sgolam_cli.errors import InvalidAction
 from sgolam_cli.task.multion import EpisodeRecord, MultiONTask, TaskConfig
@@ -37,6 +38,10 @@ from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.world.episodes import Episode
 
 ACTION_DIGITS = "0123"  # an episode's actions are stored as one digit per step
+
+
+class RunStopped(Exception):
+    """Raised by a caller's on_done to stop a run: no new episode starts (see dispatch)."""
 
 
 @dataclass
@@ -95,6 +100,8 @@ def run_episode(task: MultiONTask, agent: Any, episode: Episode, actions: list[i
     done = False
     while not done:
         action = agent.act(obs)
+        if not is_action(action):  # before anything (a video frame) uses it
+            raise InvalidAction(action)
         if on_act is not None:
             on_act(obs, action)
         obs, done = task.step(action)
@@ -153,6 +160,8 @@ class EpisodeRunner:
             record, error = run_episode(task, agent, episode, actions, on_act), ""
         except InvalidAction as e:  # a fault of the agent's code, not of this episode
             self.agent = None
+            if video is not None:
+                video.discard()
             return EpisodeOutcome(index, EpisodeRecord.empty(episode), time.perf_counter() - t,
                                   invalid_action=f"act() returned {e.action!r:.60} at step {len(actions) + 1} "
                                                  f"of episode {episode.episode_id}")
@@ -176,15 +185,30 @@ class EpisodeRunner:
         if video is not None:
             files.update(video.finish())
         if self.spec.topdown:
-            debug_state = getattr(agent, "debug_state", None)
-            state = debug_state() if callable(debug_state) else None
-            files.update(self._scene_pictures().topdown_file(episode, record, self.spec.agent, state))
+            state, note = final_agent_map(agent, record)
+            files.update(self._scene_pictures().topdown_file(episode, record, self.spec.agent, state, note))
         return files
 
     def close(self) -> None:
         if self.scene is not None:
             self.scene.close()
         self.scene = self.task = self._pictures = None
+
+
+def final_agent_map(agent: Any, record: EpisodeRecord) -> tuple[dict | None, str]:
+    """The agent's ``debug_state()`` at the end of an episode, for its top-down picture, else a
+    short note why there is none (empty for agents without one); never raises, since a picture
+    must not turn a finished episode into an error."""
+    debug_state = getattr(agent, "debug_state", None)
+    if not callable(debug_state):
+        return None, ""
+    if record.steps == 0:  # it failed before acting: its state would be the previous episode's
+        return None, "no agent map"
+    try:
+        state = debug_state()
+    except Exception:
+        return None, "debug_state() failed"
+    return state, "" if state is not None else "no agent map"
 
 
 def scene_order(items: list[tuple[int, Episode]]) -> list[tuple[int, Episode]]:
@@ -250,10 +274,15 @@ class WorkerPool(Protocol):
 
 def dispatch(pool: WorkerPool, items: list[tuple[int, Episode]],
              on_done: Callable[[EpisodeOutcome], None]) -> None:
-    """Run every item on the pool's workers, one episode per worker at a time; closes the pool."""
+    """Run every item on the pool's workers, one episode per worker at a time; closes the pool.
+
+    When on_done raises (RunStopped: an invalid action), no new episode starts, the
+    episodes already running still finish and go to on_done (so none of them is lost), and
+    then the first exception is raised again."""
     scheduler = SceneScheduler(items)
     busy = 0
     graceful = False
+    stop: Exception | None = None
     try:
         for worker in range(pool.size):
             item = scheduler.next_for(worker)
@@ -263,14 +292,19 @@ def dispatch(pool: WorkerPool, items: list[tuple[int, Episode]],
         while busy:
             for worker, outcome in pool.wait():
                 busy -= 1
-                on_done(outcome)
-                item = scheduler.next_for(worker)
+                try:
+                    on_done(outcome)
+                except Exception as e:
+                    stop = stop or e
+                item = scheduler.next_for(worker) if stop is None else None
                 if item is not None:
                     pool.submit(worker, *item)
                     busy += 1
         graceful = True
     finally:
         pool.close(graceful)
+    if stop is not None:
+        raise stop
 
 
 def _worker_main(spec: RunSpec, conn: Connection) -> None:

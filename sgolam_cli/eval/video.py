@@ -157,13 +157,19 @@ class EpisodeVideo:
             frame[HEADER_PX:HEADER_PX + ph, x:x + pw] = panel
             cv2.putText(frame, title, (x + 6, HEADER_PX - 6), FONT, 0.45, (60, 60, 60), 1, cv2.LINE_AA)
         rec = self.task.record
-        name = ACTION_NAMES[int(action)] if 0 <= int(action) < len(ACTION_NAMES) else str(action)
+        name = ACTION_NAMES[int(action)]
         info = (f"{self.episode.episode_id}  {self.agent_name}  step {rec.steps + 1}  action {name}  "
                 f"goal {min(len(rec.found_steps) + 1, rec.num_goals)}/{rec.num_goals}  "
                 f"path {rec.path_length:.1f} m  collisions {rec.collisions}")
         cv2.putText(frame, info, (6, 15), FONT, 0.45, (20, 20, 20), 1, cv2.LINE_AA)
         self.writer.write(frame)
         self.frames += 1
+
+    def discard(self) -> None:
+        """Close and delete the file, for an episode whose video is not wanted (a stopped run)."""
+        self.writer.release()
+        self.path.unlink(missing_ok=True)
+        self._stem.unlink(missing_ok=True)
 
     def finish(self) -> dict[str, bytes]:
         """Close the file; returns {"videos/<episode_id>.<ext>": its bytes} and deletes it."""

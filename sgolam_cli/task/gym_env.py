@@ -25,7 +25,7 @@ import numpy as np
 from gymnasium import spaces
 
 from sgolam_cli.agents.base import ACTIONS
-from sgolam_cli.agents.gym_policy import gym_observation
+from sgolam_cli.agents.gym_policy import as_action, gym_observation
 from sgolam_cli.categories import CATEGORIES
 from sgolam_cli.world.episodes import Episode, load_episodes
 
@@ -186,8 +186,7 @@ class MultiONEnv(gymnasium.Env):
             raise RuntimeError("call reset() before step()")
         if task.done:
             raise RuntimeError("the episode is over; call reset()")
-        if isinstance(action, np.ndarray) and action.shape == ():  # what Discrete.sample() gives in some versions
-            action = action.item()
+        action = as_action(action)  # what a policy gives: 2, np.int64(2), 2.0, an argmax array
         cfg, found_before = self.reward_config, task.goal_index
         obs, done = task.step(action)
         reward = cfg.slack

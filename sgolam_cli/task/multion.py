@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from sgolam_cli.agents.base import FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT, TaskInfo, is_action
+from sgolam_cli.agents.base import FOUND, MOVE_FORWARD, TURN_LEFT, TaskInfo, is_action
 from sgolam_cli.errors import InvalidAction
 from sgolam_cli.task.metrics import EpisodeMetrics, episode_metrics
 from sgolam_cli.task.scene import LoadedScene

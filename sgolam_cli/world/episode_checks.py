@@ -5,12 +5,11 @@ from __future__ import annotations
 import math
 from itertools import combinations
 
-import shapely
-from shapely.geometry import MultiPolygon, Point, Polygon
+from shapely.geometry import Point
 
 from sgolam_cli.world.episode_generator import EpisodeRules, SceneSampler
 from sgolam_cli.world.episodes import Episode
-from sgolam_cli.world.navigation import AGENT_RADIUS, SNAP_DISTANCE, Disc, without_discs
+from sgolam_cli.world.navigation import SNAP_DISTANCE, Disc, NavigationMap, without_discs
 
 
 def episode_problems(episode: Episode, sampler: SceneSampler, rules: EpisodeRules = EpisodeRules(),
@@ -40,28 +39,27 @@ def episode_problems(episode: Episode, sampler: SceneSampler, rules: EpisodeRule
     return problems
 
 
-def placement_problems(episode: Episode, region: Polygon | MultiPolygon,
-                       agent_radius: float = AGENT_RADIUS) -> list[tuple[str, str]]:
+def placement_problems(episode: Episode, nav: NavigationMap) -> list[tuple[str, str]]:
     """(field, problem) for a start the agent cannot stand at and for goals it cannot stand beside
-    or reach, checked on the navigable region alone (no geodesics), so that ``sgolam eval`` can
-    check every episode before work starts. Points within the navigator's 2 cm snap count as on
-    the floor; a goal is reachable when its centre lies in the start's part of the region, its
-    own cylinder taken away and the others in place."""
-    discs = [Disc(c.position[0], c.position[1], c.radius) for c in episode.cylinders]
-    start = Point(episode.start_position[:2])
-    if shapely.distance(without_discs(region, tuple(discs), agent_radius), start) > SNAP_DISTANCE:
+    or reach, without any geodesic search, so that ``sgolam eval`` can check every episode before
+    work starts. A point is on the floor as the navigator has it (``NavigationMap.snap``: within
+    2 cm of the region, then clear of the cylinders); a goal is reachable when its centre lies
+    in the start's part of the region, its own cylinder taken away and the others in place."""
+    discs = tuple(Disc(c.position[0], c.position[1], c.radius) for c in episode.cylinders)
+    start = nav.snap(episode.start_position[:2], discs)
+    if start is None:
         return [("start_position", "is not on the navigable floor (in a wall, furniture or a cylinder, "
                                    "or outside the house)")]
     problems = []
     for i, goal in enumerate(episode.goals):
         others = tuple(d for d in discs if (d.x, d.y) != goal.position[:2])
-        space = without_discs(region, others, agent_radius)
-        centre = Point(goal.position[:2])
-        if shapely.distance(space, centre) > SNAP_DISTANCE:
+        centre = nav.snap(goal.position[:2], others)
+        if centre is None:
             problems.append((f"goals[{i}].position", f"the {goal.category} goal is not on the navigable floor"))
             continue
-        parts = getattr(space, "geoms", [space])
-        own = min(parts, key=lambda part: part.distance(start))
-        if own.distance(centre) > SNAP_DISTANCE:
+        space = without_discs(nav.region, others, nav.agent_radius)
+        parts = [part for part in getattr(space, "geoms", [space]) if not part.is_empty]
+        own = min(parts, key=lambda part: part.distance(Point(start)), default=None)
+        if own is None or not own.distance(Point(centre)) <= SNAP_DISTANCE:
             problems.append((f"goals[{i}].position", f"the {goal.category} goal cannot be reached from the start"))
     return problems

@@ -186,10 +186,12 @@ def navigable_region(free_floor: Polygon | MultiPolygon, agent_radius: float = A
 
 def without_discs(region: Polygon | MultiPolygon, discs: tuple[Disc, ...],
                   agent_radius: float = AGENT_RADIUS) -> Polygon | MultiPolygon:
-    """The region less the cylinders' discs, each grown by the agent radius (as in is_navigable)."""
+    """The region less the cylinders' discs grown by the agent radius, each as the circumscribed
+    DISC_SIDES-gon whose vertices the geodesics wrap around: a gap this leaves open, they can use."""
     if not discs:
         return region
-    blocked = shapely.union_all([Point(d.x, d.y).buffer(d.radius + agent_radius, quad_segs=ARC_SEGMENTS)
+    grow = 1.0 / math.cos(math.pi / DISC_SIDES)
+    blocked = shapely.union_all([Point(d.x, d.y).buffer((d.radius + agent_radius) * grow, quad_segs=DISC_SIDES // 4)
                                  for d in discs])
     return region.difference(blocked)
 
@@ -211,8 +213,8 @@ class NavigationMap:
         self._edges = (np.concatenate([np.stack([r, np.roll(r, -1, axis=0)], 1) for r in rings])
                        if rings else np.zeros((0, 2, 2)))
         self._edge_tree = shapely.STRtree(shapely.linestrings(self._edges)) if len(self._edges) else None
-        self.edge_i, self.edge_j = self._static_edges()
         self._graphs: OrderedDict[tuple[Disc, ...], _Graph] = OrderedDict()
+        self._static: tuple[np.ndarray, np.ndarray] | None = None
 
     @property
     def area(self) -> float:
@@ -257,6 +259,21 @@ class NavigationMap:
 
     def covers_points(self, pts: np.ndarray) -> np.ndarray:
         return shapely.covers(self.region, shapely.points(pts))
+
+    @property
+    def edge_i(self) -> np.ndarray:
+        return self._static_graph()[0]
+
+    @property
+    def edge_j(self) -> np.ndarray:
+        return self._static_graph()[1]
+
+    def _static_graph(self) -> tuple[np.ndarray, np.ndarray]:
+        """The visibility edges among reflex vertices, built on first use (0.2-1 s in a big
+        house): checks that only place points (``snap``, ``is_navigable``) never need them."""
+        if self._static is None:
+            self._static = self._static_edges()
+        return self._static
 
     def _static_edges(self) -> tuple[np.ndarray, np.ndarray]:
         n, prev, nxt = self.nodes, self.node_prev, self.node_next

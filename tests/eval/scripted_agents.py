@@ -4,7 +4,7 @@
 then calls FOUND, which ends the episode within a few steps: short episodes with collisions,
 sometimes a found goal, the same for the same episode. ``FailingWalk`` is the same walk, except
 on the episode seeds its config file names, one ``SEED MODE`` a line: ``raise`` makes act()
-raise on the 5th step, ``invalid`` makes it return 7 (no action) on the 5th step, ``exit`` makes the worker process die at once (as from a segfault).
+raise on the 5th step, ``invalid`` makes it return 7 (no action) on the 5th step, ``none`` return None there, ``exit`` makes the worker process die at once (as from a segfault).
 Used as ``--agent tests.eval.scripted_agents:ShortWalk``.
 """
 
@@ -57,6 +57,6 @@ class FailingWalk(ShortWalk):
             os._exit(7)
         if self.mode == "raise" and self.steps == 5:
             raise PlannedFailure("planned failure of the test agent")
-        if self.mode == "invalid" and self.steps == 5:
-            return 7
+        if self.mode in ("invalid", "none") and self.steps == 5:
+            return 7 if self.mode == "invalid" else None
         return super().act(observations)

@@ -15,7 +15,7 @@ import pytest
 
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval import evaluate
-from sgolam_cli.eval.evaluate import EvalRequest, prepare
+from sgolam_cli.eval.evaluate import EvalRequest, execute, prepare
 from sgolam_cli.world.episodes import Episode, Goal, save_episodes, yaw_rotation
 from sgolam_cli.world.layout import Wall
 from sgolam_cli.world.scene_store import save_scene
@@ -54,6 +54,7 @@ def test_a_well_placed_episode_passes(tmp_path, scenes):
     (episode(blue=(5.0, 0.5)), "episodes[0].goals[1].position", "the cylinder_blue goal is not on the navigable floor"),
     (episode(start=(12.0, 2.0)), "episodes[0].start_position", "is not on the navigable floor"),
     (episode(start=(3.0, 1.1)), "episodes[0].start_position", "is not on the navigable floor"),  # in blue
+    (episode(start=(3.0, 1.235)), "episodes[0].start_position", "is not on the navigable floor"),  # 1.5 cm in
 ])
 def test_misplaced_starts_and_goals_are_refused_before_work(tmp_path, scenes, ep, field, problem):
     req = request(tmp_path, scenes, ep)
@@ -101,3 +102,21 @@ def test_a_disk_too_full_for_the_run_is_refused(tmp_path, scenes, monkeypatch, p
     with pytest.raises(InputError, match="only 20 MB free on its disk; 1 episode\\(s\\) with pictures need about 24 MB"):
         prepare(req)
     assert not (req.out_dir / "run.json").exists()
+
+
+def test_resuming_needs_room_only_for_the_episodes_left(tmp_path, scenes, monkeypatch):
+    req = request(tmp_path, scenes, episode())
+    execute(prepare(req))  # the one episode finishes
+    usage = namedtuple("usage", "total used free")
+    monkeypatch.setattr(evaluate.shutil, "disk_usage", lambda path: usage(10**9, 10**9 - 20_000_000, 20_000_000))
+    resumed = prepare(dataclasses.replace(req, resume=True, video=True))  # nothing left to film
+    assert resumed.total == 1 and resumed.todo == []
+
+
+def test_a_refused_run_leaves_no_empty_folder(tmp_path, scenes, monkeypatch):
+    usage = namedtuple("usage", "total used free")
+    monkeypatch.setattr(evaluate.shutil, "disk_usage", lambda path: usage(10**9, 10**9, 1_000))
+    req = request(tmp_path, scenes, episode())
+    with pytest.raises(InputError, match="only 0 MB free"):
+        prepare(req)
+    assert not req.out_dir.exists()

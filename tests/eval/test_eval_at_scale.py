@@ -35,8 +35,8 @@ def command(*args: str) -> list[str]:
     return [sys.executable, "-m", "sgolam_cli.cli", *args]
 
 
-def sgolam(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run(command(*args), capture_output=True, text=True, cwd=REPO, timeout=600)
+def sgolam(*args: str, env: dict | None = None) -> subprocess.CompletedProcess:
+    return subprocess.run(command(*args), capture_output=True, text=True, cwd=REPO, timeout=600, env=env)
 
 
 def eval_args(out: Path, *extra: str, agent: str = WALK) -> list[str]:
@@ -142,16 +142,22 @@ def test_an_agent_that_raises_gives_an_error_row_and_exit_3(clean_run, tmp_path)
         (out / "topdown" / "minival-0002.png").read_bytes()
 
 
-@pytest.mark.parametrize("workers", ["1", "2"])
-def test_an_invalid_action_stops_the_run_with_one_line_and_exit_2(tmp_path, workers):
+@pytest.mark.parametrize("workers, mode, returned, pictures", [("1", "invalid", "7", []),
+                                                               ("2", "none", "None", ["--video", "--topdown"])])
+def test_an_invalid_action_stops_the_run_with_one_line_and_exit_2(tmp_path, workers, mode, returned, pictures):
     config = tmp_path / "invalid.txt"
-    config.write_text(f"{seeds()['minival-0002']} invalid\n")
+    config.write_text(f"{seeds()['minival-0002']} {mode}\n")
     out = tmp_path / "invalid"
-    r = sgolam(*eval_args(out, "--workers", workers, "--agent-config", str(config), agent=FAILING_WALK))
+    scratch = tmp_path / "tmp"  # the workers' temporary files (a video being written)
+    scratch.mkdir()
+    env = {**os.environ, "TMPDIR": str(scratch)}
+    r = sgolam(*eval_args(out, "--workers", workers, "--agent-config", str(config), *pictures, agent=FAILING_WALK),
+               env=env)
     assert r.returncode == 2, r.stderr
     lines = [line for line in r.stderr.splitlines() if line.startswith("error:")]  # the rest is the bar
     assert len(lines) == 1 and "Traceback" not in r.stderr, r.stderr
-    assert f"--agent {FAILING_WALK}: act() returned 7 at step 5 of episode minival-0002" in lines[0]
+    assert f"--agent {FAILING_WALK}: act() returned {returned} at step 5 of episode minival-0002" in lines[0]
+    assert not [p for p in scratch.iterdir() if p.name.startswith("sgolam-video-")]  # its video discarded
     assert "return 0 FOUND, 1 MOVE_FORWARD, 2 TURN_LEFT or 3 TURN_RIGHT from act()" in lines[0]
     kept = results_lines(out)  # the episodes finished before it stay, whole, and are counted
     assert f"keep the {len(kept)} episode(s) finished" in lines[0]

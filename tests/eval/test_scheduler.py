@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from sgolam_cli.eval.runner import SceneScheduler
+from sgolam_cli.eval.runner import RunStopped, SceneScheduler, dispatch
 from sgolam_cli.eval.agent_map import MAP_FRONTIER, agent_map_panel, map_window
 from sgolam_cli.eval.pictures import MAP_TITLE_PX, beside_agent_map
 
@@ -31,6 +31,43 @@ def drain(scheduler: SceneScheduler, order: list[int]) -> list[tuple[int, str]]:
         if item is not None:
             out.append((worker, item[1].scene_id))
     return out
+
+
+class BatchPool:
+    """A pool of two workers whose episodes all finish at once, in one wait() batch."""
+
+    size = 2
+
+    def __init__(self):
+        self.running, self.submitted, self.closed = [], [], None
+
+    def submit(self, worker, index, episode):
+        self.running.append((worker, index))
+        self.submitted.append(index)
+
+    def wait(self):
+        batch, self.running = self.running, []
+        return [(worker, index) for worker, index in batch]  # the "outcome" is the index
+
+    def close(self, graceful):
+        self.closed = graceful
+
+
+def test_a_stopped_run_starts_nothing_new_and_loses_none_of_a_batch():
+    pool, done = BatchPool(), []
+
+    def on_done(index):
+        done.append(index)
+        if index == 0:
+            raise RunStopped("stop")
+
+    try:
+        dispatch(pool, items("aabb"), on_done)
+        raise AssertionError("RunStopped was not raised again")
+    except RunStopped:
+        pass
+    assert done == [0, 2]  # 2 came back in the same batch as 0 and is still handed on
+    assert pool.submitted == [0, 2] and pool.closed is True  # nothing new started; workers let go
 
 
 def test_each_worker_keeps_its_scene_while_it_has_episodes():

@@ -131,6 +131,11 @@ def test_wrong_found_terminates_with_its_penalty_and_step_limit_truncates():
     with pytest.raises(ValueError, match="invalid action 7"):
         env.reset()
         env.step(7)
+    env.reset()
+    env.step(np.array([TURN_LEFT]))  # what policies give: an argmax array, an integral float
+    env.step(2.0)
+    with pytest.raises(ValueError, match="invalid action 1.5"):
+        env.step(1.5)
     env.close()
 
 
