@@ -30,7 +30,6 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 
 import numpy as np
-import trimesh
 from shapely.geometry import MultiPolygon, Polygon
 from shapely.geometry.polygon import orient
 
@@ -152,6 +151,8 @@ def _prism(poly: Polygon, z0: float, z1: float,
     so normals stay flat. Texture coordinates are metres times tex_scale: (x, y) on the caps,
     (distance along the ring, z) on the sides.
     """
+    import trimesh  # 0.8 s to import: here, so that renderers and eval workers never pay for it
+
     poly = orient(poly, 1.0)  # exterior counter-clockwise, holes clockwise: outward side normals
     cap_v, cap_f = trimesh.creation.triangulate_polygon(poly)
     n = len(cap_v)

@@ -19,7 +19,7 @@ def check_split(split: str) -> str:
 
 def save_scene(layout: Layout, root: str | Path, scene_id: str, image_size: tuple[int, int] = (256, 256)) -> Path:
     """Write a layout and its compiled-ready MJCF under root/scene_id; returns the folder."""
-    from sgolam_cli.world.mjcf import write_scene  # imports trimesh: only when writing
+    from sgolam_cli.world.mjcf import write_scene  # shapely geometry and mesh writing: only when writing
 
     check_scene_id(scene_id, "--scene-id", "scene_id")
     folder = scene_dir(root, scene_id)
