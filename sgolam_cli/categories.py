@@ -1,4 +1,4 @@
-"""The 8 goal categories of MultiON: names, ids and exact colours. Imports nothing of the project,
+"""The 8 goal categories of MultiON: names, ids, exact colours and the cylinders' size. Imports nothing of the project,
 so every layer (world, sim, agents) can share this one definition."""
 
 from __future__ import annotations
@@ -8,3 +8,5 @@ CATEGORIES = tuple(f"cylinder_{c}" for c in COLOURS)
 CATEGORY_IDS = {name: i for i, name in enumerate(CATEGORIES)}
 CATEGORY_RGB = ((255, 0, 0), (0, 255, 0), (0, 0, 255), (0, 255, 255), (255, 0, 255), (255, 255, 0),
                 (0, 0, 0), (255, 255, 255))
+CYLINDER_RADIUS = 0.15  # [m] every goal is a cylinder of this radius...
+CYLINDER_HEIGHT = 1.0  # [m] ...and height, standing on the floor

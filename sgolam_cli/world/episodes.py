@@ -17,10 +17,9 @@ from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 from typing import Any
 
-from sgolam_cli.categories import CATEGORIES, CATEGORY_IDS, COLOURS  # noqa: F401  (re-exported)
+from sgolam_cli.categories import CATEGORIES, CATEGORY_IDS, COLOURS, CYLINDER_RADIUS  # noqa: F401  (re-exported)
 from sgolam_cli.errors import InputError
 
-CYLINDER_RADIUS = 0.15
 _SCENE_ID = re.compile(r"^[A-Za-z0-9_\-]+(/[A-Za-z0-9_\-]+)*$")
 
 

@@ -33,13 +33,11 @@ import numpy as np
 from shapely.geometry import MultiPolygon, Polygon
 from shapely.geometry.polygon import orient
 
-from sgolam_cli.categories import CATEGORIES, CATEGORY_RGB, COLOURS
+from sgolam_cli.categories import CATEGORIES, CATEGORY_RGB, COLOURS, CYLINDER_HEIGHT, CYLINDER_RADIUS
 from sgolam_cli.world.layout import Layout
 
 GOAL_COLORS: dict[str, tuple[int, int, int]] = dict(zip(COLOURS, CATEGORY_RGB))
 CYLINDER_NAMES = CATEGORIES  # index = category id
-CYLINDER_RADIUS = 0.15  # [m]
-CYLINDER_HEIGHT = 1.0  # [m]
 PARK_Z = -50.0  # [m] where cylinders wait, far below the floor
 AGENT_BODY = "agent"
 AGENT_CAMERA = "agent_camera"
