@@ -47,14 +47,45 @@ def map_window(occupancy: np.ndarray, agent: np.ndarray, path: np.ndarray, margi
     return min(max(r0, 0), m - side), min(max(c0, 0), m - side), side
 
 
-def agent_map_panel(state: dict[str, Any] | None, size: int = MAP_PX, missing: str = "no agent map") -> np.ndarray:
+def agent_map_panel(state: dict[str, Any] | None, size: int = MAP_PX, missing: str = "no agent map",
+                    start_yaw: float = 0.0) -> np.ndarray:
     """The agent's map from ``debug_state()``, cropped to what it has seen, as a size x size image.
 
     Occupancy (unknown grey, free white, occupied dark), frontier cells orange, goal cells in
-    their colours, the planned path blue, the target a red cross, the agent a ring.
+    their colours, the planned path blue, the target a red cross, the agent a ring. The agent
+    maps in its start frame (GPS and compass are relative to the start pose); start_yaw, the
+    episode's start heading, turns the map to the world's orientation so that it matches the
+    top-down view of the house beside it.
     """
     if state is None:
         return blank((size, size), missing)
+    return turned(start_frame_panel(state, size), start_yaw)
+
+
+def turned(panel: np.ndarray, angle: float, margin: int = 6) -> np.ndarray:
+    """The square panel turned counter-clockwise by angle [rad], cropped again to the square
+    around what it shows (anything but unknown grey) and scaled back to its size."""
+    if angle == 0.0:
+        return panel
+    size = panel.shape[0]
+    cos, sin = abs(math.cos(angle)), abs(math.sin(angle))
+    big = int(math.ceil(size * (cos + sin)))  # holds the whole turned square
+    rotation = cv2.getRotationMatrix2D(((size - 1) / 2, (size - 1) / 2), math.degrees(angle), 1.0)
+    rotation[:, 2] += (big - size) / 2
+    image = cv2.warpAffine(panel, rotation, (big, big), flags=cv2.INTER_LINEAR,
+                           borderMode=cv2.BORDER_CONSTANT, borderValue=MAP_UNKNOWN)
+    shown = (image != np.array(MAP_UNKNOWN, np.uint8)).any(axis=2)
+    rows, cols = np.flatnonzero(shown.any(1)), np.flatnonzero(shown.any(0))
+    if len(rows) == 0:
+        return cv2.resize(image, (size, size), interpolation=cv2.INTER_AREA)
+    side = min(max(rows[-1] - rows[0], cols[-1] - cols[0]) + 1 + 2 * margin, big)
+    r0 = min(max((rows[0] + rows[-1] + 1 - side) // 2, 0), big - side)
+    c0 = min(max((cols[0] + cols[-1] + 1 - side) // 2, 0), big - side)
+    return cv2.resize(image[r0:r0 + side, c0:c0 + side], (size, size), interpolation=cv2.INTER_AREA)
+
+
+def start_frame_panel(state: dict[str, Any], size: int) -> np.ndarray:
+    """The map panel in the agent's start frame: forward to the right, left up."""
     occupancy = np.asarray(state["occupancy"])
     m = occupancy.shape[0]
     agent = np.asarray(state.get("agent_cell", (m // 2, m // 2)), float).reshape(2)

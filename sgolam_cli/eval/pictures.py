@@ -68,7 +68,7 @@ class ScenePictures:
         draw_pose(canvas, record.trajectory[-1] if record.trajectory else None)
         image = canvas.image
         if agent_state is not None or map_note:
-            image = beside_agent_map(image, agent_state, map_note)
+            image = beside_agent_map(image, agent_state, map_note, episode.start_yaw)
         return with_legend(image, legend_lines(record, agent))
 
     def topdown_file(self, episode: Episode, record: EpisodeRecord, agent: str = "",
@@ -78,12 +78,14 @@ class ScenePictures:
         return {f"topdown/{episode.episode_id}.png": encode_png(image)}
 
 
-def beside_agent_map(house: np.ndarray, state: dict[str, Any] | None, note: str = "") -> np.ndarray:
+def beside_agent_map(house: np.ndarray, state: dict[str, Any] | None, note: str = "",
+                     start_yaw: float = 0.0) -> np.ndarray:
     """The house picture with the agent's map (or a grey panel with the note) to its right, as
-    tall as the house (at least MAP_TITLE_PX + 256 px), titled; both on white."""
+    tall as the house (at least MAP_TITLE_PX + 256 px), titled, turned by the episode's start_yaw
+    to the house's orientation; both on white."""
     h, w = house.shape[:2]
     side = max(h - MAP_TITLE_PX, 256)
-    panel = agent_map_panel(state, side, note or "no agent map")
+    panel = agent_map_panel(state, side, note or "no agent map", start_yaw)
     out = np.full((max(h, side + MAP_TITLE_PX), w + 12 + side, 3), 255, np.uint8)
     out[:h, :w] = house
     out[MAP_TITLE_PX:MAP_TITLE_PX + side, w + 12:] = panel

@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import cv2
 import numpy as np
+import pytest
 
 from sgolam_cli.eval.runner import RunStopped, SceneScheduler, dispatch
-from sgolam_cli.eval.agent_map import MAP_FRONTIER, agent_map_panel, map_window
+from sgolam_cli.eval.agent_map import AGENT_BGR, MAP_FRONTIER, agent_map_panel, map_window
 from sgolam_cli.eval.pictures import MAP_TITLE_PX, beside_agent_map
 
 
@@ -123,6 +125,27 @@ def test_agent_map_panel_crops_to_the_seen_cells_and_marks_the_frontier():
     assert drawn.sum() > 0 and (drawn <= expected).all() and drawn.sum() >= 0.9 * expected.sum()
     assert (panel == (0, 0, 255)).all(axis=2).sum() > 20  # the red goal cells, in BGR
     assert agent_map_panel(None, 256).shape == (256, 256, 3)
+
+
+@pytest.mark.parametrize("start_yaw, direction", [(0.0, (1, 0)), (math.pi / 2, (0, -1)), (-math.pi / 2, (0, 1)),
+                                                 (math.pi, (-1, 0)), (math.pi / 4, (1, -1))])
+def test_the_agent_map_is_turned_to_the_world_by_the_start_heading(start_yaw, direction):
+    # A red goal 5 m straight ahead of the start, in the agent's start frame (forward = +col).
+    state = map_state()
+    state["goal_map"][:] = False
+    state["goal_map"][54:57, 84:87, 0] = True
+    state["path"], state["target"] = np.zeros((0, 2)), np.zeros(0)
+    panel = agent_map_panel(state, 256, start_yaw=start_yaw)
+    assert panel.shape == (256, 256, 3)
+
+    def centre(bgr):
+        ys, xs = np.nonzero((panel == bgr).all(axis=2))
+        assert len(xs) > 0
+        return np.array([xs.mean(), ys.mean()])
+
+    ahead = centre((0, 0, 255)) - centre(AGENT_BGR)  # image x right, y down
+    expected = np.array(direction, float) / np.hypot(*direction)
+    assert ahead @ expected > 0.99 * np.linalg.norm(ahead), (ahead, expected)
 
 
 def test_the_topdown_picture_shows_the_agent_map_beside_the_house():
