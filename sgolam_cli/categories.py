@@ -1,5 +1,5 @@
-"""The 8 goal categories of MultiON: names, ids, exact colours and the cylinders' size. Imports nothing of the project,
-so every layer (world, sim, agents) can share this one definition."""
+"""The 8 goal categories of MultiON: names, ids, exact colours and the cylinders' size. Imports
+nothing of the project, so every layer (world, sim, agents) can share this one definition."""
 
 from __future__ import annotations
 

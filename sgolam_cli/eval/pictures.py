@@ -81,8 +81,8 @@ class ScenePictures:
 def beside_agent_map(house: np.ndarray, state: dict[str, Any] | None, note: str = "",
                      start_yaw: float = 0.0) -> np.ndarray:
     """The house picture with the agent's map (or a grey panel with the note) to its right, as
-    tall as the house (at least MAP_TITLE_PX + 256 px), titled, turned by the episode's start_yaw
-    to the house's orientation; both on white."""
+    tall as the house (at least MAP_TITLE_PX + 256 px), titled; both on white. The map is turned
+    by the episode's start_yaw, from the agent's start frame to the house's orientation."""
     h, w = house.shape[:2]
     side = max(h - MAP_TITLE_PX, 256)
     panel = agent_map_panel(state, side, note or "no agent map", start_yaw)
