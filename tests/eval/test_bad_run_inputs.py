@@ -1,6 +1,7 @@
 """`sgolam eval` refuses, before any work starts, episodes the agent cannot do and runs that cannot
 be stored: a start or goal off the navigable floor, a goal cut off from the start, an MJCF that
-does not compile, a run folder that cannot be written or a disk too full for the run."""
+does not compile, a run folder that cannot be written, a disk too full for the run, or a resume
+whose episode file, agent or agent config changed."""
 
 from __future__ import annotations
 
@@ -120,3 +121,17 @@ def test_a_refused_run_leaves_no_empty_folder(tmp_path, scenes, monkeypatch):
     with pytest.raises(InputError, match="only 0 MB free"):
         prepare(req)
     assert not req.out_dir.exists()
+
+
+def test_resuming_a_run_whose_inputs_changed_says_what_changed(tmp_path, scenes):
+    req = request(tmp_path, scenes, episode())
+    execute(prepare(req))
+    config = tmp_path / "oracle.toml"
+    config.write_text("found_distance = 1.2\n")
+    moved = tmp_path / "moved.json"
+    save_episodes([episode(start=(1.0, 3.0))], moved)
+    for change, what in [({"episodes": moved}, "episode file"), ({"agent": "random"}, "agent"),
+                         ({"agent_config": config}, "agent config")]:
+        with pytest.raises(InputError, match=f"cannot resume: {what} \\(.*\\) changed since the run started"):
+            prepare(dataclasses.replace(req, resume=True, **change))
+    assert prepare(dataclasses.replace(req, resume=True)).todo == []  # the same inputs resume
