@@ -35,16 +35,22 @@ def map_window(occupancy: np.ndarray, agent: np.ndarray, path: np.ndarray, margi
                least: int = 24) -> tuple[int, int, int]:
     """(row0, col0, side) of the square of map cells that holds every known cell, the agent and
     the path, with a margin, inside the map."""
-    m = occupancy.shape[0]
     known = occupancy != 0
     rows, cols = np.flatnonzero(known.any(1)), np.flatnonzero(known.any(0))
     r_all = np.concatenate([rows[:1], rows[-1:], agent[:1], path[:, 0]])
     c_all = np.concatenate([cols[:1], cols[-1:], agent[1:], path[:, 1]])
-    r0, r1 = int(r_all.min()) - margin, int(math.ceil(r_all.max())) + margin + 1
-    c0, c1 = int(c_all.min()) - margin, int(math.ceil(c_all.max())) + margin + 1
-    side = min(max(r1 - r0, c1 - c0, least), m)
-    r0, c0 = (r0 + r1 - side) // 2, (c0 + c1 - side) // 2  # centre the square on the seen box
-    return min(max(r0, 0), m - side), min(max(c0, 0), m - side), side
+    return square_around(r_all, c_all, margin, least, occupancy.shape[0])
+
+
+def square_around(rows: np.ndarray, cols: np.ndarray, margin: int, least: int,
+                  limit: int) -> tuple[int, int, int]:
+    """(row0, col0, side) of the square, at least least and at most limit on a side, centred on
+    the box of these (row, col) coordinates grown by margin, shifted to lie inside [0, limit)."""
+    r0, r1 = int(rows.min()) - margin, int(math.ceil(rows.max())) + margin + 1
+    c0, c1 = int(cols.min()) - margin, int(math.ceil(cols.max())) + margin + 1
+    side = min(max(r1 - r0, c1 - c0, least), limit)
+    r0, c0 = (r0 + r1 - side) // 2, (c0 + c1 - side) // 2
+    return min(max(r0, 0), limit - side), min(max(c0, 0), limit - side), side
 
 
 def agent_map_panel(state: dict[str, Any] | None, size: int = MAP_PX, missing: str = "no agent map",
@@ -74,13 +80,8 @@ def turned(panel: np.ndarray, angle: float, margin: int = 6) -> np.ndarray:
     rotation[:, 2] += (big - size) / 2
     image = cv2.warpAffine(panel, rotation, (big, big), flags=cv2.INTER_LINEAR,
                            borderMode=cv2.BORDER_CONSTANT, borderValue=MAP_UNKNOWN)
-    shown = (image != np.array(MAP_UNKNOWN, np.uint8)).any(axis=2)
-    rows, cols = np.flatnonzero(shown.any(1)), np.flatnonzero(shown.any(0))
-    if len(rows) == 0:
-        return cv2.resize(image, (size, size), interpolation=cv2.INTER_AREA)
-    side = min(max(rows[-1] - rows[0], cols[-1] - cols[0]) + 1 + 2 * margin, big)
-    r0 = min(max((rows[0] + rows[-1] + 1 - side) // 2, 0), big - side)
-    c0 = min(max((cols[0] + cols[-1] + 1 - side) // 2, 0), big - side)
+    shown = (image != np.array(MAP_UNKNOWN, np.uint8)).any(axis=2)  # never empty: the agent is drawn
+    r0, c0, side = square_around(np.flatnonzero(shown.any(1)), np.flatnonzero(shown.any(0)), margin, 1, big)
     return cv2.resize(image[r0:r0 + side, c0:c0 + side], (size, size), interpolation=cv2.INTER_AREA)
 
 

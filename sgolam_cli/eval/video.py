@@ -131,7 +131,6 @@ class EpisodeVideo:
         self.view = (cam.height, cam.width)
         self.max_depth = cam.max_depth
         self.has_map = callable(getattr(agent, "debug_state", None))
-        self.start_yaw = episode.start_yaw  # the map panel turned like the top-down beside it
         self.trail = TopdownTrail(pictures, episode, cam.height, 2 * cam.width)
         widths = [cam.width, cam.width] + ([MAP_PX] if self.has_map else []) + [self.trail.size[1]]
         self.titles = ["RGB", "depth"] + (["agent map"] if self.has_map else []) + ["top-down (ground truth)"]
@@ -149,7 +148,7 @@ class EpisodeVideo:
         h, w = self.view
         panels = [rgb_panel(obs.get("rgb"), self.view), depth_panel(obs.get("depth"), self.max_depth, self.view)]
         if self.has_map:
-            panels.append(agent_map_panel(self.agent.debug_state(), MAP_PX, start_yaw=self.start_yaw))
+            panels.append(agent_map_panel(self.agent.debug_state(), MAP_PX, start_yaw=self.episode.start_yaw))
         panels.append(self.trail.frame(self.task.record))
         frame = np.zeros((self.size[1], self.size[0], 3), np.uint8)
         frame[:HEADER_PX] = 255
