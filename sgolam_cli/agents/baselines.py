@@ -34,10 +34,12 @@ class OracleAgent:
     SPL caps at 1; ``found_distance`` near 0 shows the cost of discrete motion instead.
 
     Args:
-        found_distance: call FOUND within this geodesic distance of the goal [m].
+        found_distance: call FOUND within this geodesic distance of the goal [m]; on a track with
+            a smaller success distance, within that distance less FOUND_MARGIN instead (0.9 m at 1.0 m).
     """
 
     uses_ground_truth = True
+    FOUND_MARGIN = 0.1  # [m] inside the success distance, as 1.4 m is inside MultiON 2021's 1.5 m
 
     def __init__(self, found_distance: float = 1.4):
         self.found_distance = found_distance
@@ -46,6 +48,7 @@ class OracleAgent:
         if ground_truth is None:
             raise ValueError("the oracle agent needs the task's ground truth")
         self.truth = ground_truth
+        self.found_within = min(self.found_distance, task_info.success_distance - self.FOUND_MARGIN)
         self.turn = math.radians(task_info.turn_angle_deg)
         self.turns_per_circle = round(2 * math.pi / self.turn)
         self.plan: tuple[tuple[float, float], int] | None = None  # (position, heading offset to take)
@@ -53,7 +56,7 @@ class OracleAgent:
 
     def act(self, observations: dict[str, Any]) -> int:
         distance = self.truth.goal_distance()
-        if distance <= self.found_distance:
+        if distance <= self.found_within:
             return FOUND
         x, y, yaw = self.truth.pose()
         if self.plan is None or math.dist(self.plan[0], (x, y)) > 1e-9:

@@ -20,7 +20,7 @@ app = typer.Typer(help="Generate, check, export and import MultiON episode files
 @app.command("generate")
 def episodes_generate(
     split: str = typer.Option(..., "--split", help="The scenes split to draw from."),
-    goals: int = typer.Option(..., "--goals", min=1, max=8, help="Goals per episode (k of k-ON)."),
+    goals: int = typer.Option(..., "--goals", min=1, max=5, help="Goals per episode (k of k-ON, 1 to 5)."),
     count: int = typer.Option(..., "--count", min=1, max=MAX_EPISODES, help="Number of episodes."),
     seed: int = typer.Option(0, "--seed", help="Seed of the set; episode i gets its own seed from it."),
     out_path: Path = typer.Option(..., "--out", help="Episode file (.json or .json.gz)."),
@@ -28,6 +28,8 @@ def episodes_generate(
     distractors: int = typer.Option(0, "--distractors", min=0, max=7,
                                     help="Cylinders of other colours placed beside the goals (at most 8 - goals); "
                                          "MultiON 2021 placed none."),
+    track: str = typer.Option(None, "--track", help="Record the track the set is made for (eval then runs it on that "
+                              "track only); its goals (at most) and distractors must match the track's."),
     root: Path = RootOption,
 ) -> None:
     """Generate a MultiON episode set over every scene of a split.
@@ -38,6 +40,8 @@ def episodes_generate(
     from sgolam_cli.world.episodes import save_episodes
     from sgolam_cli.world.scene_store import list_scenes, load_layout
 
+    if track is not None:
+        check_track_counts(track, goals, distractors)
     t = time.perf_counter()
     samplers = [SceneSampler(sid, load_layout(root, sid)) for sid in list_scenes(root, split)]
     try:
@@ -46,11 +50,23 @@ def episodes_generate(
         raise InputError("--distractors", str(e), fix=f"use at most {8 - goals} distractors") from None
     except RuntimeError as e:
         raise InputError(root / split, str(e), fix="use larger houses or fewer goals") from None
-    save_episodes(episodes, out_path, scene_style([s.layout for s in samplers], root / split), distractors)
+    save_episodes(episodes, out_path, scene_style([s.layout for s in samplers], root / split), distractors, track)
     legs = [d for e in episodes for d in e.geodesic_distances]
     out.print(f"wrote {len(episodes)} episodes over {len(samplers)} scenes to {out_path} "
               f"(legs {min(legs):.1f}-{max(legs):.1f} m, mean {sum(legs) / len(legs):.1f} m; "
               f"{time.perf_counter() - t:.1f} s)")
+
+
+def check_track_counts(name: str, goals: int, distractors: int) -> None:
+    """Refuses --goals and --distractors that the named track does not hold."""
+    from sgolam_cli.task.tracks import get_track
+
+    track = get_track(name)
+    if goals > track.goals:
+        raise InputError("--goals", f"{goals} goals; track {name} has 1 to {track.goals}", fix=f"use --goals {track.goals}")
+    if distractors != track.distractors:
+        raise InputError("--distractors", f"{distractors} distractors; track {name} has {track.distractors}",
+                         fix=f"use --distractors {track.distractors}")
 
 
 @app.command("check")

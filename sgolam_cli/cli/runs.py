@@ -42,6 +42,9 @@ def eval_command(
     allow_privileged: bool = typer.Option(False, "--allow-privileged", help="Give a plug-in agent that sets "
                                           "uses_ground_truth = True the task's ground truth; its run is marked "
                                           "privileged."),
+    track: str = typer.Option("multion2021", "--track", help="The challenge's rules: multion2021 (default), "
+                              "multion2022 (5-ON, 1.0 m), multion2021-noisy (PointNav 2020 noise), "
+                              "multion2023-cylinders (3 goals, 5 distractors, view points)."),
     root: Path = RootOption,
 ) -> None:
     """Evaluate an agent on every episode; writes episodes.csv, summary.csv, run.json.
@@ -66,7 +69,7 @@ def eval_command(
     isolation = Isolation(agent_python, step_timeout, episode_timeout, allow_privileged)
     run = prepare(EvalRequest(episodes, agent, out_dir, root, agent_config, selection, workers, resume,
                               topdown=topdown, video=video, backend=backend, address=address,
-                              isolation=isolation))
+                              isolation=isolation, track=track))
     for warning in run.warnings:
         err.print(f"warning: {warning}", markup=False, highlight=False, soft_wrap=True)
     totals = {m: 0.0 for m in METRICS}
@@ -197,6 +200,8 @@ def compare_command(
     fmt: str = typer.Option("text", "--format", help="text, or markdown for a pull-request comment."),
     seed: int = typer.Option(0, "--seed", min=0, help="Seed of the bootstrap."),
     resamples: int = typer.Option(10000, "--resamples", min=100, max=MAX_RESAMPLES, help="Bootstrap resamples."),
+    across_tracks: bool = typer.Option(False, "--across-tracks", help="Compare runs of different tracks (e.g. "
+                                       "the effect of noise: multion2021 vs multion2021-noisy); it names the rules that differ."),
 ) -> None:
     """Compare two runs of one episode file, episode by episode; exit code 1 on a regression.
 
@@ -207,7 +212,7 @@ def compare_command(
     from sgolam_cli.eval.compare import check_format, compare_runs, render
 
     check_format(fmt)
-    result = compare_runs(base_run, new_run, metrics, max_drop, seed, resamples)
+    result = compare_runs(base_run, new_run, metrics, max_drop, seed, resamples, across_tracks)
     out.print(render(result, fmt), markup=False, highlight=False, soft_wrap=True)
     if not result.passed:
         raise typer.Exit(REGRESSION)

@@ -24,7 +24,8 @@ import pandas as pd
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.bounds import MAX_RESAMPLES
 from sgolam_cli.eval.leaderboard import PRIVILEGED_NOTE
-from sgolam_cli.eval.run_folder import is_privileged_run, read_episodes, read_meta
+from sgolam_cli.eval.run_folder import is_privileged_run, read_episodes, read_meta, recorded_track
+from sgolam_cli.task.tracks import rule_differences
 from sgolam_cli.task.metrics import METRIC_NAMES, METRICS, metric_key
 
 FORMATS = ("text", "markdown")
@@ -78,6 +79,7 @@ class Comparison:
     seed: int
     base_privileged: bool = False  # its agent took the task's ground truth
     new_privileged: bool = False
+    track_change: tuple[str, ...] = ()  # the rules that differ between the runs' tracks ('rule: base -> new')
 
     @property
     def regressions(self) -> tuple[MetricDiff, ...]:
@@ -184,7 +186,7 @@ def match_episodes(base: pd.DataFrame, new: pd.DataFrame, base_dir: Path, new_di
 
 
 def compare_runs(base_dir: Path, new_dir: Path, metrics: Iterable[str] | None = None, max_drop: float = 0.02,
-                 seed: int = 0, resamples: int = 10_000) -> Comparison:
+                 seed: int = 0, resamples: int = 10_000, across_tracks: bool = False) -> Comparison:
     """Compare two run folders of the same episode file, episode by episode.
 
     Args:
@@ -194,10 +196,12 @@ def compare_runs(base_dir: Path, new_dir: Path, metrics: Iterable[str] | None = 
         max_drop: tolerated fall of a metric's mean, in the metric's units (0.02 = 2 points).
         seed: seed of the bootstrap.
         resamples: bootstrap resamples.
+        across_tracks: compare runs of different tracks (to measure the effect of a rule, such as
+            noise); the report names every rule that differs.
 
     Raises:
         InputError: a folder is not a finished run of this version, or the runs are of different
-            episode files, episode ids or numbers of goals.
+            episode files, episode ids or numbers of goals, or (without across_tracks) tracks.
     """
     base_dir, new_dir = Path(base_dir), Path(new_dir)
     chosen = parse_metrics(metrics)
@@ -215,6 +219,12 @@ def compare_runs(base_dir: Path, new_dir: Path, metrics: Iterable[str] | None = 
                          f"(sha256 {base_meta['episodes_sha256'][:12]}) vs {new_meta.get('episodes_file', '?')} "
                          f"(sha256 {new_meta['episodes_sha256'][:12]})",
                          fix="evaluate the new run on the base run's episode file")
+    base_track, new_track = recorded_track(base_meta), recorded_track(new_meta)
+    track_change = tuple(rule_differences(base_track, new_track))
+    if track_change and not across_tracks:
+        raise InputError(f"{base_dir} vs {new_dir}", f"the runs are of different tracks, {base_track['name']} and "
+                         f"{new_track['name']}: " + "; ".join(track_change),
+                         fix="compare runs of one track, or pass --across-tracks to measure what the rules change")
     merged = match_episodes(read_episodes(base_dir), read_episodes(new_dir), base_dir, new_dir)
     base = merged[[f"{m}_base" for m in chosen]].to_numpy(float)
     new = merged[[f"{m}_new" for m in chosen]].to_numpy(float)
@@ -233,7 +243,7 @@ def compare_runs(base_dir: Path, new_dir: Path, metrics: Iterable[str] | None = 
         str(base_meta.get("episodes_file", "")), str(base_meta["episodes_sha256"]), overall, per_k,
         tuple(map(str, ids[(success_base < 1) & (success_new >= 1)])),
         tuple(map(str, ids[(success_base >= 1) & (success_new < 1)])),
-        max_drop, resamples, seed, is_privileged_run(base_meta), is_privileged_run(new_meta))
+        max_drop, resamples, seed, is_privileged_run(base_meta), is_privileged_run(new_meta), track_change)
 
 
 # ---- rendering ---------------------------------------------------------------------------------
@@ -288,13 +298,14 @@ def _agent(name: str, privileged: bool) -> str:
     return f"{name}, privileged" if privileged else name
 
 
-def _privileged_notes(c: Comparison) -> list[str]:
-    """A note when either run is privileged (none when neither is)."""
+def _notes(c: Comparison) -> list[str]:
+    """A note when the runs' tracks differ, and one when either run is privileged (none when neither)."""
+    notes = [f"note: the tracks differ: {'; '.join(c.track_change)}"] if c.track_change else []
     runs = [run for run, privileged in (("base", c.base_privileged), ("new", c.new_privileged)) if privileged]
-    if not runs:
-        return []
-    return [f"note: the {' and the '.join(runs)} run{'s are' if len(runs) > 1 else ' is'} privileged: "
-            f"{PRIVILEGED_NOTE}"]
+    if runs:
+        notes.append(f"note: the {' and the '.join(runs)} run{'s are' if len(runs) > 1 else ' is'} privileged: "
+                     f"{PRIVILEGED_NOTE}")
+    return notes
 
 
 def render_text(c: Comparison) -> str:
@@ -305,7 +316,7 @@ def render_text(c: Comparison) -> str:
         f"{c.overall.episodes} episodes matched by episode_id, episode file {c.episodes_file} "
         f"(sha256 {c.episodes_sha256[:12]})",
         f"{LEVEL:.0%} CI: paired bootstrap over episodes, {c.resamples} resamples, seed {c.seed}",
-        *_privileged_notes(c),
+        *_notes(c),
         "",
     ]
     head = ("k", "episodes", "metric", "base", "new", "diff", f"{LEVEL:.0%} CI")
@@ -327,7 +338,7 @@ def render_markdown(c: Comparison) -> str:
         f"`{c.new_dir}` ({_agent(c.new_agent, c.new_privileged)}): "
         f"{c.overall.episodes} episodes of `{c.episodes_file}` matched by id",
         "",
-        *(line for note in _privileged_notes(c) for line in (f"- {note}", "")),
+        *(line for note in _notes(c) for line in (f"- {note}", "")),
         f"| k | Episodes | Metric | Base | New | Diff (new - base) | {LEVEL:.0%} CI |",
         "| --- | ---: | --- | ---: | ---: | ---: | --- |",
     ]

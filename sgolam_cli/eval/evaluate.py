@@ -38,6 +38,7 @@ from sgolam_cli.eval.run_folder import (ResultsLog, RunLock, WriteFailed, check_
 from sgolam_cli.eval.runner import EpisodeOutcome, RunSpec
 from sgolam_cli.eval.scheduler import RunStopped
 from sgolam_cli.eval.selection import Selection
+from sgolam_cli.task.tracks import DEFAULT_TRACK, check_track_episodes, get_track
 from sgolam_cli.world.episode_checks import scene_problems
 from sgolam_cli.world.episodes import Episode, EpisodeSet, load_episodes
 
@@ -61,6 +62,7 @@ class EvalRequest:
     backend: str = "local"
     address: str | None = None  # of a Ray cluster
     isolation: Isolation = Isolation()  # how a plug-in agent's own process runs
+    track: str = DEFAULT_TRACK  # the challenge's rules (task/tracks.py)
 
 
 def _versions() -> dict[str, str]:
@@ -88,10 +90,11 @@ def run_metadata(req: EvalRequest, episode_set: EpisodeSet, selected: list[tuple
                  privileged: bool) -> dict[str, Any]:
     """What a run needs to be reproduced: versions, commit, inputs, the agent's effective config
     (its file's text, else the built-in one it runs with) and its hash; and whether the agent
-    took the task's ground truth (privileged)."""
+    took the task's ground truth (privileged); and every rule of its track."""
     config = config_text(req.agent, req.agent_config)
     return {
         "agent": req.agent,
+        "track": get_track(req.track).describe(),
         "privileged": privileged,
         "agent_config": str(req.agent_config) if req.agent_config else None,
         "agent_config_text": config,
@@ -173,11 +176,13 @@ def prepare(req: EvalRequest) -> PreparedRun:
 
     check_backend(req.backend, req.address)
     check_workers(req.workers, req.backend)
+    track = get_track(req.track)
     if req.video:
         from sgolam_cli.eval.video import check_video_writer
 
         check_video_writer()
     episode_set = load_episodes(req.episodes, req.root)
+    check_track_episodes(track, episode_set)
     privileged = check_agent(req.agent, req.agent_config, req.isolation)
     selected = req.selection.apply(episode_set.episodes, req.episodes)
     for scene_id in sorted({ep.scene_id for _, ep in selected}):
@@ -217,8 +222,8 @@ def execute(run: PreparedRun, on_done: Callable[[dict[str, Any]], None] = lambda
         log.append(row, outcome.error)
         on_done(row)
 
-    spec = RunSpec(req.root, req.agent, req.agent_config, topdown=req.topdown, video=req.video,
-                   isolation=req.isolation)
+    spec = RunSpec(req.root, req.agent, req.agent_config, task_config=get_track(req.track).rules,
+                   topdown=req.topdown, video=req.video, isolation=req.isolation)
     try:
         remove_partial_files(req.out_dir)
         run_all(spec, run.todo, req.workers, finished, req.backend, req.address)

@@ -1,4 +1,5 @@
-"""The challenge-style table of several runs: Progress, PPL, SPL, Success per number of goals.
+"""The challenge-style table of several runs: Progress, PPL, SPL, Success per track and number of
+goals (runs of different tracks, task/tracks.py, never rank in one group: their rules differ).
 
 A run whose agent took the task's ground truth (the oracle) is marked ``(privileged)`` after its
 agent's name, with a footnote, so that it never ranks beside honest runs unmarked. The Verified
@@ -13,7 +14,7 @@ from pathlib import Path
 import pandas as pd
 
 from sgolam_cli.errors import InputError
-from sgolam_cli.eval.run_folder import ci_column, is_privileged_run, read_meta, read_summary
+from sgolam_cli.eval.run_folder import ci_column, is_privileged_run, read_meta, read_summary, recorded_track
 from sgolam_cli.eval.verify_stamp import is_verified
 from sgolam_cli.task.metrics import CHALLENGE_ORDER, METRIC_NAMES, metric_key
 
@@ -22,26 +23,29 @@ PRIVILEGED_NOTE = ("a privileged agent reads the task's ground truth (its true p
 
 
 def read_run(run_dir: Path) -> pd.DataFrame:
-    """A run's summary rows with the agent's name, whether it was privileged and whether it is
-    verified (``verify_stamp``), checked for the columns this tool writes."""
+    """A run's summary rows with the agent's name, its track, whether it was privileged and whether
+    it is verified (``verify_stamp``), checked for the columns this tool writes."""
     df = read_summary(run_dir)
     meta = read_meta(run_dir)
     df.insert(0, "run", Path(run_dir).name)
     df.insert(1, "agent", meta.get("agent", Path(run_dir).name))
     df.insert(2, "privileged", is_privileged_run(meta))
     df.insert(3, "verified", is_verified(run_dir))
+    df.insert(4, "track", recorded_track(meta)["name"])
     return df
 
 
 def leaderboard(run_dirs: list[Path], sort: str = "ppl", fmt: str = "text") -> str:
-    """The table as text or markdown, metrics in %, best first by the sort metric within each k."""
+    """The table as text or markdown, metrics in %, best first by the sort metric within each
+    track and k."""
     sort = metric_key(sort, "--sort")
     if fmt not in ("text", "markdown"):
         raise InputError("--format", f"unknown format {fmt!r}", fix="use text or markdown")
     df = pd.concat([read_run(Path(d)) for d in run_dirs], ignore_index=True)
-    df = df.sort_values(["num_goals", sort], ascending=[True, False], kind="stable")
+    df = df.sort_values(["track", "num_goals", sort], ascending=[True, True, False], kind="stable")
     agents = df["agent"].where(~df["privileged"], df["agent"] + " (privileged)")
-    table = pd.DataFrame({"Run": df["run"], "Agent": agents, "k": df["num_goals"].map(lambda k: f"{k}-ON"),
+    table = pd.DataFrame({"Run": df["run"], "Agent": agents, "Track": df["track"],
+                          "k": df["num_goals"].map(lambda k: f"{k}-ON"),
                           "Episodes": df["episodes"]})
     for m in CHALLENGE_ORDER:
         table[METRIC_NAMES[m]] = [f"{100 * v:.1f} ± {100 * c:.1f}" for v, c in zip(df[m], df[ci_column(m)])]

@@ -27,7 +27,8 @@ from sgolam_cli.agents.base import is_privileged
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.agent_proxy import Isolation, close_agent, open_agent
 from sgolam_cli.eval.reports import outcome_row
-from sgolam_cli.eval.run_folder import RESULTS_FILE, ResultsLog, is_privileged_run, read_meta, write_file
+from sgolam_cli.eval.run_folder import (RESULTS_FILE, ResultsLog, is_privileged_run, read_meta, run_track,
+                                        write_file)
 from sgolam_cli.eval.runner import ACTION_DIGITS, EpisodeOutcome, EpisodeRunner, RunSpec
 from sgolam_cli.task.metrics import METRICS
 from sgolam_cli.world.episodes import Episode, EpisodeSet, load_episodes
@@ -177,7 +178,8 @@ def replay(run_dir: Path, episode_id: str, video: bool = False, episodes: Path |
     agent = ReplayAgent(actions, shadow)
     agent.rebuild_error = rebuild_error
     render = video or shadow is not None  # a shadow agent needs the images it saw
-    runner = EpisodeRunner(RunSpec(root, meta["agent"], topdown=True, video=video), render=render)
+    rules = run_track(meta, run_dir).rules
+    runner = EpisodeRunner(RunSpec(root, meta["agent"], task_config=rules, topdown=True, video=video), render=render)
     try:
         outcome = runner.run(int(row["index"]), episode, agent=agent)
     finally:

@@ -38,6 +38,7 @@ from sgolam_cli.errors import InputError
 from sgolam_cli.eval.run_schema import meta_problem, row_problem
 from sgolam_cli.json_files import read_json
 from sgolam_cli.task.metrics import END_REASONS, METRICS
+from sgolam_cli.task.tracks import DEFAULT_TRACK, TRACKS, Track, get_track
 from sgolam_cli.world.episodes import PLAIN_ID_FIX, Episode, is_plain_id
 
 RUN_FILE = "run.json"
@@ -242,6 +243,17 @@ def read_meta(run_dir: Path, required: tuple[str, ...] = (), fix: str = RERUN) -
     return meta
 
 
+def recorded_track(meta: dict[str, Any]) -> dict[str, Any]:
+    """The rules of a run's track as its run.json records them; a run of an older sgolam, which
+    recorded none, ran MultiON 2021's."""
+    return meta.get("track") or TRACKS[DEFAULT_TRACK].describe()
+
+
+def run_track(meta: dict[str, Any], path: Path) -> Track:
+    """The track a run ran on, to replay it on the same rules."""
+    return get_track(recorded_track(meta)["name"], f"{path} (track)")
+
+
 def is_privileged_run(meta: dict[str, Any]) -> bool:
     """Whether a run's agent took the task's ground truth; runs of an older sgolam, which did
     not record it, read as not privileged."""
@@ -261,6 +273,8 @@ def check_resumable(out_dir: Path, meta: dict[str, Any]) -> None:
         old["agent_config_sha256"] = meta.get("agent_config_sha256")
     changed = [f"{label} ({old.get(key)!r:.40} -> {meta.get(key)!r:.40})"
                for key, label in RESUME_KEYS.items() if old.get(key) != meta.get(key)]
+    if recorded_track(old) != recorded_track(meta):
+        changed.append(f"track ({recorded_track(old)['name']} -> {recorded_track(meta)['name']})")
     if changed:
         raise InputError(out_dir, "cannot resume: " + "; ".join(changed) + " changed since the run started",
                          fix="resume with the same inputs, or start a new run with another --out")

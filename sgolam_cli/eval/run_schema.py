@@ -105,6 +105,7 @@ META_FIELDS: dict[str, Check] = {
     "episodes_selected": COUNT,
     "selection": (lambda v: isinstance(v, dict), "an object"),
     "seeds": (lambda v: isinstance(v, list) and all(map(_integer, v)), "a list of whole numbers"),
+    "track": (lambda v: isinstance(v, dict) and isinstance(v.get("name"), str), "an object with a name"),
 }
 
 

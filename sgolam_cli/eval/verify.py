@@ -30,11 +30,12 @@ from sgolam_cli.errors import InputError
 from sgolam_cli.eval.replay import ReplayAgent, decode_actions, run_episode_set
 from sgolam_cli.eval.reports import outcome_row, run_tables
 from sgolam_cli.eval.run_folder import (EPISODE_COLUMNS, EPISODES_FILE, RESULTS_FILE, SUMMARY_COLUMNS, SUMMARY_FILE,
-                                        read_episodes, read_meta, read_summary)
+                                        read_episodes, read_meta, read_summary, run_track)
 from sgolam_cli.eval.run_schema import row_problem
 from sgolam_cli.eval.runner import EpisodeRunner, RunSpec
 from sgolam_cli.eval.scheduler import scene_order
 from sgolam_cli.eval.verify_stamp import remove_stamp, write_stamp
+from sgolam_cli.task.spec import TaskConfig
 from sgolam_cli.world.episodes import Episode, EpisodeSet
 
 UNTIMED = ("wall_time_s", "cpu_time_s")  # differ from run to run: not recomputed
@@ -65,7 +66,7 @@ def verify_run(run_dir: Path, episodes: Path | None = None, root: Path | None = 
     episode_set, root = run_episode_set(meta, episodes, root)
     result = Verification()
     lines = _stored_lines(run_dir, episode_set, result)
-    replayed = _replay(lines, meta["agent"], root, result)
+    replayed = _replay(lines, meta["agent"], root, run_track(meta, run_dir).rules, result)
     firsts: dict[int, dict[str, Any]] = {}
     for line, row in zip(lines, replayed):
         firsts.setdefault(line.row["index"], row)
@@ -106,9 +107,10 @@ def _stored_lines(run_dir: Path, episode_set: EpisodeSet, result: Verification) 
     return lines
 
 
-def _replay(lines: list[StoredLine], agent: str, root: Path, result: Verification) -> list[dict[str, Any]]:
+def _replay(lines: list[StoredLine], agent: str, root: Path, rules: TaskConfig,
+            result: Verification) -> list[dict[str, Any]]:
     """The row each line's actions give, in the lines' order; mismatching fields are reported."""
-    runner = EpisodeRunner(RunSpec(root, agent), render=False)
+    runner = EpisodeRunner(RunSpec(root, agent, task_config=rules), render=False)
     by_number = {line.number: line for line in lines}
     replayed: dict[int, dict[str, Any]] = {}
     try:

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import math
 from collections import OrderedDict
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -25,7 +25,8 @@ from gymnasium import spaces
 
 from sgolam_cli.categories import CATEGORIES
 from sgolam_cli.embodiment import MULTION_CAMERA, CameraSpec
-from sgolam_cli.task.spec import ACTIONS, TaskConfig, as_action, gym_observation
+from sgolam_cli.task.spec import ACTIONS, as_action, gym_observation
+from sgolam_cli.task.tracks import DEFAULT_TRACK, check_track_episodes, get_track
 from sgolam_cli.world.distance_grid import DistanceGrid, FloorRaster
 from sgolam_cli.world.episodes import Episode, load_episodes
 
@@ -129,7 +130,9 @@ class MultiONEnv(gymnasium.Env):
     - ``root``: the scenes folder.
     - ``render_mode``: None or "rgb_array" (the agent's camera image).
     - ``shuffle``: seeded random episode order (True) or the file's order (False).
-    - ``max_steps``: the step limit; None keeps MultiON's 2500.
+    - ``max_steps``: the step limit; None keeps the track's (2500 on every shipped track).
+    - ``track``: the challenge's rules (``task/tracks.py``): success distance, noise and the rest;
+      an episode file made for another track is refused.
     - ``reward``: a :class:`RewardConfig`.
     - ``camera``: a ``CameraSpec`` (image size, field of view); None for MultiON's.
     - ``scene_cache``: how many loaded scenes (renderer, navigation) to keep.
@@ -139,7 +142,8 @@ class MultiONEnv(gymnasium.Env):
 
     def __init__(self, episodes: str | Path = "episodes/minival.json", root: str | Path = "scenes",
                  render_mode: str | None = None, shuffle: bool = True, max_steps: int | None = None,
-                 reward: RewardConfig = RewardConfig(), camera: CameraSpec | None = None, scene_cache: int = 2):
+                 reward: RewardConfig = RewardConfig(), camera: CameraSpec | None = None, scene_cache: int = 2,
+                 track: str = DEFAULT_TRACK):
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode {render_mode!r} is not supported; expected None or 'rgb_array'")
         if max_steps is not None and max_steps < 1:
@@ -147,11 +151,15 @@ class MultiONEnv(gymnasium.Env):
         if scene_cache < 1:
             raise ValueError(f"scene_cache must be at least 1, got {scene_cache}")
         self.root = Path(root)
-        self.episodes: tuple[Episode, ...] = load_episodes(episodes, self.root).episodes
+        episode_set = load_episodes(episodes, self.root)
+        self.track = get_track(track, "track")
+        check_track_episodes(self.track, episode_set)
+        self.episodes: tuple[Episode, ...] = episode_set.episodes
         self._by_id = {ep.episode_id: ep for ep in self.episodes}
         self.render_mode, self.shuffle, self.reward_config = render_mode, shuffle, reward
         self.camera = camera if camera is not None else MULTION_CAMERA
-        self.task_config = TaskConfig() if max_steps is None else TaskConfig(max_steps=max_steps)
+        rules = self.track.rules
+        self.task_config = rules if max_steps is None else replace(rules, max_steps=max_steps)
         self.scene_cache = scene_cache
         h, w = self.camera.height, self.camera.width
         self.observation_space = spaces.Dict({

@@ -14,6 +14,10 @@ import numpy as np
 
 from sgolam_cli.errors import InvalidAction
 from sgolam_cli.task.metrics import EpisodeMetrics, episode_metrics
+from sgolam_cli.task.noise_actuation import LoCoBotActuationNoise, Motion
+from sgolam_cli.task.noise_depth import RedwoodDepthNoise
+from sgolam_cli.task.noise_rgb import GaussianRGBNoise
+from sgolam_cli.task.noise_seeds import ACTUATION_STREAM, DEPTH_STREAM, RGB_STREAM, noise_rng
 from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.task.spec import FOUND, MOVE_FORWARD, TURN_LEFT, TaskConfig, TaskInfo, is_action
 from sgolam_cli.world.episodes import Episode, Goal
@@ -62,6 +66,11 @@ class MultiONTask:
     def __init__(self, scene: LoadedScene, config: TaskConfig = TaskConfig()):
         self.scene, self.config = scene, config
         self.episode: Episode | None = None
+        noise = config.noise  # each part only when switched on: a noiseless run draws nothing
+        self.rgb_noise = GaussianRGBNoise(noise.rgb_intensity) if noise.rgb_intensity else None
+        self.depth_noise = RedwoodDepthNoise(noise.depth_multiplier) if noise.depth_multiplier else None
+        self.actuation_noise = (LoCoBotActuationNoise(noise.actuation_multiplier)
+                                if noise.actuation_multiplier else None)
 
     def task_info(self) -> TaskInfo:
         ep, cfg, cam = self._episode(), self.config, self.scene.camera
@@ -85,7 +94,8 @@ class MultiONTask:
         self.scene.place_cylinders(episode.cylinders)
         self.position = np.array(episode.start_position[:2], float)
         self.start_yaw = episode.start_yaw
-        self.turns = 0  # yaw = start_yaw + turns * turn angle, kept exact
+        self.turns = 0  # yaw = start_yaw + turns * turn angle (+ drift), kept exact without noise
+        self.drift = 0.0  # [rad] the heading's error from actuation noise
         self.goal_index = 0
         self._goal_fields: dict[int, GoalDistance] = {}
         self.done = False
@@ -95,11 +105,16 @@ class MultiONTask:
 
     @property
     def yaw(self) -> float:
-        return wrap_angle(self.start_yaw + self.turns * math.radians(self.config.turn_angle_deg))
+        return wrap_angle(self.start_yaw + self.turns * math.radians(self.config.turn_angle_deg) + self.drift)
 
     def observe(self) -> dict:
         rgb, depth = self.scene.render(self.position, self.yaw)
         ep = self._episode()
+        step = self.record.steps
+        if self.rgb_noise is not None and rgb is not None:
+            rgb = self.rgb_noise.apply(rgb, noise_rng(ep.seed, step, RGB_STREAM))
+        if self.depth_noise is not None and depth is not None:
+            depth = self.depth_noise.apply(depth, self.scene.camera.max_depth, noise_rng(ep.seed, step, DEPTH_STREAM))
         d = self.position - np.asarray(ep.start_position[:2])
         c, s = math.cos(self.start_yaw), math.sin(self.start_yaw)
         goal = ep.goals[min(self.goal_index, ep.num_goals - 1)]
@@ -107,7 +122,7 @@ class MultiONTask:
             "rgb": rgb,
             "depth": depth,
             "gps": np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]], np.float32),
-            "compass": wrap_angle(self.turns * math.radians(self.config.turn_angle_deg)),
+            "compass": wrap_angle(self.turns * math.radians(self.config.turn_angle_deg) + self.drift),
             "objectgoal": goal.category_id,
             "goals": tuple(g.category_id for g in ep.goals),
             "collided": self.collided,
@@ -116,6 +131,18 @@ class MultiONTask:
     def obstacle_discs(self, goal: Goal) -> tuple[Disc, ...]:
         """Every cylinder of the episode but the given goal's, as obstacles."""
         return tuple(Disc(c.position[0], c.position[1], c.radius) for c in self._episode().cylinders if c is not goal)
+
+    def found_distance(self) -> float:
+        """The distance FOUND's rule measures [m]: to the current goal's centre, or with
+        ``success_to = "view_points"`` to its view points, the navigable points touching the
+        cylinder. The shortest path to the centre (its own cylinder not counted) ends in a
+        straight segment through that ring, so the view points are exactly goal radius + agent
+        radius nearer."""
+        distance = self.goal_distance()
+        if self.config.success_to == "view_points":
+            goal = self._episode().goals[self.goal_index]
+            distance = max(0.0, distance - goal.radius - self.scene.nav.agent_radius)
+        return distance
 
     def goal_distance(self, index: int | None = None, position=None) -> float:
         """Geodesic distance from the agent (or a position) to a goal's centre [m], that goal's
@@ -136,7 +163,7 @@ class MultiONTask:
         rec.steps += 1
         self.collided = False
         if action == FOUND:
-            if self.goal_distance() <= self.config.success_distance:
+            if self.found_distance() <= self.config.success_distance:
                 rec.found_at.append(rec.path_length)
                 rec.found_steps.append(rec.steps)
                 self.goal_index += 1
@@ -144,20 +171,43 @@ class MultiONTask:
                     return self._end("success")
             else:
                 return self._end("wrong_found")
+        elif self.actuation_noise is not None:
+            self._noisy_motion(action)
         elif action == MOVE_FORWARD:
-            new, moved, collided = self.scene.body.move_forward(self.position, self.yaw, self.config.forward_step)
-            self.position = np.asarray(new, float)
-            rec.path_length += moved
-            if collided:
-                self.collided = True
-                rec.collisions += 1
-                rec.collision_points.append((float(self.position[0]), float(self.position[1])))
+            self._translate(self.yaw, self.config.forward_step)
         else:
             self.turns += 1 if action == TURN_LEFT else -1
         rec.trajectory.append((float(self.position[0]), float(self.position[1]), self.yaw))
         if rec.steps >= self.config.max_steps:
             return self._end("max_steps")
         return self.observe(), False
+
+    def _translate(self, heading: float, distance: float) -> None:
+        """Moves the body along heading, stopping at the first contact (counted as a collision)."""
+        new, moved, collided = self.scene.body.move_forward(self.position, heading, distance)
+        self.position = np.asarray(new, float)
+        self.record.path_length += moved
+        if collided:
+            self.collided = True
+            self.record.collisions += 1
+            self.record.collision_points.append((float(self.position[0]), float(self.position[1])))
+
+    def _noisy_motion(self, action: int) -> None:
+        """A move or turn with actuation noise: the translation (exact against the walls, its
+        length the path's), then the rotation; the turn count keeps the command, drift the error."""
+        rng = noise_rng(self._episode().seed, self.record.steps, ACTUATION_STREAM)
+        turn = math.radians(self.config.turn_angle_deg)
+        if action == MOVE_FORWARD:
+            motion: Motion = self.actuation_noise.forward(self.config.forward_step, rng)
+            commanded = 0.0
+        else:
+            commanded = turn if action == TURN_LEFT else -turn
+            motion = self.actuation_noise.turn(commanded, rng)
+            self.turns += 1 if action == TURN_LEFT else -1
+        distance = math.hypot(motion.along, motion.right)
+        if distance > 0:
+            self._translate(self.yaw - math.atan2(motion.right, motion.along), distance)
+        self.drift = wrap_angle(self.drift + motion.rotation - commanded)
 
     def _end(self, reason: str) -> tuple[None, bool]:
         self.done = True

@@ -72,14 +72,38 @@ def gym_observation(observations: Mapping[str, Any]) -> dict[str, Any]:
     }
 
 
+SUCCESS_TO = ("centre", "view_points")  # what FOUND's success distance is measured to
+
+
+@dataclass(frozen=True)
+class NoiseSpec:
+    """How noisy the sensors and the motion are; 0 turns a part off (the default: no noise).
+
+    rgb_intensity: the Gaussian RGB model's intensity constant (task/noise_rgb.py).
+    depth_multiplier: the Redwood-style depth model's noise multiplier (task/noise_depth.py).
+    actuation_multiplier: the LoCoBot actuation model's multiplier (task/noise_actuation.py).
+    """
+
+    rgb_intensity: float = 0.0
+    depth_multiplier: float = 0.0
+    actuation_multiplier: float = 0.0
+
+
 @dataclass(frozen=True)
 class TaskConfig:
-    """The MultiON 2021 challenge's rules of motion and success."""
+    """The rules of motion and success; the defaults are the MultiON 2021 challenge's (other
+    challenges' rules are the tracks of task/tracks.py).
+
+    success_to: "centre" (the goal's centre, MultiON 2021/2022) or "view_points" (the nearest
+        navigable point touching the goal, as the 2023 challenge measured to its objects' view points).
+    """
 
     forward_step: float = 0.25  # [m]
     turn_angle_deg: float = 30.0
     success_distance: float = 1.5  # [m] geodesic, to the goal's centre
     max_steps: int = 2500
+    success_to: str = "centre"
+    noise: NoiseSpec = NoiseSpec()
 
 
 MULTION_RULES = TaskConfig()

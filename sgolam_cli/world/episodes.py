@@ -105,12 +105,14 @@ class Episode:
 @dataclass(frozen=True)
 class EpisodeSet:
     """Episodes loaded from one file, with the file's content hash (for reproducible runs) and
-    the style of the scenes it was made for (None in files from before styles)."""
+    the style of the scenes it was made for (None in files from before styles) and the challenge
+    track it was made for (None: any; eval refuses a file made for another track than its own)."""
 
     path: str
     episodes: tuple[Episode, ...]
     sha256: str
     scene_style: str | None = None
+    track: str | None = None
 
 
 def yaw_rotation(yaw: float) -> tuple[float, float, float, float]:
@@ -119,15 +121,18 @@ def yaw_rotation(yaw: float) -> tuple[float, float, float, float]:
 
 
 def save_episodes(episodes: list[Episode], path: str | Path, scene_style: str | None = None,
-                  distractors: int | None = None) -> None:
+                  distractors: int | None = None, track: str | None = None) -> None:
     """Write episodes as JSON, gzip-compressed when the name ends in .gz (byte-stable), with the
-    style of the scenes they were drawn in (so that eval can refuse another world's scenes) and
-    the number of distractors each episode places, when the set was drawn with one."""
+    style of the scenes they were drawn in (so that eval can refuse another world's scenes),
+    the number of distractors each episode places, when the set was drawn with one, and the
+    track they were made for, when one was named."""
     doc = {"episodes": [e.to_dict() for e in episodes], "category_to_task_category_id": CATEGORY_IDS}
     if scene_style is not None:
         doc["scene_style"] = scene_style
     if distractors is not None:
         doc["distractors"] = distractors
+    if track is not None:
+        doc["track"] = track
     write_json(doc, path)
 
 
@@ -140,6 +145,10 @@ def load_episodes(path: str | Path, scenes_root: str | Path | None = None) -> Ep
     style = doc.get("scene_style")
     if style is not None and not isinstance(style, str):
         raise InputError(path, f"expected the name of a scene style, got {style!r:.40}", field="scene_style")
+    track = doc.get("track")
+    if track is not None and not isinstance(track, str):
+        raise InputError(path, f"expected the name of a track, got {track!r:.40}", field="track",
+                         fix="name a track of `sgolam eval --help`, or drop the field")
     if scenes_root is not None:
         for i, ep in enumerate(episodes):
             xml = scene_dir(scenes_root, ep.scene_id) / "scene.xml"
@@ -149,7 +158,7 @@ def load_episodes(path: str | Path, scenes_root: str | Path | None = None) -> Ep
                                  fix="generate it with `sgolam scenes generate` or pass --root")
         if style is not None:
             check_scene_styles(path, style, scenes_root, {ep.scene_id for ep in episodes})
-    return EpisodeSet(str(path), tuple(episodes), hashlib.sha256(raw).hexdigest(), style)
+    return EpisodeSet(str(path), tuple(episodes), hashlib.sha256(raw).hexdigest(), style, track)
 
 
 def check_scene_styles(path: Path, style: str, scenes_root: str | Path, scene_ids: set[str]) -> None:
