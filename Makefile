@@ -42,6 +42,7 @@ realistic-data:
 	sgolam episodes generate --split val --goals 3 --count 110 --seed $(SEEDS_VAL) --out episodes/val.json
 	sgolam episodes generate --split val --goals 1 --count 110 --seed $(SEEDS_VAL)1 --out episodes/1_ON/val.json
 	sgolam episodes generate --split val --goals 2 --count 110 --seed $(SEEDS_VAL)2 --out episodes/2_ON/val.json
+	sgolam episodes generate --split val --goals 5 --distractors 3 --track multion2022 --count 110 --seed $(SEEDS_VAL)5 --out episodes/5_ON/val.json
 
 clean-data:
 	rm -rf $(CLEAN)
