@@ -83,4 +83,4 @@ class LoCoBotActuationNoise:
         along = LOCOBOT_ROTATIONAL.along.sample(rng)
         right = LOCOBOT_ROTATIONAL.right.sample(rng)
         rotation = LOCOBOT_ROTATIONAL.rotation.sample(rng, lower=MOVE_FLOOR * abs(angle))
-        return Motion(m * along, m * right, angle + math.copysign(m * rotation, angle))
+        return Motion(m * along, m * right, angle + math.copysign(1.0, angle) * m * rotation)
