@@ -27,6 +27,8 @@ def bench_command(
     against: Path = typer.Option(None, "--against", help="Time the frames of this episode file's world too, in turns "
                                  "with --episodes, and print the ratio (e.g. episodes/clean/val.json)."),
     against_root: Path = typer.Option(Path("scenes/clean"), "--against-root", help="With --against: its scenes folder."),
+    track: str = typer.Option("multion2021", "--track", help="The track's rules to step under (its noise "
+                              "models included), e.g. multion2021-noisy."),
     root: Path = RootOption,
 ) -> None:
     """Print speed figures of this machine: render ms per frame, task ms per step, steps per second.
@@ -53,10 +55,14 @@ def bench_command(
         return
     from sgolam_cli.eval.bench import bench_loop
 
-    r = bench_loop(episodes, root, steps, agent)
+    from sgolam_cli.task.tracks import get_track
+
+    r = bench_loop(episodes, root, steps, agent, get_track(track).rules)
     out.print(f"render        {r['render_ms']:.2f} ms per RGB-D frame (median)")
     out.print(f"task          {r['task_ms']:.3f} ms per step besides rendering (median), "
               f"{100 * r['task_overhead']:.0f} % of a frame (target < 25 %)")
+    out.print(f"step          {r['step_ms']:.2f} ms per task.step ({track}: median; mean {r['step_mean_ms']:.2f} ms, "
+              f"p95 {r['step_p95_ms']:.2f} ms)")
     out.print(f"agent         {r['agent_ms']:.3f} ms per step ({agent}, median; p95 {r['agent_p95_ms']:.3f} ms)")
     for section, t in r["agent_sections"].items():
         out.print(f"  {section:11s} {t['median_ms']:.3f} ms median, {t['p95_ms']:.3f} ms p95, {t['mean_ms']:.3f} ms mean",

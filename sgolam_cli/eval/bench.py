@@ -18,16 +18,19 @@ import pandas as pd
 from sgolam_cli.agents.registry import load_agent
 from sgolam_cli.eval.run_folder import EPISODES_FILE, TIMING_FILE
 from sgolam_cli.task.multion import MultiONTask
+from sgolam_cli.task.spec import TaskConfig
 from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.world.episodes import load_episodes
 
 
-def bench_loop(episodes_path: Path, root: Path, steps: int = 1000, agent_spec: str = "random") -> dict[str, float]:
+def bench_loop(episodes_path: Path, root: Path, steps: int = 1000, agent_spec: str = "random",
+               rules: TaskConfig = TaskConfig()) -> dict[str, float]:
     """Run an agent for a number of steps over the first episodes of a file and time each part.
 
     Returns medians per step [ms]: ``render_ms`` (one RGB-D frame; its mean and 95th percentile
     ``render_mean_ms``, ``render_p95_ms``), ``task_ms`` (the rest of task.step: motion,
-    collisions, rules, observations), ``agent_ms`` (act(), with its 95th percentile
+    collisions, rules, observations and their noise under ``rules``), ``step_ms`` (a whole
+    task.step, with ``step_mean_ms`` and ``step_p95_ms``), ``agent_ms`` (act(), with its 95th percentile
     ``agent_p95_ms``), ``steps_per_s`` overall with ``task_overhead`` = task_ms / render_ms,
     and ``load_ms``, the scene's start (navigation, compiled model, renderer). ``agent_sections`` is the agent's own breakdown by module
     ({section: {median_ms, p95_ms, mean_ms, max_ms}}) when it has a ``timings()`` method.
@@ -46,7 +49,7 @@ def bench_loop(episodes_path: Path, root: Path, steps: int = 1000, agent_spec: s
         return out
 
     scene.render = timed_render
-    task, agent = MultiONTask(scene), load_agent(agent_spec)
+    task, agent = MultiONTask(scene, rules), load_agent(agent_spec)
     step_times, agent_times, frame_of_step = [], [], []
     same_scene = [e for e in episodes if e.scene_id == episodes[0].scene_id]
     start = time.perf_counter()
@@ -77,6 +80,8 @@ def bench_loop(episodes_path: Path, root: Path, steps: int = 1000, agent_spec: s
     timings = getattr(agent, "timings", None)
     return {"steps": float(steps), "render_ms": render_ms, "render_mean_ms": render_mean_ms,
             "render_p95_ms": render_p95_ms, "load_ms": load_ms, "task_ms": task_ms,
+            "step_ms": float(np.median(step)) * 1e3, "step_mean_ms": float(np.mean(step)) * 1e3,
+            "step_p95_ms": float(np.percentile(step, 95)) * 1e3,
             "agent_ms": float(np.median(agent_times)) * 1e3,
             "agent_p95_ms": float(np.percentile(agent_times, 95)) * 1e3, "task_overhead": task_ms / render_ms,
             "steps_per_s": steps / total, "agent_sections": timings() if callable(timings) else {}}

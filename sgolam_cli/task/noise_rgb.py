@@ -4,13 +4,19 @@ channel of each pixel, scaled to [0, 1], gets ``(N(0, 1) * sigma + mean) * inten
 clipped to [0, 1] and scaled back to 0..255, the fraction dropped. The Habitat 2020 PointNav
 challenge ran it with intensity 0.1 (facebookresearch/habitat-challenge,
 configs/challenge_pointnav2020.local.rgbd.yaml); sigma 1 and mean 0 are the model's defaults.
+
+For an integer value v, floor(clip(v + 255 x)) = clip(v + floor(255 x)), so the noise is one
+table of integer offsets floor(255 x) over the normal quantiles (noise_normal.py), added in int16.
 """
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
+
+from sgolam_cli.task.noise_normal import normal_quantiles, quantile_indices
 
 
 @dataclass(frozen=True)
@@ -19,9 +25,13 @@ class GaussianRGBNoise:
     mean: float = 0.0
     sigma: float = 1.0
 
+    @functools.cached_property
+    def offsets(self) -> np.ndarray:
+        """int16 offset of a 0..255 value per normal quantile."""
+        x = (normal_quantiles() * self.sigma + self.mean) * self.intensity
+        return np.floor(255.0 * x).astype(np.int16)
+
     def apply(self, rgb: np.ndarray, rng: np.random.Generator) -> np.ndarray:
         """A noisy copy of an (H, W, 3) uint8 image."""
-        noise = rng.standard_normal(rgb.shape, dtype=np.float32)
-        noise = (noise * np.float32(self.sigma) + np.float32(self.mean)) * np.float32(self.intensity)
-        noisy = np.clip(rgb.astype(np.float32) / np.float32(255.0) + noise, 0.0, 1.0)
-        return (noisy * np.float32(255.0)).astype(np.uint8)
+        noisy = rgb.astype(np.int16) + self.offsets[quantile_indices(rng, rgb.shape)]
+        return np.clip(noisy, 0, 255).astype(np.uint8)

@@ -1,0 +1,34 @@
+"""Fast standard normal draws for per-pixel noise: one uint16 random number per pixel picks one of
+2^16 equally likely quantiles of N(0, 1) (inverse-CDF sampling on a grid). Drawing 200,000
+normals directly costs more than rendering a frame; this costs a few uint16 draws and one table
+look-up. The draws' mean is 0 and their variance 0.9998 (tails beyond 4.2 sigma, probability
+3e-5, are folded onto the last quantiles)."""
+
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+from scipy.special import ndtri
+
+QUANTILES = 1 << 16
+
+
+@functools.cache
+def normal_quantiles() -> np.ndarray:
+    """The 2^16 midpoint quantiles of N(0, 1), float64, read-only."""
+    table = ndtri((np.arange(QUANTILES) + 0.5) / QUANTILES)
+    table.flags.writeable = False
+    return table
+
+
+def quantile_indices(rng: np.random.Generator, shape) -> np.ndarray:
+    """One quantile index (uint16) per element: index a table made from normal_quantiles().
+    Each raw 64-bit word of the generator gives four (the fastest way to uniform uint16)."""
+    count = int(np.prod(shape))
+    return rng.bit_generator.random_raw(-(-count // 4)).view(np.uint16)[:count].reshape(shape)
+
+
+def standard_normal(rng: np.random.Generator, shape) -> np.ndarray:
+    """float32 N(0, 1) draws of that shape."""
+    return normal_quantiles().astype(np.float32)[quantile_indices(rng, shape)]
