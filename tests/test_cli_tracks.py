@@ -8,22 +8,16 @@ import json
 
 import pytest
 
-from sgolam_cli.world.episode_generator import SceneSampler, generate_episodes
-from sgolam_cli.world.episodes import save_episodes
-from sgolam_cli.world.scene_store import save_scene
-from tests.layouts import wide_two_rooms
-from tests.test_cli_eval import sgolam
+from sgolam_cli.world.episodes import load_episodes, save_episodes
+from tests.test_cli_eval import sgolam, world  # noqa: F401  (world: the fixture, a house and its episodes)
 
 
 @pytest.fixture(scope="module")
-def world(tmp_path_factory):
-    root = tmp_path_factory.mktemp("tracks")
-    layout = wide_two_rooms()
-    save_scene(layout, root / "scenes", "minival/two_rooms")
-    episodes = generate_episodes([SceneSampler("minival/two_rooms", layout)], 2, 3, seed=2, prefix="m")
-    save_episodes(episodes, root / "eps.json")
-    save_episodes(episodes, root / "eps2022.json", track="multion2022")
-    return root
+def eps2022(world):
+    """The world's episodes, as a file made for the multion2022 track."""
+    path = world / "eps2022.json"
+    save_episodes(list(load_episodes(world / "eps.json").episodes), path, track="multion2022")
+    return path
 
 
 def run(world, name: str, track: str, *extra: str):
@@ -31,8 +25,8 @@ def run(world, name: str, track: str, *extra: str):
                   "--track", track, "--out", str(world / name), *extra)
 
 
-def test_another_tracks_episode_file_is_refused_with_exit_2(world):
-    r = sgolam("eval", str(world / "eps2022.json"), "--agent", "oracle", "--root", str(world / "scenes"),
+def test_another_tracks_episode_file_is_refused_with_exit_2(world, eps2022):
+    r = sgolam("eval", str(eps2022), "--agent", "oracle", "--root", str(world / "scenes"),
                "--track", "multion2021", "--out", str(world / "refused"))
     assert r.returncode == 2 and r.stderr.strip().count("\n") == 0, r.stderr
     assert "made for track 'multion2022'" in r.stderr and "--track multion2022" in r.stderr

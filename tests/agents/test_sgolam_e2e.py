@@ -1,7 +1,9 @@
 """End to end: the SGoLAM agent in the real simulator (MuJoCo rendering, the MultiON task).
 
 One shipped minival episode through the batch runner, as `sgolam eval` runs it, with a step cap
-that keeps the test short: the agent must find at least one goal and make no wrong FOUND.
+that keeps the test short: the agent must find at least one goal and make no wrong FOUND, also
+under the noisy track's actuation noise (it maps with GPS and compass, which stay noiseless and
+report the true, noisy pose; the track's RGB noise defeats its colour detection, docs/benchmark.md).
 """
 
 from __future__ import annotations
@@ -11,7 +13,8 @@ from pathlib import Path
 import pytest
 
 from sgolam_cli.eval.runner import EpisodeRunner, RunSpec
-from sgolam_cli.task.multion import TaskConfig
+from sgolam_cli.task.spec import NoiseSpec, TaskConfig
+from sgolam_cli.task.tracks import get_track
 from sgolam_cli.world.episodes import load_episodes
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -20,11 +23,16 @@ SCENES = ROOT / "scenes"
 MAX_STEPS = 400  # the agent finds the first goal of minival-0003 within about 100 steps
 
 
+ACTUATION = NoiseSpec(actuation_multiplier=get_track("multion2021-noisy").rules.noise.actuation_multiplier)
+
+
 @pytest.mark.skipif(not EPISODES.is_file(), reason="the shipped minival episodes are missing")
-def test_agent_finds_a_goal_of_a_minival_episode():
+@pytest.mark.parametrize("noise", [NoiseSpec(), ACTUATION], ids=["noiseless", "actuation-noise"])
+def test_agent_finds_a_goal_of_a_minival_episode(noise):
     episodes = load_episodes(EPISODES, SCENES).episodes
     index, episode = next((i, e) for i, e in enumerate(episodes) if e.episode_id == "minival-0003")
-    runner = EpisodeRunner(RunSpec(root=SCENES, agent="sgolam", task_config=TaskConfig(max_steps=MAX_STEPS)))
+    rules = TaskConfig(max_steps=MAX_STEPS, noise=noise)
+    runner = EpisodeRunner(RunSpec(root=SCENES, agent="sgolam", task_config=rules))
     try:
         outcome = runner.run(index, episode)
     finally:
