@@ -117,3 +117,19 @@ def test_noisy_runs_repeat_exactly(scene):
     quiet = MultiONTask(scene)
     walk(quiet, [MOVE_FORWARD, TURN_LEFT, MOVE_FORWARD, MOVE_FORWARD] * 5)
     assert quiet.record.trajectory != runs[0]
+
+
+def test_the_gym_env_takes_the_track(tmp_path):
+    from pathlib import Path
+
+    from sgolam_cli.task.gym_env import MultiONEnv
+    from sgolam_cli.world.episodes import load_episodes, save_episodes
+
+    root = Path(__file__).resolve().parents[2]
+    minival, scenes = root / "episodes" / "minival.json", root / "scenes"
+    env = MultiONEnv(minival, scenes, track="multion2021-noisy", max_steps=50)
+    assert env.task_config == replace(TRACKS["multion2021-noisy"].rules, max_steps=50)
+    made_for_2022 = tmp_path / "eps.json"
+    save_episodes(list(load_episodes(minival).episodes), made_for_2022, track="multion2022")
+    with pytest.raises(InputError, match="made for track 'multion2022'"):
+        MultiONEnv(made_for_2022, scenes)
