@@ -46,6 +46,11 @@ class RedwoodDepthNoise:
         rounds to one pixel, P(N >= 2 / m) each side; two pixels (N >= 6 / m) are not drawn."""
         return round(QUANTILES * float(ndtr(-0.5 / (JITTER_SIGMA * self.multiplier))))
 
+    @functools.cached_property
+    def disparity_noise(self) -> np.ndarray:
+        """float32 disparity noise per normal quantile."""
+        return (normal_quantiles() * (DISPARITY_SIGMA * self.multiplier)).astype(np.float32)
+
     def apply(self, depth: np.ndarray, max_depth: float, rng: np.random.Generator) -> np.ndarray:
         """A noisy copy of an (H, W) float32 depth image [m]."""
         h, w = depth.shape
@@ -54,8 +59,8 @@ class RedwoodDepthNoise:
         shift = (draws[:2] >= QUANTILES - odds).astype(np.int32) - (draws[:2] < odds)
         y = np.clip(np.arange(h, dtype=np.int32)[:, None] + shift[0], 0, h - 1) & ~1  # down-sampled 2:1
         x = np.clip(np.arange(w, dtype=np.int32)[None, :] + shift[1], 0, w - 1) & ~1
-        d = depth.ravel()[y * w + x]
-        noise = (normal_quantiles() * (DISPARITY_SIGMA * self.multiplier)).astype(np.float32)[draws[2]]
+        d = np.take(depth, y * w + x, mode="wrap")  # in range: mode="wrap" only skips the bounds checks
+        noise = np.take(self.disparity_noise, draws[2], mode="wrap")
         with np.errstate(divide="ignore", invalid="ignore"):
             disparity = np.round((np.float32(FOCAL_BASELINE) / d + noise) * np.float32(SUBPIXEL))
             noisy = np.float32(FOCAL_BASELINE * SUBPIXEL) / disparity

@@ -28,7 +28,3 @@ def quantile_indices(rng: np.random.Generator, shape) -> np.ndarray:
     count = int(np.prod(shape))
     return rng.bit_generator.random_raw(-(-count // 4)).view(np.uint16)[:count].reshape(shape)
 
-
-def standard_normal(rng: np.random.Generator, shape) -> np.ndarray:
-    """float32 N(0, 1) draws of that shape."""
-    return normal_quantiles().astype(np.float32)[quantile_indices(rng, shape)]

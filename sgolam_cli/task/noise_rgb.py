@@ -33,5 +33,6 @@ class GaussianRGBNoise:
 
     def apply(self, rgb: np.ndarray, rng: np.random.Generator) -> np.ndarray:
         """A noisy copy of an (H, W, 3) uint8 image."""
-        noisy = rgb.astype(np.int16) + self.offsets[quantile_indices(rng, rgb.shape)]
+        # take(mode="wrap") skips the bounds checks of indexing: a uint16 index is always in range
+        noisy = rgb.astype(np.int16) + np.take(self.offsets, quantile_indices(rng, rgb.shape), mode="wrap")
         return np.clip(noisy, 0, 255).astype(np.uint8)
