@@ -11,7 +11,7 @@ Observations (a dict, one per step):
     compass  float: heading relative to the start heading [rad], counter-clockwise, in (-pi, pi]
     objectgoal  int: the current goal's category id (0..7)
     goals    tuple[int, ...]: every goal's category id, in visiting order
-    collided bool: the previous MOVE_FORWARD was blocked
+    collided bool: the previous MOVE_FORWARD was blocked (with actuation noise, also a turn's drift)
 Actions: 0 FOUND, 1 MOVE_FORWARD, 2 TURN_LEFT, 3 TURN_RIGHT.
 
 The Gymnasium env's observations (:func:`gym_observation`) differ a little:
