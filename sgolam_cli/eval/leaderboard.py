@@ -44,7 +44,7 @@ def leaderboard(run_dirs: list[Path], sort: str = "ppl", fmt: str = "text") -> s
     df = pd.concat([read_run(Path(d)) for d in run_dirs], ignore_index=True)
     df = df.sort_values(["track", "num_goals", sort], ascending=[True, True, False], kind="stable")
     agents = df["agent"].where(~df["privileged"], df["agent"] + " (privileged)")
-    table = pd.DataFrame({"Run": df["run"], "Agent": agents, "Track": df["track"],
+    table = pd.DataFrame({"Run": df["run"], "Track": df["track"], "Agent": agents,
                           "k": df["num_goals"].map(lambda k: f"{k}-ON"),
                           "Episodes": df["episodes"]})
     for m in CHALLENGE_ORDER:
