@@ -59,6 +59,7 @@ class SceneRenderer:
         self.data = mujoco.MjData(model)
         self._agent_mocap = _mocap_id(model, AGENT_BODY)
         self._cylinder_mocap = [_mocap_id(model, name) for name in CYLINDER_NAMES]
+        self.cylinder_geoms = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, name) for name in CYLINDER_NAMES]
         camera_id = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_CAMERA, AGENT_CAMERA)
         if camera_id < 0:
             raise ValueError(f"the model has no camera named {AGENT_CAMERA!r}")
@@ -137,6 +138,13 @@ class SceneRenderer:
         if self._depth_holes:
             depth[buffer == 0] = 0.0  # nothing drawn: the buffer kept its clear value (reversed Z)
         return self._rgb[::-1].copy(), depth
+
+    def last_z_depth(self, rows: slice, cols: slice) -> np.ndarray:
+        """The z-depth [m] of the last ``render()`` frame in a block of the image (row 0 at the
+        top), unclipped: the far plane where nothing was drawn. The frame is not changed."""
+        near_term, offset = self._depth_coefs
+        buffer = self._depth[::-1][rows, cols]
+        return near_term / (buffer.astype(np.float64) + offset)
 
     def render_segmentation(self, position_xy: tuple[float, float], yaw: float) -> np.ndarray:
         """Returns the geom id seen at each pixel (int32 HxW, -1 for none). For tests and oracles."""
