@@ -34,7 +34,8 @@ from sgolam_cli.eval.bounds import LOCAL_WORKERS_PER_CORE, MAX_WORKERS
 from sgolam_cli.eval.reports import outcome_row, run_tables
 from sgolam_cli.eval.process_pool import ignore_stop_signals
 from sgolam_cli.eval.run_folder import (ResultsLog, RunLock, WriteFailed, check_free_space, check_resumable,
-                                        prepare_out_dir, remove_partial_files, write_file, write_meta, write_tables)
+                                        check_resumable_rows, prepare_out_dir, remove_partial_files, write_file, write_meta,
+                                        write_tables)
 from sgolam_cli.eval.runner import EpisodeOutcome, RunSpec
 from sgolam_cli.eval.scheduler import RunStopped
 from sgolam_cli.eval.selection import Selection
@@ -190,6 +191,7 @@ def prepare(req: EvalRequest) -> PreparedRun:
         if req.resume:
             check_resumable(req.out_dir, meta)
             log = ResultsLog(req.out_dir).read(dict(selected))
+            check_resumable_rows(log)
             warnings = [w for w in [log.warning()] if w]
             done = {row["index"] for row in log.rows}
         todo = [(i, ep) for i, ep in selected if i not in done]

@@ -32,11 +32,19 @@ from sgolam_cli.eval.runner import ACTION_DIGITS, EpisodeOutcome, EpisodeRunner,
 from sgolam_cli.task.metrics import METRICS
 from sgolam_cli.world.episodes import Episode, EpisodeSet, load_episodes
 
-CHECKED = ("steps", "path_length", "collisions", "goals_found", "end_reason", *METRICS)
+CHECKED = ("steps", "path_length", "collisions", "goals_found", "end_reason", "failure", "goals", *METRICS)
 
 
 class ReplayEnded(RuntimeError):
     """The stored actions ran out before the episode ended (the run's episode ended in an error)."""
+
+
+def stored_seen(row: dict[str, Any]) -> list[int | None] | None:
+    """The goals' first-seen steps of a results line (None for a line of an older sgolam), for
+    a replay that does not render: what was in view needs the frames, so it is taken as stored
+    and the failure reason recomputed from it and the replay."""
+    goals = row.get("goals")
+    return [g["first_seen_step"] for g in goals] if goals is not None else None
 
 
 def decode_actions(text: str, source: str = "actions") -> list[int]:
@@ -179,7 +187,8 @@ def replay(run_dir: Path, episode_id: str, video: bool = False, episodes: Path |
     render = video or shadow is not None  # a shadow agent needs the images it saw
     runner = EpisodeRunner(RunSpec(root, meta["agent"], topdown=True, video=video), render=render)
     try:
-        outcome = runner.run(int(row["index"]), episode, agent=agent)
+        seen = None if render else stored_seen(row)  # a replay that draws nothing takes them as stored
+        outcome = runner.run(int(row["index"]), episode, agent=agent, stored_seen=seen)
     finally:
         runner.close()
         close_agent(shadow)

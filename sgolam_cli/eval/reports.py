@@ -15,13 +15,30 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from sgolam_cli.eval.run_folder import EPISODE_COLUMNS, SUMMARY_COLUMNS, TIMING_COLUMNS, ci_column
+from sgolam_cli.eval.run_folder import EPISODE_COLUMNS, SUMMARY_COLUMNS, TIMING_COLUMNS, ci_column, failure_column
 from sgolam_cli.eval.runner import EpisodeOutcome
+from sgolam_cli.task.failures import FAILURE_REASONS, failure_reason
 from sgolam_cli.task.metrics import END_REASONS, METRICS
+from sgolam_cli.task.multion import EpisodeRecord
+
+
+def goal_facts(record: EpisodeRecord) -> list[dict[str, Any]]:
+    """Per goal, in order: the first step it was in view and within reach (as the current goal),
+    the step FOUND found it, and for the goal of a wrong FOUND the geodesic distance then [m];
+    None where there is none."""
+    facts = []
+    for j in range(record.num_goals):
+        wrong = (record.wrong_found_distance if record.end_reason == "wrong_found" and j == len(record.found_steps)
+                 and math.isfinite(record.wrong_found_distance) else None)
+        facts.append({"first_seen_step": record.first_seen_steps[j], "first_near_step": record.first_near_steps[j],
+                      "found_step": record.found_steps[j] if j < len(record.found_steps) else None,
+                      "wrong_found_distance": None if wrong is None else round(wrong, 6)})
+    return facts
 
 
 def outcome_row(outcome: EpisodeOutcome, agent: str) -> dict[str, Any]:
-    """One results line: the episodes.csv columns plus the file index, wall time and actions.
+    """One results line: the episodes.csv columns plus the file index, wall time, actions and
+    the goals' facts (``goal_facts``).
 
     The actions (one digit per step, see ``runner.encode_actions``) are all ``sgolam show`` needs
     to replay the episode: the task is deterministic, so they give back the whole trajectory.
@@ -34,11 +51,13 @@ def outcome_row(outcome: EpisodeOutcome, agent: str) -> dict[str, Any]:
         "num_goals": rec.num_goals, "success": int(m.success), "progress": round(m.progress, 6),
         "spl": round(m.spl, 6), "ppl": round(m.ppl, 6), "steps": rec.steps,
         "path_length": round(rec.path_length, 6), "geodesic_distance": round(geodesic, 6),
-        "goals_found": len(rec.found_at), "end_reason": rec.end_reason, "collisions": rec.collisions,
+        "goals_found": len(rec.found_at), "end_reason": rec.end_reason, "failure": failure_reason(rec),
+        "collisions": rec.collisions,
         "geodesic_euclidean_ratio": round(geodesic / rec.euclidean_distance, 6) if rec.euclidean_distance else 0.0,
         "wall_time_s": round(outcome.wall_time_s, 4),
         "cpu_time_s": round(outcome.cpu_time_s, 4),
         "actions": outcome.actions,
+        "goals": goal_facts(rec),
     }
 
 
@@ -61,6 +80,8 @@ def summarize(episodes: pd.DataFrame) -> pd.DataFrame:
             row[m], row[ci_column(m)] = mean_ci(group[m].to_numpy(float))
         for reason in END_REASONS:
             row[f"ended_{reason}"] = int((group["end_reason"] == reason).sum())
+        for reason in FAILURE_REASONS:
+            row[failure_column(reason)] = int((group["failure"] == reason).sum())
         rows.append(row)
     return pd.DataFrame(rows, columns=list(SUMMARY_COLUMNS))
 

@@ -35,8 +35,9 @@ from typing import IO, Any
 import pandas as pd
 
 from sgolam_cli.errors import InputError
-from sgolam_cli.eval.run_schema import meta_problem, row_problem
+from sgolam_cli.eval.run_schema import FAILURE_FIELDS, meta_problem, row_problem
 from sgolam_cli.json_files import read_json
+from sgolam_cli.task.failures import FAILURE_REASONS
 from sgolam_cli.task.metrics import END_REASONS, METRICS
 from sgolam_cli.world.episodes import PLAIN_ID_FIX, Episode, is_plain_id
 
@@ -53,7 +54,7 @@ MAX_LINE_BYTES = 64 * 2**10  # a results line is about 3 kB (2,500 actions at mo
 
 EPISODE_COLUMNS = (
     "episode_id", "scene_id", "agent", "num_goals", *METRICS, "steps", "path_length", "geodesic_distance",
-    "goals_found", "end_reason", "collisions", "geodesic_euclidean_ratio",
+    "goals_found", "end_reason", "failure", "collisions", "geodesic_euclidean_ratio",
 )
 TIMING_COLUMNS = ("episode_id", "wall_time_s", "cpu_time_s", "steps")
 
@@ -63,8 +64,13 @@ def ci_column(metric: str) -> str:
     return f"{metric}_ci"
 
 
+def failure_column(reason: str) -> str:
+    """The summary column counting the episodes that failed for a reason (``task.failures``)."""
+    return f"failure_{reason}"
+
+
 SUMMARY_MEANS = ("num_goals", "episodes", *METRICS, *map(ci_column, METRICS))
-SUMMARY_COLUMNS = (*SUMMARY_MEANS, *(f"ended_{r}" for r in END_REASONS))
+SUMMARY_COLUMNS = (*SUMMARY_MEANS, *(f"ended_{r}" for r in END_REASONS), *map(failure_column, FAILURE_REASONS))
 EPISODE_KEY_COLUMNS = ("episode_id", "num_goals", *METRICS)  # what a comparison of runs needs
 RERUN = "re-run `sgolam eval` with this version"
 
@@ -264,6 +270,16 @@ def check_resumable(out_dir: Path, meta: dict[str, Any]) -> None:
     if changed:
         raise InputError(out_dir, "cannot resume: " + "; ".join(changed) + " changed since the run started",
                          fix="resume with the same inputs, or start a new run with another --out")
+
+
+def check_resumable_rows(log: LogRead) -> None:
+    """Refuse to resume a run whose logged rows lack fields this version writes (its failure
+    reasons): its tables would mix rows with and without them."""
+    older = [row for row in log.rows if any(k not in row for k in FAILURE_FIELDS)]
+    if older:
+        raise InputError(log.path, f"{len(older)} episode(s), {older[0]['episode_id']} first, were logged by an "
+                         "older sgolam, without failure reasons (failure, goals)",
+                         fix="start a new run with another --out")
 
 
 @dataclass

@@ -11,6 +11,7 @@ import math
 from collections.abc import Callable, Mapping
 from typing import Any
 
+from sgolam_cli.task.failures import FAILURE_REASONS
 from sgolam_cli.task.metrics import END_REASONS, METRICS
 from sgolam_cli.task.spec import ACTIONS
 from sgolam_cli.world.episodes import Episode, is_plain_id
@@ -47,11 +48,26 @@ ROW_FIELDS: dict[str, Check] = {
     "end_reason": (lambda v: v in END_REASONS, "one of " + ", ".join(END_REASONS)),
     "collisions": COUNT, "geodesic_euclidean_ratio": LENGTH, "wall_time_s": LENGTH,
 }
+GOAL_FIELDS: dict[str, Check] = {  # of each goal of a line's "goals" (reports.goal_facts); null where none
+    **{k: (lambda v: v is None or _count(v), "null or a whole number >= 0")
+       for k in ("first_seen_step", "first_near_step", "found_step")},
+    "wrong_found_distance": (lambda v: v is None or LENGTH[0](v), "null or a number >= 0"),
+}
+
+
+def _goal_list(v: Any) -> bool:
+    return isinstance(v, list) and all(isinstance(g, dict) and set(g) == set(GOAL_FIELDS) and
+                                       all(test(g[k]) for k, (test, _) in GOAL_FIELDS.items()) for g in v)
+
+
 # Lines of an older sgolam lack these; when present they are checked as the others.
 OPTIONAL_ROW_FIELDS: dict[str, Check] = {
     "cpu_time_s": LENGTH,
     "actions": (lambda v: isinstance(v, str) and set(v) <= ACTION_CHARS, "actions 0-3, one digit a step"),
+    "failure": (lambda v: v == "" or v in FAILURE_REASONS, "empty or one of " + ", ".join(FAILURE_REASONS)),
+    "goals": (_goal_list, "a list of goals, each with " + ", ".join(GOAL_FIELDS)),
 }
+FAILURE_FIELDS = ("failure", "goals")  # what lines of an sgolam before failure reasons lack
 
 
 def _field_problem(obj: Mapping[str, Any], key: str, check: Check) -> str | None:
@@ -82,6 +98,8 @@ def row_problem(row: Any, episodes: Mapping[int, Episode] | None = None) -> str 
             return problem
     if row["goals_found"] > row["num_goals"]:
         return f"goals_found {row['goals_found']} is more than num_goals {row['num_goals']}"
+    if "goals" in row and len(row["goals"]) != row["num_goals"]:
+        return f"goals holds {len(row['goals'])} goals, not num_goals {row['num_goals']}"
     if episodes is None:
         return None
     episode = episodes.get(row["index"])

@@ -26,6 +26,7 @@ from typing import Any
 from sgolam_cli.agents.base import is_action, is_privileged
 from sgolam_cli.errors import InvalidAction
 from sgolam_cli.eval.agent_proxy import AgentFailed, Isolation, close_agent, open_agent
+from sgolam_cli.task.goal_tracking import GoalTracker
 from sgolam_cli.task.multion import EpisodeRecord, MultiONTask, TaskConfig
 from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.world.episodes import Episode
@@ -75,14 +76,20 @@ def encode_actions(actions: Iterable[int]) -> str:
 
 
 def run_episode(task: MultiONTask, agent: Any, episode: Episode, actions: list[int] | None = None,
-                on_act: Callable[[dict, int], None] | None = None) -> EpisodeRecord:
-    """Run one episode to its end; exceptions of the agent propagate to the caller.
+                on_act: Callable[[dict, int], None] | None = None,
+                stored_seen: list[int | None] | None = None) -> EpisodeRecord:
+    """Run one episode to its end; exceptions of the agent propagate to the caller. The record
+    also says when each goal was first seen and first within reach (``goal_tracking``).
 
     Args:
         actions: if given, every action the task applied is appended to it.
         on_act: if given, called with (observations, action) after each act, before the step.
+        stored_seen: each goal's first-seen step from a stored run, for a task that does not
+            render (see ``GoalTracker``).
     """
     obs = task.reset(episode)
+    tracker = GoalTracker(task, stored_seen)
+    tracker.update()
     info = task.task_info()
     if is_privileged(agent):
         agent.reset(info, ground_truth=task.ground_truth())
@@ -98,6 +105,8 @@ def run_episode(task: MultiONTask, agent: Any, episode: Episode, actions: list[i
         obs, done = task.step(action)
         if actions is not None:
             actions.append(action)
+        if not done:
+            tracker.update()
     return task.record
 
 
@@ -131,8 +140,10 @@ class EpisodeRunner:
             self._pictures = ScenePictures(self.scene.layout, self.scene.nav.region)
         return self._pictures
 
-    def run(self, index: int, episode: Episode, agent: Any = None) -> EpisodeOutcome:
-        """Run one episode; ``agent`` replaces the run's own agent for this episode (replays)."""
+    def run(self, index: int, episode: Episode, agent: Any = None,
+            stored_seen: list[int | None] | None = None) -> EpisodeOutcome:
+        """Run one episode; ``agent`` replaces the run's own agent for this episode (replays), and
+        ``stored_seen`` the goals' first-seen steps where nothing renders (``run_episode``)."""
         t, cpu = time.perf_counter(), time.process_time()
         task = video = None
         actions: list[int] = []
@@ -149,7 +160,7 @@ class EpisodeRunner:
 
                 video = EpisodeVideo(self._scene_pictures(), episode, task, agent, self.spec.agent)
                 on_act = video.add
-            record, error = run_episode(task, agent, episode, actions, on_act), ""
+            record, error = run_episode(task, agent, episode, actions, on_act, stored_seen), ""
         except InvalidAction as e:  # a fault of the agent's code, not of this episode
             self._drop_agent()
             if video is not None:

@@ -2,7 +2,9 @@
 
 The task is deterministic (see ``replay``), so the actions on a results line give back its whole
 record. They are replayed without a renderer (``EpisodeRunner(render=False)``: the kinematic
-body and the exact geodesics, no images), and verify reports, per episode and field, where:
+body and the exact geodesics, no images), so each goal's first-seen step, which needs the
+frames, is taken from the line and everything else, the failure reason included, is
+recomputed. Verify reports, per episode and field, where:
 
 - a line of ``results.jsonl`` differs from what its actions give, or is not a row of an episode
   of the run's file (``run_schema.row_problem``), or is a second line of one episode (the evaluator writes one; an agent that appends
@@ -27,7 +29,7 @@ import numpy as np
 import pandas as pd
 
 from sgolam_cli.errors import InputError
-from sgolam_cli.eval.replay import ReplayAgent, decode_actions, run_episode_set
+from sgolam_cli.eval.replay import ReplayAgent, decode_actions, run_episode_set, stored_seen
 from sgolam_cli.eval.reports import outcome_row, run_tables
 from sgolam_cli.eval.run_folder import (EPISODE_COLUMNS, EPISODES_FILE, RESULTS_FILE, SUMMARY_COLUMNS, SUMMARY_FILE,
                                         read_episodes, read_meta, read_summary)
@@ -115,7 +117,8 @@ def _replay(lines: list[StoredLine], agent: str, root: Path, result: Verificatio
         for number, episode in scene_order([(line.number, line.episode) for line in lines]):  # a scene loads once
             line = by_number[number]
             actions = decode_actions(line.row.get("actions", ""))  # digits 0-3: row_problem checked them
-            outcome = runner.run(line.row["index"], episode, agent=ReplayAgent(actions))
+            outcome = runner.run(line.row["index"], episode, agent=ReplayAgent(actions), 
+                                 stored_seen=stored_seen(line.row))
             replayed[number] = outcome_row(outcome, agent)
             result.episodes += 1
             where = f"{episode.episode_id} ({RESULTS_FILE} line {number})"

@@ -37,12 +37,19 @@ class EpisodeRecord:
     end_reason: str = ""
     trajectory: list[tuple[float, float, float]] = field(default_factory=list)  # (x, y, yaw)
     collision_points: list[tuple[float, float]] = field(default_factory=list)
+    collision_steps: list[int] = field(default_factory=list)
+    # Per goal, filled by a goal_tracking.GoalTracker: the first step its pixels were in the
+    # agent's frame, and the first step within the success distance while it was the current goal.
+    first_seen_steps: list[int | None] = field(default_factory=list)
+    first_near_steps: list[int | None] = field(default_factory=list)
+    wrong_found_distance: float | None = None  # geodesic to the current goal at a wrong FOUND [m]
 
     @classmethod
     def empty(cls, episode: Episode) -> EpisodeRecord:
         """The record of an episode before its first step."""
-        return cls(episode.episode_id, episode.scene_id, episode.num_goals, episode.geodesic_distances,
-                   episode.euclidean_distance)
+        k = episode.num_goals
+        return cls(episode.episode_id, episode.scene_id, k, episode.geodesic_distances, episode.euclidean_distance,
+                   first_seen_steps=[None] * k, first_near_steps=[None] * k)
 
     @property
     def metrics(self) -> EpisodeMetrics:
@@ -136,13 +143,15 @@ class MultiONTask:
         rec.steps += 1
         self.collided = False
         if action == FOUND:
-            if self.goal_distance() <= self.config.success_distance:
+            distance = self.goal_distance()
+            if distance <= self.config.success_distance:
                 rec.found_at.append(rec.path_length)
                 rec.found_steps.append(rec.steps)
                 self.goal_index += 1
                 if self.goal_index == rec.num_goals:
                     return self._end("success")
             else:
+                rec.wrong_found_distance = distance
                 return self._end("wrong_found")
         elif action == MOVE_FORWARD:
             new, moved, collided = self.scene.body.move_forward(self.position, self.yaw, self.config.forward_step)
@@ -151,6 +160,7 @@ class MultiONTask:
             if collided:
                 self.collided = True
                 rec.collisions += 1
+                rec.collision_steps.append(rec.steps)
                 rec.collision_points.append((float(self.position[0]), float(self.position[1])))
         else:
             self.turns += 1 if action == TURN_LEFT else -1
