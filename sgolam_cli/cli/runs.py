@@ -108,14 +108,16 @@ def leaderboard_command(
     run_dirs: list[Path] = typer.Argument(..., help="Run folders written by sgolam eval."),
     sort: str = typer.Option("PPL", "--sort", help="Metric to rank by: Progress, PPL, SPL, Success."),
     fmt: str = typer.Option("text", "--format", help="text or markdown."),
+    failures: bool = typer.Option(False, "--failures", help="Also count the failed episodes by reason "
+                                  "(never_seen, seen_not_approached, ...; ? for a run of an older sgolam)."),
 ) -> None:
     """Tabulate runs as the MultiON challenge did (metrics in %, with 95 % intervals).
 
-    Example: sgolam leaderboard runs/sgolam runs/oracle runs/random --format markdown
+    Example: sgolam leaderboard runs/sgolam runs/oracle runs/random --format markdown --failures
     """
     from sgolam_cli.eval.leaderboard import leaderboard
 
-    out.print(leaderboard(run_dirs, sort, fmt), markup=False, highlight=False, soft_wrap=True)
+    out.print(leaderboard(run_dirs, sort, fmt, failures), markup=False, highlight=False, soft_wrap=True)
 
 
 def show_command(

@@ -3,7 +3,9 @@
 A run whose agent took the task's ground truth (the oracle) is marked ``(privileged)`` after its
 agent's name, with a footnote, so that it never ranks beside honest runs unmarked. The Verified
 column says whether `sgolam verify` recomputed the run's rows from its stored actions and its
-files are unchanged since (``verify_stamp.is_verified``).
+files are unchanged since (``verify_stamp.is_verified``). With ``failures``, the episodes that
+failed for each reason (``task.failures``) stand beside the metrics; a run of an older sgolam,
+which did not record them, shows ``?``.
 """
 
 from __future__ import annotations
@@ -13,8 +15,9 @@ from pathlib import Path
 import pandas as pd
 
 from sgolam_cli.errors import InputError
-from sgolam_cli.eval.run_folder import ci_column, is_privileged_run, read_meta, read_summary
+from sgolam_cli.eval.run_folder import ci_column, failure_column, is_privileged_run, read_meta, read_summary
 from sgolam_cli.eval.verify_stamp import is_verified
+from sgolam_cli.task.failures import FAILURE_REASONS
 from sgolam_cli.task.metrics import CHALLENGE_ORDER, METRIC_NAMES, metric_key
 
 PRIVILEGED_NOTE = ("a privileged agent reads the task's ground truth (its true pose, exact geodesics), "
@@ -33,8 +36,9 @@ def read_run(run_dir: Path) -> pd.DataFrame:
     return df
 
 
-def leaderboard(run_dirs: list[Path], sort: str = "ppl", fmt: str = "text") -> str:
-    """The table as text or markdown, metrics in %, best first by the sort metric within each k."""
+def leaderboard(run_dirs: list[Path], sort: str = "ppl", fmt: str = "text", failures: bool = False) -> str:
+    """The table as text or markdown, metrics in %, best first by the sort metric within each k;
+    with ``failures``, a count column per failure reason after the metrics."""
     sort = metric_key(sort, "--sort")
     if fmt not in ("text", "markdown"):
         raise InputError("--format", f"unknown format {fmt!r}", fix="use text or markdown")
@@ -45,6 +49,10 @@ def leaderboard(run_dirs: list[Path], sort: str = "ppl", fmt: str = "text") -> s
                           "Episodes": df["episodes"]})
     for m in CHALLENGE_ORDER:
         table[METRIC_NAMES[m]] = [f"{100 * v:.1f} ± {100 * c:.1f}" for v, c in zip(df[m], df[ci_column(m)])]
+    if failures:
+        for reason in FAILURE_REASONS:
+            counts = df.get(failure_column(reason), pd.Series(float("nan"), index=df.index))
+            table[reason] = ["?" if pd.isna(n) else str(int(n)) for n in counts]
     table["Verified"] = df["verified"].map({True: "yes", False: "no"})
     if fmt == "markdown":
         head = "| " + " | ".join(table.columns) + " |"

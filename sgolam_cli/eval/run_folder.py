@@ -409,9 +409,11 @@ def write_tables(out_dir: Path, episodes: pd.DataFrame, timing: pd.DataFrame, su
 def _read_table(run_dir: Path, name: str, needed: tuple[str, ...]) -> pd.DataFrame:
     path = _run_file(run_dir, name)
     try:
-        df = pd.read_csv(path, dtype={"episode_id": str, "scene_id": str, "agent": str})
+        df = pd.read_csv(path, dtype={"episode_id": str, "scene_id": str, "agent": str, "failure": str})
     except (ValueError, OSError) as e:  # pandas' parser and empty-file errors are ValueErrors
         raise InputError(path, f"unreadable table ({e})", fix=RERUN) from None
+    if "failure" in df:  # a success's empty cell, which pandas reads as missing
+        df["failure"] = df["failure"].fillna("")
     missing = [c for c in needed if c not in df.columns]
     if missing:
         raise InputError(path, f"missing columns {', '.join(missing)} (written by an older sgolam?)", fix=RERUN)
