@@ -59,7 +59,7 @@ def test_minival_metrics_equal_the_golden_values(tmp_path, world, agent, workers
         golden.parent.mkdir(exist_ok=True)
         shutil.copyfile(out / "episodes.csv", golden)
         pytest.skip(f"rewrote {golden}")
-    moved = differences(pd.read_csv(out / "episodes.csv"), pd.read_csv(golden))
+    moved = differences(*(pd.read_csv(f, keep_default_na=False) for f in (out / "episodes.csv", golden)))  # a success's failure is ""
     assert not moved, f"{agent} on minival moved from {golden.name}:\n" + "\n".join(moved)
     # `sgolam show` replays an episode to the same picture, the agent's map beside the house included
     shown = sgolam("show", str(out), "minival-0002", "--out", str(tmp_path / "shown"))
