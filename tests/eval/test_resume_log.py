@@ -85,6 +85,10 @@ BAD_LINES = {
     "actions outside 0-3": lambda row: edited(row, actions="1125"),
     "an unknown end reason": lambda row: edited(row, end_reason="won"),
     "more goals found than goals": lambda row: edited(row, goals_found=3),
+    "an unknown failure": lambda row: edited(row, failure="bad luck"),
+    "one goal of two": lambda row: edited(row, goals=json.loads(row)["goals"][:1]),
+    "a goal seen at step -1": lambda row: edited(row, goals=[{**g, "first_seen_step": -1} for g in json.loads(row)["goals"]]),
+    "a goal without its found step": lambda row: edited(row, goals=[{"first_seen_step": 1}] * 2),
     "nested deep": lambda row: "[" * 50_000 + "]" * 50_000,
     "a line of a megabyte": lambda row: edited(row, agent="x" * 2**20),
 }
@@ -142,6 +146,28 @@ def test_two_valid_lines_of_one_episode_are_refused(world, finished, tmp_path):
         prepare(request(world, run, resume=True))
     with pytest.raises(InputError, match="both hold episode"):
         ResultsLog(run).rows()
+
+
+def as_written_before_failure_reasons(run: Path) -> None:
+    """Strip what an sgolam before failure reasons did not write from a run's files."""
+    rows = [json.loads(line) for line in lines(run)]
+    (run / "results.jsonl").write_text("".join(json.dumps({k: v for k, v in row.items() if k not in ("failure", "goals")})
+                                               + "\n" for row in rows))
+    for name in ("episodes.csv", "summary.csv"):
+        table = pd.read_csv(run / name)
+        table.drop(columns=[c for c in table.columns if c.startswith("failure")]).to_csv(run / name, index=False)
+
+
+def test_a_run_of_an_older_sgolam_is_not_resumed_but_still_ranked_and_compared(world, finished, tmp_path):
+    run = copy_run(finished, tmp_path)
+    as_written_before_failure_reasons(run)
+    with pytest.raises(InputError, match=r"3 episode\(s\), t-0000 first, were logged by an older sgolam, without "
+                                         r"failure reasons") as e:
+        prepare(request(world, run, resume=True))
+    assert e.value.fix == "start a new run with another --out"
+    table = leaderboard([finished, run], failures=True)
+    assert "never_seen" in table.splitlines()[0] and "?" in table.splitlines()[2] and "?" not in table.splitlines()[1]
+    compare_runs(finished, run)
 
 
 RUN_JSONS = {
