@@ -43,8 +43,8 @@ def episode_row(index: int, num_goals: int, found: int, efficiency: float) -> di
         "agent": "sgolam", "num_goals": num_goals, "success": success, "progress": round(progress, 6),
         "spl": round(success * efficiency, 6), "ppl": round(progress * efficiency if found else 0.0, 6),
         "steps": 100 + index, "path_length": 12.0, "geodesic_distance": 12.0 * efficiency, "goals_found": found,
-        "end_reason": "success" if success else "max_steps", "collisions": 0, "geodesic_euclidean_ratio": 1.2,
-        "wall_time_s": 0.5,
+        "end_reason": "success" if success else "max_steps", "failure": "" if success else "exploring",
+        "collisions": 0, "geodesic_euclidean_ratio": 1.2, "wall_time_s": 0.5,
     }
 
 
