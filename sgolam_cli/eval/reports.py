@@ -89,6 +89,7 @@ def summarize(episodes: pd.DataFrame) -> pd.DataFrame:
 def run_tables(rows: list[dict[str, Any]]) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame]:
     """The episodes, timing and summary tables of a run's results rows, in episode file order."""
     df = pd.DataFrame(rows).sort_values("index", kind="stable")
-    if "cpu_time_s" not in df:  # lines of a run started by an older sgolam
-        df["cpu_time_s"] = float("nan")
+    for column in ("cpu_time_s", "failure"):  # lines of a run started by an older sgolam: unknown
+        if column not in df:
+            df[column] = float("nan")
     return df[list(EPISODE_COLUMNS)], df[list(TIMING_COLUMNS)], summarize(df)
