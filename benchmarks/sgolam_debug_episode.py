@@ -29,6 +29,7 @@ from sgolam_cli.agents.sgolam import SGoLAMAgent
 from sgolam_cli.categories import COLOURS
 from sgolam_cli.task.multion import MultiONTask
 from sgolam_cli.task.scene import LoadedScene
+from sgolam_cli.world.episode_generator import episode_leg_paths
 from sgolam_cli.world.episodes import load_episodes
 from sgolam_cli.eval.topdown import GOAL_BGR, draw_episode, draw_layout, legend
 
@@ -54,7 +55,7 @@ def draw(scene: LoadedScene, episode, agent: SGoLAMAgent, task: MultiONTask, pat
         for px, py in canvas.px(start_to_world(episode, x, y)):
             cv2.rectangle(overlay, (int(px) - half, int(py) - half), (int(px) + half, int(py) + half), bgr, -1)
     canvas.image = cv2.addWeighted(canvas.image, 0.45, overlay, 0.55, 0)
-    draw_episode(canvas, episode)
+    draw_episode(canvas, episode, episode_leg_paths(scene.nav, episode))
     goal_map = state["goal_map"]
     for k, colour in enumerate(COLOURS):
         rows, cols = np.nonzero(goal_map[:, :, k])

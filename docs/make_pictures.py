@@ -19,6 +19,7 @@ import numpy as np  # noqa: E402
 from sgolam_cli.eval.topdown import draw_episode, draw_layout, legend  # noqa: E402
 from sgolam_cli.task.multion import MultiONTask  # noqa: E402
 from sgolam_cli.task.scene import LoadedScene  # noqa: E402
+from sgolam_cli.world.episode_generator import episode_leg_paths  # noqa: E402
 from sgolam_cli.world.episodes import load_episodes  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
@@ -55,7 +56,7 @@ def main(count: str = "3") -> None:
     episode = load_episodes(REPO / "episodes/val.json", REPO / "scenes").episodes[0]
     scene = LoadedScene.from_disk(REPO / "scenes", episode.scene_id, render=False)
     canvas = draw_layout(scene.layout, scene.nav.region, 30.0)
-    draw_episode(canvas, episode)
+    draw_episode(canvas, episode, episode_leg_paths(scene.nav, episode))
     legend(canvas, [f"{episode.scene_id}, realistic", f"{scene.nav.area:.0f} m^2 navigable, {len(scene.layout.rooms)} rooms",
                     f"{episode.episode_id}: 3 goals in order"])
     canvas.save(OUT / "topdown_realistic.png")

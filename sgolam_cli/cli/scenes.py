@@ -90,6 +90,7 @@ def scenes_show(
 
     Example: sgolam scenes show val/house_0000 --episode episodes/val.json:val-0000 --out house.png
     """
+    from sgolam_cli.world.episode_generator import episode_leg_paths
     from sgolam_cli.world.navigation import NavigationMap
     from sgolam_cli.world.scene_store import load_layout
     from sgolam_cli.eval.topdown import draw_episode, draw_layout, legend
@@ -102,9 +103,9 @@ def scenes_show(
         ep = _find_episode(episode, root)
         if ep.scene_id != scene_id:
             raise InputError("--episode", f"episode {ep.episode_id} is in scene {ep.scene_id}, not {scene_id}")
-        draw_episode(canvas, ep)
+        draw_episode(canvas, ep, episode_leg_paths(nav, ep))
         legs = " + ".join(f"{d:.1f}" for d in ep.geodesic_distances)
-        lines.append(f"{ep.episode_id}: {ep.num_goals} goals, geodesic {legs} m")
+        lines.append(f"{ep.episode_id}: {ep.num_goals} goals, geodesic {legs} m (dashed)")
     legend(canvas, lines)
     out.print(f"wrote {canvas.save(out_path)}")
 

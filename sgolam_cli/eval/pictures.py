@@ -2,7 +2,8 @@
 
 ``sgolam eval --topdown`` writes one per episode (``topdown/<episode_id>.png``), and ``sgolam
 show`` draws the same picture again from the stored actions. On the house (``eval.topdown``:
-rooms, navigable area, furniture, the start arrow, the goals numbered in their colours) it draws
+rooms, navigable area, furniture, the start arrow, the goals numbered in their colours, each
+leg's shortest path dashed) it draws
 the trajectory (blue), a ring in goal j's colour labelled ``Fj`` where FOUND found goal j, a red
 cross at every collision, a black X at a wrong FOUND, the last pose (indigo), and above the house
 a legend with the episode's metrics. For an agent with a ``debug_state()`` (SGoLAM) its map at
@@ -23,8 +24,10 @@ from sgolam_cli.eval.agent_map import AGENT_BGR, FONT, agent_map_panel
 from sgolam_cli.eval.run_folder import topdown_name
 from sgolam_cli.task.metrics import METRIC_NAMES
 from sgolam_cli.task.multion import EpisodeRecord
+from sgolam_cli.world.episode_generator import episode_leg_paths
 from sgolam_cli.world.episodes import Episode
 from sgolam_cli.world.layout import Layout
+from sgolam_cli.world.navigation import NavigationMap
 from sgolam_cli.eval.topdown import GOAL_BGR, Canvas, draw_episode, draw_layout
 
 TRAJECTORY_BGR = (200, 90, 20)
@@ -39,20 +42,20 @@ class ScenePictures:
 
     Args:
         layout: the scene's layout.
-        navigable: the navigable region (shapely), drawn hatched green.
+        nav: its navigation map: the navigable region, drawn hatched green, and the legs' paths.
     """
 
-    def __init__(self, layout: Layout, navigable):
-        self.layout, self.navigable = layout, navigable
+    def __init__(self, layout: Layout, nav: NavigationMap):
+        self.layout, self.nav = layout, nav
         self._houses: dict[float, Canvas] = {}
 
     def canvas(self, episode: Episode, scale: float = PICTURE_SCALE) -> Canvas:
         """A fresh canvas of the house at this scale [px / m] with the episode's start and goals."""
         if scale not in self._houses:
-            self._houses[scale] = draw_layout(self.layout, self.navigable, scale)
+            self._houses[scale] = draw_layout(self.layout, self.nav.region, scale)
         canvas = copy.copy(self._houses[scale])
         canvas.image = canvas.image.copy()
-        draw_episode(canvas, episode)
+        draw_episode(canvas, episode, episode_leg_paths(self.nav, episode))
         return canvas
 
     def video_scale(self, height: int, max_width: int) -> float:
@@ -165,8 +168,8 @@ def legend_lines(record: EpisodeRecord, agent: str) -> list[str]:
         "  ".join(f"{METRIC_NAMES[k]} {v}" for k, v in values.items()),
         f"steps {record.steps}  path {record.path_length:.1f} m  geodesic {geodesic:.1f} m  "
         f"goals found {len(record.found_at)}/{record.num_goals}  collisions {record.collisions}",
-        "orange: start  blue line: trajectory  indigo: last pose  x: collision  "
-        "Fj ring: FOUND of goal j  numbered discs: goals in order",
+        "orange: start  blue line: trajectory  dashed: shortest path of each leg  indigo: last pose  "
+        "x: collision  Fj ring: FOUND of goal j  numbered discs: goals in order",
     ]
 
 

@@ -137,7 +137,7 @@ class EpisodeRunner:
         from sgolam_cli.eval.pictures import ScenePictures
 
         if self._pictures is None:
-            self._pictures = ScenePictures(self.scene.layout, self.scene.nav.region)
+            self._pictures = ScenePictures(self.scene.layout, self.scene.nav)
         return self._pictures
 
     def run(self, index: int, episode: Episode, agent: Any = None,

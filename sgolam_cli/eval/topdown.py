@@ -1,4 +1,5 @@
-"""Top-down pictures of a scene: rooms, obstacles, navigable area, and an episode's start and goals.
+"""Top-down pictures of a scene: rooms, obstacles, navigable area, and an episode's start, goals
+and the shortest path of each leg (dashed).
 
 A ``Canvas`` maps metres to pixels (y up in the world, down in the image) so that other layers
 (trajectories, agent maps) can draw on the same picture.
@@ -25,6 +26,7 @@ ROOM_TINTS = {  # BGR, pale so that obstacles and goals stand out
 GOAL_BGR = {"red": (0, 0, 230), "green": (0, 200, 0), "blue": (230, 0, 0), "cyan": (220, 220, 0),
             "magenta": (220, 0, 220), "yellow": (0, 220, 240), "black": (20, 20, 20),
             "white": (255, 255, 255)}
+LEG_BGR = (70, 70, 70)  # the dashed shortest paths of the legs, dark beside the blue trajectory
 
 
 class Canvas:
@@ -59,6 +61,12 @@ class Canvas:
         if len(pts) > 1:
             cv2.polylines(self.image, [self.px(pts)], False, bgr, thickness, cv2.LINE_AA)
 
+    def dashed(self, pts, bgr, thickness: int = 1, dash_px: float = 7.0, gap_px: float = 5.0) -> None:
+        """A polyline drawn in dashes that run on across its corners."""
+        for a, b in dash_segments(self.px(pts).astype(float), dash_px, gap_px):
+            cv2.line(self.image, tuple(map(int, np.round(a))), tuple(map(int, np.round(b))), bgr, thickness,
+                     cv2.LINE_AA)
+
     def disc(self, p, radius_m: float, bgr, outline=(60, 60, 60)) -> None:
         c = tuple(int(v) for v in self.px(p)[0])
         r = max(2, int(round(radius_m * self.scale)))
@@ -85,6 +93,24 @@ class Canvas:
         return path
 
 
+def dash_segments(pts: np.ndarray, dash: float, gap: float) -> list[tuple[np.ndarray, np.ndarray]]:
+    """The dashes (start, end) of a polyline (N, 2): dash long, gap apart, measured along it."""
+    dashes, period, travelled = [], dash + gap, 0.0  # travelled: distance along the line so far
+    for a, b in zip(pts, pts[1:]):
+        length = float(np.hypot(*(b - a)))
+        if length == 0:
+            continue
+        t = 0.0  # distance along this segment
+        while t < length:
+            phase = (travelled + t) % period
+            step = min(length - t, (dash - phase) if phase < dash else (period - phase))
+            if phase < dash:
+                dashes.append((a + (b - a) * (t / length), a + (b - a) * ((t + step) / length)))
+            t += step
+        travelled += length
+    return dashes
+
+
 def draw_layout(layout: Layout, navigable=None, scale: float = 40.0) -> Canvas:
     """Rooms (tinted, labelled), navigable area (hatched green), walls and furniture (dark: the
     parts that block the agent, so a rug or a picture above its head is not drawn)."""
@@ -107,14 +133,14 @@ def draw_layout(layout: Layout, navigable=None, scale: float = 40.0) -> Canvas:
     return canvas
 
 
-def draw_episode(canvas: Canvas, episode: Episode) -> None:
-    """Start (arrow), goals numbered in visiting order, distractors as plain discs."""
+def draw_episode(canvas: Canvas, episode: Episode, legs: list[np.ndarray]) -> None:
+    """Start (arrow), goals numbered in visiting order, distractors as plain discs, and the
+    shortest path of each leg dashed (``world.episode_generator.episode_leg_paths``)."""
     for d in episode.distractors:
         colour = d.category.removeprefix("cylinder_")
         canvas.disc(d.position[:2], d.radius, GOAL_BGR[colour], outline=(150, 150, 150))
-    chain = [episode.start_position[:2]] + [g.position[:2] for g in episode.goals]
-    for a, b in zip(chain, chain[1:]):
-        canvas.polyline([a, b], (120, 120, 120), 1)
+    for path in legs:
+        canvas.dashed(path, LEG_BGR, 2 if canvas.scale >= 25 else 1)
     for i, g in enumerate(episode.goals, 1):
         colour = g.category.removeprefix("cylinder_")
         canvas.disc(g.position[:2], max(g.radius, 0.22), GOAL_BGR[colour], outline=(0, 0, 0))

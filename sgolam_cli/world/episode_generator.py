@@ -120,13 +120,25 @@ class SceneSampler:
 
     def legs(self, start, goals, distractors) -> list[float]:
         """Geodesic length of every leg, with the legs' own end cylinders not counted."""
-        legs, here, prev = [], np.asarray(start[:2], float), None
-        for g in goals:
-            others = tuple(Disc(c.position[0], c.position[1], c.radius) for c in goals + distractors
-                           if c is not g and c is not prev)
-            legs.append(self.nav.geodesic(here, g.position[:2], others))
-            here, prev = np.asarray(g.position[:2], float), g
-        return legs
+        return [length for length, _ in leg_paths(self.nav, start, goals, distractors)]
+
+
+def leg_paths(nav: NavigationMap, start, goals, distractors) -> list[tuple[float, np.ndarray]]:
+    """Length [m] and waypoints (K, 2) of the shortest path of every leg (start -> g1, g1 -> g2,
+    ...), the other cylinders as obstacles and the leg's own end cylinders not counted: the legs
+    an episode file records."""
+    paths, here, prev = [], np.asarray(start[:2], float), None
+    for g in goals:
+        others = tuple(Disc(c.position[0], c.position[1], c.radius) for c in (*goals, *distractors)
+                       if c is not g and c is not prev)
+        paths.append(nav.shortest_path(here, g.position[:2], others))
+        here, prev = np.asarray(g.position[:2], float), g
+    return paths
+
+
+def episode_leg_paths(nav: NavigationMap, episode: Episode) -> list[np.ndarray]:
+    """The waypoints of each leg's shortest path of an episode (empty where a leg has none)."""
+    return [path for _, path in leg_paths(nav, episode.start_position, episode.goals, episode.distractors)]
 
 
 def scene_samplers(scenes_root: str | Path) -> Callable[[str], SceneSampler]:
