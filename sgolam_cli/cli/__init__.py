@@ -1,4 +1,4 @@
-"""The `sgolam` command line: scenes, episodes, eval, leaderboard, show, verify, compare, bench.
+"""The `sgolam` command line: scenes, episodes, eval, leaderboard, show, verify, compare, report, bench.
 
 One module per group of commands (scenes, episodes, runs, bench); each only parses options and
 prints, calling one function of the layers below. Heavy imports happen inside commands so that
@@ -28,6 +28,7 @@ app.command("bench")(bench.bench_command)
 app.command("show")(runs.show_command)
 app.command("verify")(runs.verify_command)
 app.command("compare")(runs.compare_command)
+app.command("report")(runs.report_command)
 
 
 STOPPED_BY = {signal.SIGTERM: TERMINATED, signal.SIGHUP: HUNG_UP}

@@ -1,6 +1,6 @@
 """Commands on runs: `sgolam eval` writes one, `leaderboard` ranks them, `show` replays one
 episode of one, `verify` recomputes all of one from its stored actions, `compare` checks one
-against a reference."""
+against a reference, `report` writes an HTML page about some."""
 
 from __future__ import annotations
 
@@ -213,3 +213,28 @@ def compare_command(
     out.print(render(result, fmt), markup=False, highlight=False, soft_wrap=True)
     if not result.passed:
         raise typer.Exit(REGRESSION)
+
+
+def report_command(
+    run_dirs: list[Path] = typer.Argument(..., help="Run folders written by sgolam eval."),
+    out_path: Path = typer.Option(..., "--out", help="The HTML file to write, e.g. report.html."),
+    root: Path = typer.Option(None, "--root", help="The scenes folder, if it moved (default: each run's)."),
+) -> None:
+    """Write one self-contained HTML report of runs: leaderboard, failures, difficulty plots, episodes.
+
+    No server or network is needed to read it: plots and top-down thumbnails are embedded, videos
+    linked relative to it. For two runs it also holds their paired differences and success flips.
+
+    Example: sgolam report runs/sgolam runs/oracle --out report.html
+    """
+    from sgolam_cli.errors import InputError
+    from sgolam_cli.eval.report_html import build_report
+    from sgolam_cli.eval.run_folder import write_file
+
+    if out_path.is_dir():
+        raise InputError(out_path, "is a folder", fix="give a file name for --out, e.g. report.html")
+    text, notes = build_report(run_dirs, out_path, root)
+    write_file(out_path, text.encode())
+    for note in notes:
+        err.print(f"note: {note}", markup=False, highlight=False, soft_wrap=True)
+    out.print(f"wrote {out_path}", markup=False, highlight=False)

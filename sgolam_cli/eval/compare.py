@@ -238,13 +238,13 @@ def compare_runs(base_dir: Path, new_dir: Path, metrics: Iterable[str] | None = 
 
 # ---- rendering ---------------------------------------------------------------------------------
 
-def _signed(x: float) -> str:
+def signed(x: float) -> str:
     text = f"{x:+.3f}"
     return "+0.000" if text == "-0.000" else text
 
 
-def _interval(m: MetricDiff, sep: str = "..") -> str:
-    return f"{_signed(m.low)}{sep}{_signed(m.high)}"
+def interval_text(m: MetricDiff, sep: str = "..") -> str:
+    return f"{signed(m.low)}{sep}{signed(m.high)}"
 
 
 def _rule(c: Comparison) -> str:
@@ -256,7 +256,7 @@ def verdict_lines(c: Comparison) -> list[str]:
     """Notes on drops that did not count, then a FAIL line per regression, or one PASS line."""
     notes, fails = [], []
     for m in c.overall.metrics:
-        ci = f"95% CI {_interval(m)}"
+        ci = f"95% CI {interval_text(m)}"
         if is_regression(m, c.max_drop):
             fails.append(f"FAIL: {m.name} dropped {-m.diff:.3f} ({ci}), more than --max-drop {c.max_drop:g} "
                          f"and the interval is below 0")
@@ -309,7 +309,7 @@ def render_text(c: Comparison) -> str:
         "",
     ]
     head = ("k", "episodes", "metric", "base", "new", "diff", f"{LEVEL:.0%} CI")
-    rows = [(g.label, str(g.episodes), m.name, f"{m.base:.3f}", f"{m.new:.3f}", _signed(m.diff), _interval(m))
+    rows = [(g.label, str(g.episodes), m.name, f"{m.base:.3f}", f"{m.new:.3f}", signed(m.diff), interval_text(m))
             for g in _groups(c) for m in g.metrics]
     widths = [max(len(r[i]) for r in (head, *rows)) for i in range(len(head))]
     for r in (head, *rows):
@@ -331,8 +331,8 @@ def render_markdown(c: Comparison) -> str:
         f"| k | Episodes | Metric | Base | New | Diff (new - base) | {LEVEL:.0%} CI |",
         "| --- | ---: | --- | ---: | ---: | ---: | --- |",
     ]
-    lines += [f"| {g.label} | {g.episodes} | {m.name} | {m.base:.3f} | {m.new:.3f} | {_signed(m.diff)} | "
-              f"{_interval(m, ' .. ')} |" for g in _groups(c) for m in g.metrics]
+    lines += [f"| {g.label} | {g.episodes} | {m.name} | {m.base:.3f} | {m.new:.3f} | {signed(m.diff)} | "
+              f"{interval_text(m, ' .. ')} |" for g in _groups(c) for m in g.metrics]
     lines += ["", _flips(c, quote="`"), "",
               f"Rule: {_rule(c)} (paired bootstrap, {c.resamples} resamples, seed {c.seed}).", ""]
     for line in verdict:

@@ -36,12 +36,11 @@ def read_run(run_dir: Path) -> pd.DataFrame:
     return df
 
 
-def leaderboard(run_dirs: list[Path], sort: str = "ppl", fmt: str = "text", failures: bool = False) -> str:
-    """The table as text or markdown, metrics in %, best first by the sort metric within each k;
-    with ``failures``, a count column per failure reason after the metrics."""
+def leaderboard_table(run_dirs: list[Path], sort: str = "ppl", failures: bool = False) -> tuple[pd.DataFrame, bool]:
+    """The table's cells as text (metrics in % with their 95 % half-widths; with ``failures``, a
+    count column per failure reason after the metrics), best first by the sort metric within each
+    k, and whether any run is privileged (the table then needs the footnote)."""
     sort = metric_key(sort, "--sort")
-    if fmt not in ("text", "markdown"):
-        raise InputError("--format", f"unknown format {fmt!r}", fix="use text or markdown")
     df = pd.concat([read_run(Path(d)) for d in run_dirs], ignore_index=True)
     df = df.sort_values(["num_goals", sort], ascending=[True, False], kind="stable")
     agents = df["agent"].where(~df["privileged"], df["agent"] + " (privileged)")
@@ -54,6 +53,15 @@ def leaderboard(run_dirs: list[Path], sort: str = "ppl", fmt: str = "text", fail
             counts = df.get(failure_column(reason), pd.Series(float("nan"), index=df.index))
             table[reason] = ["?" if pd.isna(n) else str(int(n)) for n in counts]
     table["Verified"] = df["verified"].map({True: "yes", False: "no"})
+    return table.reset_index(drop=True), bool(df["privileged"].any())
+
+
+def leaderboard(run_dirs: list[Path], sort: str = "ppl", fmt: str = "text", failures: bool = False) -> str:
+    """The table as text or markdown, metrics in %, best first by the sort metric within each k;
+    with ``failures``, a count column per failure reason after the metrics."""
+    if fmt not in ("text", "markdown"):
+        raise InputError("--format", f"unknown format {fmt!r}", fix="use text or markdown")
+    table, privileged = leaderboard_table(run_dirs, sort, failures)
     if fmt == "markdown":
         head = "| " + " | ".join(table.columns) + " |"
         rule = "| " + " | ".join("---" for _ in table.columns) + " |"
@@ -61,6 +69,6 @@ def leaderboard(run_dirs: list[Path], sort: str = "ppl", fmt: str = "text", fail
         text = "\n".join([head, rule, *body])
     else:
         text = table.to_string(index=False)
-    if df["privileged"].any():  # after a blank line, which ends a markdown table
+    if privileged:  # after a blank line, which ends a markdown table
         text += f"\n\n(privileged): {PRIVILEGED_NOTE}"
     return text

@@ -27,7 +27,8 @@ from sgolam_cli.agents.base import is_privileged
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.agent_proxy import Isolation, close_agent, open_agent
 from sgolam_cli.eval.reports import outcome_row
-from sgolam_cli.eval.run_folder import RESULTS_FILE, ResultsLog, is_privileged_run, read_meta, write_file
+from sgolam_cli.eval.run_folder import (RESULTS_FILE, ResultsLog, is_privileged_run, read_meta, recorded_path,
+                                        write_file)
 from sgolam_cli.eval.runner import ACTION_DIGITS, EpisodeOutcome, EpisodeRunner, RunSpec
 from sgolam_cli.task.metrics import METRICS
 from sgolam_cli.world.episodes import Episode, EpisodeSet, load_episodes
@@ -104,11 +105,6 @@ class ShowResult:
     outcome: EpisodeOutcome | None = None
 
 
-def _first_existing(*candidates: str | None) -> Path:
-    paths = [Path(c) for c in candidates if c]
-    return next((p for p in paths if p.exists()), paths[0])
-
-
 def find_row(run_dir: Path, episode_id: str) -> dict[str, Any]:
     """The results line of one episode of a run, with its actions."""
     rows = ResultsLog(Path(run_dir)).rows()
@@ -127,9 +123,8 @@ def find_row(run_dir: Path, episode_id: str) -> dict[str, Any]:
 
 def run_episode_set(meta: dict[str, Any], episodes: Path | None, root: Path | None) -> tuple[EpisodeSet, Path]:
     """The run's episode file (checked against the hash in run.json) and its scenes root."""
-    root = Path(root) if root else _first_existing(meta.get("scenes_root"), meta.get("scenes_root_resolved"))
-    path = Path(episodes) if episodes else _first_existing(meta.get("episodes_file"),
-                                                            meta.get("episodes_file_resolved"))
+    root = recorded_path(meta, "scenes_root", root)
+    path = recorded_path(meta, "episodes_file", episodes)
     episode_set = load_episodes(path, root)
     if meta.get("episodes_sha256") and episode_set.sha256 != meta["episodes_sha256"]:
         raise InputError(path, "is not the episode file of the run (its sha256 differs from run.json's)",

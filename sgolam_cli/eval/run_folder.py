@@ -248,6 +248,18 @@ def read_meta(run_dir: Path, required: tuple[str, ...] = (), fix: str = RERUN) -
     return meta
 
 
+def recorded_path(meta: dict[str, Any], key: str, given: str | Path | None = None) -> Path:
+    """A path run.json records (``episodes_file``, ``scenes_root``): the one given instead, else the
+    recorded one as written or, if that is not there (the run was made in another folder), as
+    resolved then (``<key>_resolved``); the one written when neither exists, for the message."""
+    if given:
+        return Path(given)
+    paths = [Path(c) for c in (meta.get(key), meta.get(f"{key}_resolved")) if c]
+    if not paths:
+        raise InputError(RUN_FILE, f"records no {key}", field=key, fix=RERUN)
+    return next((p for p in paths if p.exists()), paths[0])
+
+
 def is_privileged_run(meta: dict[str, Any]) -> bool:
     """Whether a run's agent took the task's ground truth; runs of an older sgolam, which did
     not record it, read as not privileged."""

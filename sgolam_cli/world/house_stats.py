@@ -42,6 +42,11 @@ class HouseStats:
     mean_geodesic_ratio: float  # over pairs at least MEAN_RATIO_MIN_DISTANCE apart
 
 
+def navigable_area(layout: Layout) -> float:
+    """HM3D's navigable area of a layout [m^2] (the free floor eroded by the agent radius)."""
+    return NavigationMap(layout.free_floor()).area
+
+
 def house_stats(layout: Layout, *, sources: int = 20, targets: int = 50, seed: int = 0) -> HouseStats:
     """The statistics of one layout; the geodesic ratios over sources x targets seeded pairs."""
     nav = NavigationMap(layout.free_floor())
