@@ -1,11 +1,13 @@
 # Set-up and the two jobs of the README. Runs as root on a fresh Debian machine (apt for GL).
 PYTHON ?= python3
 GL_PACKAGES := libegl1 libgl1-mesa-dri libopengl0 libosmesa6
+TEST_PACKAGES := chromium  # the browser test of `sgolam report` (headless; only `make test` needs it)
+PACKAGES ?= $(GL_PACKAGES)
 
 .PHONY: setup system-packages eval test bench
 
 system-packages:
-	@missing=$$(for p in $(GL_PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
+	@missing=$$(for p in $(PACKAGES); do dpkg -s $$p >/dev/null 2>&1 || echo $$p; done); \
 	if [ -n "$$missing" ]; then \
 	  if [ "$$(id -u)" = 0 ]; then apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$missing >/dev/null; \
 	  else echo "missing Debian packages: $$missing (run: sudo apt-get install $$missing)"; exit 1; fi; \
@@ -17,6 +19,7 @@ setup: system-packages
 eval: setup
 	sgolam eval episodes/val.json
 
+test: PACKAGES = $(GL_PACKAGES) $(TEST_PACKAGES)
 test: setup
 	$(PYTHON) -m pytest -q
 

@@ -118,16 +118,16 @@ def leaderboard_section(runs: list[ReportRun]) -> str:
 
 
 def outcome_source(runs: list[ReportRun]) -> str:
-    """Which column the failure bars come from: one name, or per run where they differ."""
+    """Which column of episodes.csv the failure bars come from, per run where the runs differ."""
     columns = {run.outcome_column for run in runs}
     if len(columns) == 1:
-        return columns.pop()
-    return ", ".join(f"{run.outcome_column} for {run.name}" for run in runs)
+        return f"the {columns.pop()} column"
+    return ", ".join(f"the {run.outcome_column} column ({run.name})" for run in runs)
 
 
 def plots_section(runs: list[ReportRun]) -> str:
     source = outcome_source(runs)
-    return (f"<h2>Failure breakdown</h2><p>Counted from the <code>{esc(source)}</code> column of episodes.csv.</p>"
+    return (f"<h2>Failure breakdown</h2><p>Counted from {esc(source)} of episodes.csv.</p>"
             f"<img class=plot alt='failure breakdown' src='{png_uri(failure_bars(runs, source))}'>"
             "<h2>Success and PPL against difficulty</h2>"
             "<p>Difficulty: the episode's geodesic length and geodesic / Euclidean ratio (from the episode file) "

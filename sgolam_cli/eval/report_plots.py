@@ -8,7 +8,7 @@ saved without the Software stamp, so the same runs give the same bytes.
 - Success and PPL against difficulty: episodes put in bins of equal count by each difficulty
   measure (pooled over the runs, so that every run has the same bins); each point is a run's mean
   in a bin, at the bin's mean difficulty, with its 95 % t-interval (``reports.mean_ci``, as in
-  summary.csv).
+  summary.csv), cut to [0, 1].
 """
 
 from __future__ import annotations
@@ -19,6 +19,7 @@ import numpy as np
 import pandas as pd
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.ticker import MaxNLocator
 
 from sgolam_cli.eval.report_data import HOUSE_AREA, SUCCESS, ReportRun
 from sgolam_cli.eval.reports import mean_ci
@@ -54,7 +55,7 @@ def failure_counts(runs: list[ReportRun]) -> pd.DataFrame:
 def failure_bars(runs: list[ReportRun], source: str) -> bytes:
     """Horizontal bars: per outcome, one bar per run, labelled with its count."""
     counts = failure_counts(runs)
-    fig = Figure(figsize=(8, 1.0 + 0.4 * len(counts) * len(runs)), layout="constrained")
+    fig = Figure(figsize=(8, 1.4 + 0.4 * len(counts) * len(runs)), layout="constrained")
     ax = fig.add_subplot()
     if counts.empty:
         ax.text(0.5, 0.5, "no episode failed", ha="center", va="center", transform=ax.transAxes)
@@ -68,8 +69,9 @@ def failure_bars(runs: list[ReportRun], source: str) -> bytes:
         ax.set_yticks(y, [reason.replace("_", " ") for reason in counts.index])
         ax.invert_yaxis()
         ax.set_xlabel("episodes")
-        ax.legend(fontsize=8, loc="lower right")
-    ax.set_title(f"why episodes failed (from the {source} column)", fontsize=10)
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+        fig.legend(loc="outside lower center", ncols=min(len(runs), 3), fontsize=8)
+    ax.set_title(f"why episodes failed (from {source})", fontsize=10)
     return png(fig)
 
 
@@ -114,7 +116,9 @@ def difficulty_plots(runs: list[ReportRun]) -> bytes:
                 x = run.episodes[column].to_numpy(float)
                 keep = np.isfinite(x)
                 mx, my, ci = binned_means(x[keep], run.episodes[metric].to_numpy(float)[keep], edges)
-                ax.errorbar(mx, my, yerr=ci, marker="o", capsize=3, label=run.label)
+                # the metrics are fractions: an interval is cut to [0, 1]
+                below, above = my - np.maximum(my - ci, 0.0), np.minimum(my + ci, 1.0) - my
+                ax.errorbar(mx, my, yerr=[below, above], marker="o", capsize=3, label=run.label)
     drawn = next((ax for ax in axes.flat if ax.lines), None)
     if drawn is not None:
         fig.legend(*drawn.get_legend_handles_labels(), loc="outside lower center", ncols=min(len(runs), 3), fontsize=8)

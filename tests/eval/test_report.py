@@ -51,7 +51,7 @@ def test_the_report_is_one_file_that_needs_no_network_and_is_the_same_twice(repo
     videos = [link for link in links if link.endswith(".mp4")]
     assert len(videos) == 4 and all((report.parent / v).is_file() for v in videos)
     for section in ("Leaderboard", "Failure breakdown", "Success and PPL against difficulty", "Paired differences",
-                    "Episodes", "matplotlib", "from the <code>end_reason</code> column"):
+                    "Episodes", "matplotlib", "Counted from the end_reason column"):
         assert section in text
     again = sgolam("report", *(str(report.parents[1] / "runs" / r) for r in ("oracle", "oracle-again")),
                    "--out", str(report.with_name("again.html")))
