@@ -13,13 +13,14 @@ import base64
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
+from urllib.parse import quote
 
 import cv2
 import numpy as np
 import pandas as pd
 
 from sgolam_cli.errors import InputError
-from sgolam_cli.eval.run_folder import (is_privileged_run, read_episodes, read_meta, recorded_path,
+from sgolam_cli.eval.run_folder import (EPISODES_FILE, is_privileged_run, read_episodes, read_meta, recorded_path,
                                         topdown_name, video_name)
 from sgolam_cli.world.house_stats import navigable_area
 from sgolam_cli.world.scene_store import load_layout
@@ -41,7 +42,7 @@ class ReportRun:
             ``SUCCESS`` for a success) and ``house_area`` (NaN where the scenes are missing).
         outcome_column: the column ``outcome`` came from (``failure`` or ``end_reason``).
         thumbnails: episode id -> a data: URI of its top-down picture, downscaled.
-        pictures, videos: episode id -> the path of its top-down picture, of its video, relative to
+        pictures, videos: episode id -> a link to its top-down picture, to its video, relative to
             the report's folder.
         notes: what the report could not show of this run, and why.
     """
@@ -50,7 +51,6 @@ class ReportRun:
     name: str
     agent: str
     privileged: bool
-    episodes_sha256: str
     episodes: pd.DataFrame
     outcome_column: str
     thumbnails: dict[str, str] = field(default_factory=dict)
@@ -63,14 +63,14 @@ class ReportRun:
         return f"{self.name} ({self.agent}, privileged)" if self.privileged else f"{self.name} ({self.agent})"
 
 
-def outcomes(episodes: pd.DataFrame) -> tuple[pd.Series, str]:
+def outcomes(episodes: pd.DataFrame, source: str | Path = "episodes.csv") -> tuple[pd.Series, str]:
     """Each episode's outcome and the column it came from: the failure reason where the run has a
-    ``failure`` column (empty for a success), else the end reason."""
+    ``failure`` column (empty for a success), else the end reason (source: the file, for errors)."""
     if FAILURE_COLUMN in episodes.columns:
         reason = episodes[FAILURE_COLUMN].fillna("").astype(str).str.strip()
         return reason.where(reason != "", SUCCESS), FAILURE_COLUMN
     if END_COLUMN not in episodes.columns:
-        raise InputError("episodes.csv", f"has neither a {FAILURE_COLUMN} nor an {END_COLUMN} column",
+        raise InputError(source, f"has neither a {FAILURE_COLUMN} nor an {END_COLUMN} column",
                          fix="re-run `sgolam eval` with this version")
     return episodes[END_COLUMN].fillna("").astype(str), END_COLUMN
 
@@ -105,10 +105,9 @@ def read_report_run(run_dir: Path, report_dir: Path, root: Path | None = None,
     run_dir = Path(run_dir)
     meta = read_meta(run_dir)
     episodes = read_episodes(run_dir)
-    outcome, column = outcomes(episodes)
-    episodes = episodes.assign(outcome=outcome)
+    outcome, column = outcomes(episodes, run_dir / EPISODES_FILE)
     run = ReportRun(run_dir, run_dir.name, str(meta.get("agent", run_dir.name)), is_privileged_run(meta),
-                    str(meta.get("episodes_sha256", "")), episodes, column)
+                    episodes.assign(outcome=outcome), column)
     run.episodes[HOUSE_AREA] = _areas(run, meta, root, {} if areas is None else areas)
     for episode_id in run.episodes["episode_id"]:
         picture = run_dir / topdown_name(episode_id)
@@ -124,8 +123,8 @@ def read_report_run(run_dir: Path, report_dir: Path, root: Path | None = None,
 
 
 def _relative(path: Path, start: Path) -> str:
-    """A link from a file in the folder start to path."""
-    return Path(os.path.relpath(path.resolve(), Path(start).resolve())).as_posix()
+    """A link (URL-quoted) from a file in the folder start to path."""
+    return quote(Path(os.path.relpath(path.resolve(), Path(start).resolve())).as_posix())
 
 
 def _areas(run: ReportRun, meta: dict, root: Path | None, known: dict[tuple[str, str], float]) -> np.ndarray:
