@@ -65,10 +65,13 @@ class ReportRun:
 
 def outcomes(episodes: pd.DataFrame, source: str | Path = "episodes.csv") -> tuple[pd.Series, str]:
     """Each episode's outcome and the column it came from: the failure reason where the run has a
-    ``failure`` column (empty for a success), else the end reason (source: the file, for errors)."""
+    ``failure`` column (empty for a success), else the end reason (source: the file, for errors).
+    A failure column with an empty cell for an episode that failed (tables made again from an
+    older sgolam's log, whose lines had no reason) is not used: its end reasons are."""
     if FAILURE_COLUMN in episodes.columns:
         reason = episodes[FAILURE_COLUMN].fillna("").astype(str).str.strip()
-        return reason.where(reason != "", SUCCESS), FAILURE_COLUMN
+        if not ((reason == "") & (episodes["success"] < 1)).any():
+            return reason.where(reason != "", SUCCESS), FAILURE_COLUMN
     if END_COLUMN not in episodes.columns:
         raise InputError(source, f"has neither a {FAILURE_COLUMN} nor an {END_COLUMN} column",
                          fix="re-run `sgolam eval` with this version")

@@ -51,7 +51,7 @@ def test_the_report_is_one_file_that_needs_no_network_and_is_the_same_twice(repo
     videos = [link for link in links if link.endswith(".mp4")]
     assert len(videos) == 4 and all((report.parent / v).is_file() for v in videos)
     for section in ("Leaderboard", "Failure breakdown", "Success and PPL against difficulty", "Paired differences",
-                    "Episodes", "matplotlib", "Counted from the end_reason column"):
+                    "Episodes", "matplotlib", "Counted from the failure column"):
         assert section in text
     again = sgolam("report", *(str(report.parents[1] / "runs" / r) for r in ("oracle", "oracle-again")),
                    "--out", str(report.with_name("again.html")))
@@ -68,12 +68,14 @@ def test_a_folder_that_is_not_a_run_is_one_line_of_bad_input(tmp_path):
 
 
 def test_outcomes_come_from_the_failure_column_where_a_run_has_one():
-    ended = pd.DataFrame({"end_reason": ["success", "max_steps", "wrong_found"]})
+    ended = pd.DataFrame({"success": [1, 0, 0], "end_reason": ["success", "max_steps", "wrong_found"]})
     assert outcomes(ended)[0].tolist() == ["success", "max_steps", "wrong_found"]
     assert outcomes(ended)[1] == "end_reason"
-    classified = ended.assign(failure=[np.nan, "stuck", "wrong_found"])  # empty for a success
+    classified = ended.assign(failure=["", "stuck", "wrong_found"])  # empty for a success
     assert outcomes(classified)[0].tolist() == ["success", "stuck", "wrong_found"]
     assert outcomes(classified)[1] == "failure"
+    unknown = ended.assign(failure=["", "", "wrong_found"])  # a failed episode without its reason
+    assert outcomes(unknown)[1] == "end_reason"
 
 
 def test_difficulty_bins_hold_equal_counts_and_need_two_distinct_values():
