@@ -83,6 +83,16 @@ def test_missing_and_broken_files(tmp_path):
         load_config(broken)
 
 
+def test_per_colour_lists_need_one_value_per_colour_in_range():
+    config = config_from_dict({"goals": {"colour_epsilon": [0.1] * 8}})
+    assert config.goals.colour_epsilon == (0.1,) * 8 and config.goals.colour_min_component == ()
+    with pytest.raises(InputError, match=r"goals.colour_epsilon: expected a list of 8 values.*red, green"):
+        config_from_dict({"goals": {"colour_epsilon": [0.1] * 3}}, "mine.toml")
+    with pytest.raises(InputError, match=r"goals.colour_min_component\[2\]: value 0 out of range"):
+        config_from_dict({"goals": {"colour_min_component": [10, 10, 0, 10, 10, 10, 50, 50]}}, "mine.toml")
+    assert load_config("paper").goals.colour_epsilon[3:5] == (0.5, 0.5)  # the entry's cyan and pink
+
+
 def test_to_dict_round_trips():
     config = load_config("paper")
     assert config_from_dict(config.to_dict()) == config

@@ -84,6 +84,21 @@ def test_large_epsilon_picks_the_nearest_colour():
     assert set(found) == {RED}
 
 
+def test_each_colour_can_have_its_own_epsilon_and_delta():
+    # The entry's rule for shaded goals: wide for magenta, strict for white, small red blobs kept.
+    epsilon = [0.1, 0.1, 0.1, 0.5, 0.5, 0.1, 0.0001, 0.0001]
+    delta = [10, 10, 10, 10, 10, 10, 50, 50]
+    rgb, _ = scene([(0, 0, 4, 4, 2.0, (255, 0, 0)),            # 16 px of red: kept (delta 10)
+                    (50, 50, 10, 10, 2.0, (180, 60, 180)),     # 0.34 from magenta: inside 0.5
+                    (100, 100, 10, 10, 2.0, (60, 60, 180)),    # 0.33 from blue: outside 0.1
+                    (150, 150, 5, 5, 2.0, (255, 255, 255))])   # 25 px of white: under its 50
+    found = ColourMatcher(CATEGORY_RGB, epsilon, delta).detect(rgb)
+    assert set(found) == {RED, 4}
+    assert ColourMatcher(CATEGORY_RGB, 0.1, 10).detect(rgb).keys() == {RED, 7}
+    with pytest.raises(ValueError, match="one value or 8"):
+        ColourMatcher(CATEGORY_RGB, [0.1] * 7, 10)
+
+
 def test_lit_walls_never_match_but_black_and_white_do():
     rgb, _ = scene([(0, 0, 20, 20, 2.0, (0, 0, 0)), (50, 50, 20, 20, 2.0, (255, 255, 255)),
                     (100, 100, 20, 20, 2.0, (254, 254, 254)), (150, 150, 20, 20, 2.0, (1, 0, 0))])
@@ -114,3 +129,61 @@ def test_estimate_is_the_mean_of_distinct_cells():
     assert (x, y) == (pytest.approx(2.0), pytest.approx(1.0))  # two cells, not weighted by hits
     assert goal_map.grid.shape == (550, 550, 8)
     assert goal_map.estimate(BLUE) is None
+
+
+def test_goal_points_outside_the_height_band_do_not_count():
+    # The entry's band: 0.08 m to the 0.88 m camera. Rows 20-40 at 2 m are 1.8-2.1 m up (a lamp).
+    goals = localizer()
+    rgb, depth = scene([(20, 118, 20, 20, 2.0, (255, 0, 0))])
+    goals.observe(rgb, depth, Pose(0.0, 0.0, 0.0), current_goal=RED)
+    assert not goals.goal_map.localized(RED)
+    rgb, depth = scene([(150, 118, 40, 20, 2.0, (255, 0, 0))])  # 0.1-0.6 m up
+    goals.observe(rgb, depth, Pose(0.0, 0.0, 0.0), current_goal=RED)
+    assert goals.goal_map.localized(RED)
+
+
+def shaped(**overrides) -> GoalLocalizer:
+    return localizer(**{"min_height": 0.0, "max_height": 1.1, "shape_check": True, "max_width": 0.45, **overrides})
+
+
+def test_the_shape_check_vetoes_a_region_that_reaches_above_a_goal():
+    # One region from 1.8 m down to the floor at 2 m (a window sill and the wall below): no goal,
+    # and its cells stay vetoed when a goal-sized part of it is seen again later.
+    goals = shaped()
+    rgb, depth = scene([(30, 118, 200, 20, 2.0, (255, 0, 0))])
+    goals.observe(rgb, depth, Pose(0.0, 0.0, 0.0), current_goal=RED)
+    assert not goals.goal_map.localized(RED)
+    rgb, depth = scene([(150, 118, 40, 20, 2.0, (255, 0, 0))])
+    goals.observe(rgb, depth, Pose(0.0, 0.0, 0.0), current_goal=RED)
+    assert not goals.goal_map.localized(RED)
+    rgb, depth = scene([(150, 30, 40, 20, 2.0, (255, 0, 0))])  # elsewhere: a real goal
+    goals.observe(rgb, depth, Pose(0.0, 0.0, 0.0), current_goal=RED)
+    assert goals.goal_map.localized(RED)
+
+
+def test_the_shape_check_vetoes_a_region_wider_than_a_goal():
+    goals = shaped()
+    rgb, depth = scene([(150, 80, 40, 100, 2.0, (0, 0, 255))])  # 100 px at 2 m: 1.3 m wide (a sofa)
+    goals.observe(rgb, depth, Pose(0.0, 0.0, 0.0), current_goal=BLUE)
+    assert not goals.goal_map.localized(BLUE)
+    rgb, depth = scene([(150, 118, 40, 20, 2.0, (0, 0, 255))])  # 20 px: 0.26 m, a cylinder's width
+    assert localizer_maps(shaped(), rgb, depth, BLUE)
+    assert not localizer_maps(shaped(max_width=0.2), rgb, depth, BLUE)
+
+
+def localizer_maps(goals: GoalLocalizer, rgb: np.ndarray, depth: np.ndarray, category: int) -> bool:
+    goals.observe(rgb, depth, Pose(0.0, 0.0, 0.0), current_goal=category)
+    return goals.goal_map.localized(category)
+
+
+def test_the_cluster_estimate_ignores_a_stray_cluster_that_pulls_the_mean_away():
+    mean, cluster = GoalMap(FRAME, 8, "mean"), GoalMap(FRAME, 8, "cluster")
+    goal = np.meshgrid(np.linspace(1.85, 2.15, 7), np.linspace(-0.15, 0.15, 7))
+    stray = (np.array([6.0, 6.1]), np.array([4.0, 4.0]))
+    for goal_map in (mean, cluster):
+        goal_map.add(RED, goal[0].ravel(), goal[1].ravel())
+        goal_map.add(RED, *stray)
+    assert cluster.estimate(RED) == pytest.approx((2.0, 0.0), abs=0.05)
+    assert mean.estimate(RED)[0] > 2.1  # the paper's mean is pulled towards the stray cells
+    cluster.veto(RED, goal[0].ravel(), goal[1].ravel())
+    assert cluster.estimate(RED) == pytest.approx((6.05, 4.0), abs=0.1)

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from sgolam_cli.categories import COLOURS
 from sgolam_cli.errors import InputError
 from sgolam_cli.user_files import MAX_CONFIG_BYTES, read_text_capped
 
@@ -23,6 +24,7 @@ NAMED_CONFIGS = ("paper", "default")
 OCCUPANCY_UPDATES = ("sticky", "logodds")
 PLANNERS = ("dstar_lite", "astar", "dijkstra")
 FRONTIER_RULES = ("largest", "nearest", "utility")
+GOAL_ESTIMATES = ("mean", "cluster")
 
 
 @dataclass(frozen=True)
@@ -71,11 +73,30 @@ class GoalConfig:
         epsilon: a pixel matches colour c when ||I - c|| < epsilon, both on [0, 1] RGB.
         min_component: delta, the smallest 8-connected matching region kept [px].
         cache_all_colours: map every colour seen (the paper); False maps only the current goal.
+        colour_epsilon: one epsilon per colour in category order (red, green, blue, cyan,
+            magenta, yellow, black, white), as the entry thresholded Habitat's shaded goals;
+            empty: epsilon for all.
+        colour_min_component: one delta per colour in that order; empty: min_component for all.
+        min_height, max_height: only goal pixels whose points lie between these heights count
+            [m above the floor] (the entry: 0.8 m below the 0.88 m camera up to it).
+        shape_check: a colour region counts only if it looks like a goal cylinder as a whole:
+            all of it within the height band and no wider than max_width; the cells of a region
+            that fails are vetoed for that colour (not in the entry).
+        max_width: the largest horizontal extent of a goal region [m] (a cylinder: 0.3 across,
+            0.15 deep).
+        estimate: "mean" of a colour's cells (the paper) or of its largest "cluster" of cells.
     """
 
     epsilon: float = 0.001
     min_component: int = 50
     cache_all_colours: bool = True
+    colour_epsilon: tuple[float, ...] = ()
+    colour_min_component: tuple[int, ...] = ()
+    min_height: float = 0.08
+    max_height: float = 0.88
+    shape_check: bool = False
+    max_width: float = 0.45
+    estimate: str = "mean"
 
 
 @dataclass(frozen=True)
@@ -192,6 +213,9 @@ _RANGES: dict[str, tuple[float | None, float | None, bool]] = {
     "mapping.logodds_limit": (0.0, None, False),
     "goals.epsilon": (0.0, 0.5, False),
     "goals.min_component": (1, None, True),
+    "goals.min_height": (0.0, None, True),
+    "goals.max_height": (0.0, None, False),
+    "goals.max_width": (0.0, None, False),
     "planner.downsample": (1, 8, True),
     "planner.obstacle_inflation": (0.0, None, True),
     "planner.unknown_cost": (1.0, None, True),
@@ -216,6 +240,7 @@ _CHOICES: dict[str, tuple[str, ...]] = {
     "mapping.occupancy_update": OCCUPANCY_UPDATES,
     "planner.planner": PLANNERS,
     "policy.frontier_rule": FRONTIER_RULES,
+    "goals.estimate": GOAL_ESTIMATES,
 }
 
 
@@ -253,11 +278,28 @@ def _section_from_table(cls: type, section: str, table: dict[str, Any], source: 
         if key not in fields:
             raise InputError(source, f"unknown key '{key}'", field=dotted,
                              fix=f"use one of: {', '.join(fields)}")
-        values[key] = _checked_value(dotted, value, type(getattr(defaults, key)), source)
+        default = getattr(defaults, key)
+        if isinstance(default, tuple):
+            values[key] = _checked_per_colour(dotted, value, fields[key].type, source)
+        else:
+            values[key] = _checked_value(dotted, value, type(default), source)
     return cls(**values)
 
 
-def _checked_value(dotted: str, value: Any, kind: type, source: str) -> Any:
+def _checked_per_colour(dotted: str, value: Any, annotation: str, source: str) -> tuple:
+    """A list of one value per colour (or empty), each checked like a scalar key of the range
+    of the key it refines (colour_epsilon like epsilon)."""
+    fix = f"give {len(COLOURS)} values in the order {', '.join(COLOURS)}, or []"
+    if not isinstance(value, (list, tuple)) or len(value) not in (0, len(COLOURS)):
+        raise InputError(source, f"expected a list of {len(COLOURS)} values, got {value!r}", field=dotted, fix=fix)
+    kind = float if "float" in annotation else int
+    scalar = dotted.replace("colour_", "")
+    return tuple(_checked_value(f"{dotted}[{i}]", item, kind, source, rule=scalar) for i, item in enumerate(value))
+
+
+def _checked_value(dotted: str, value: Any, kind: type, source: str, rule: str | None = None) -> Any:
+    """Checks a value's type, and its choices and range: those of the key `rule` (default: dotted)."""
+    rule = rule or dotted
     # bool is a subclass of int in Python, so test it first and strictly.
     if kind is bool:
         ok = isinstance(value, bool)
@@ -271,11 +313,11 @@ def _checked_value(dotted: str, value: Any, kind: type, source: str) -> Any:
     if not ok:
         raise InputError(source, f"expected {kind.__name__}, got {value!r}", field=dotted,
                          fix=f"give a {kind.__name__} value")
-    if dotted in _CHOICES and value not in _CHOICES[dotted]:
+    if rule in _CHOICES and value not in _CHOICES[rule]:
         raise InputError(source, f"unknown value {value!r}", field=dotted,
-                         fix=f"use one of: {', '.join(_CHOICES[dotted])}")
-    if dotted in _RANGES:
-        low, high, low_inclusive = _RANGES[dotted]
+                         fix=f"use one of: {', '.join(_CHOICES[rule])}")
+    if rule in _RANGES:
+        low, high, low_inclusive = _RANGES[rule]
         too_low = low is not None and (value < low if low_inclusive else value <= low)
         too_high = high is not None and value > high
         if too_low or too_high:
@@ -295,6 +337,9 @@ def _check_consistency(config: SGoLAMConfig, source: str) -> None:
         raise InputError(source, f"floor_max_height {mapping.floor_max_height} is above "
                          f"obstacle_min_height {mapping.obstacle_min_height}",
                          field="mapping.floor_max_height", fix="keep the floor below the obstacle band")
+    if config.goals.min_height >= config.goals.max_height:
+        raise InputError(source, f"min_height {config.goals.min_height} is not below max_height "
+                         f"{config.goals.max_height}", field="goals.min_height", fix="make the goal height band non-empty")
     if mapping.map_size % config.planner.downsample:
         raise InputError(source, f"map_size {mapping.map_size} is not a multiple of "
                          f"downsample {config.planner.downsample}", field="mapping.map_size",

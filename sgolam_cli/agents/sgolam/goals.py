@@ -15,6 +15,7 @@ computed only for those few candidate pixels.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterable, Sequence
 
 import cv2
@@ -30,24 +31,27 @@ class ColourMatcher:
 
     Args:
         colours: (n, 3) colours on 0..255, n <= 8 (one bit each in a uint8 table).
-        epsilon: match radius on [0, 1] RGB.
-        min_component: delta, smallest kept 8-connected region [px].
+        epsilon: match radius on [0, 1] RGB, one for all colours or one per colour (the entry
+            thresholded Habitat's shaded goals per colour).
+        min_component: delta, smallest kept 8-connected region [px], one or one per colour.
     """
 
-    def __init__(self, colours: Sequence[Sequence[int]], epsilon: float, min_component: int):
+    def __init__(self, colours: Sequence[Sequence[int]], epsilon: float | Sequence[float],
+                 min_component: int | Sequence[int]):
         self.colours = np.asarray(colours, np.int32).reshape(-1, 3)
-        if len(self.colours) > 8:
-            raise ValueError(f"at most 8 colours fit a uint8 bit table, got {len(self.colours)}")
-        self.min_component = min_component
-        self._radius_sq = (epsilon * 255.0) ** 2  # the same test on 0..255 values
+        count = len(self.colours)
+        if count > 8:
+            raise ValueError(f"at most 8 colours fit a uint8 bit table, got {count}")
+        self.min_components = _per_colour(min_component, count, "min_component").astype(np.int64)
+        self._radius_sq = (_per_colour(epsilon, count, "epsilon") * 255.0) ** 2  # the same test on 0..255
         values = np.arange(256)[:, None]
         table = np.zeros((256, 1, 3), np.uint8)
         for k, colour in enumerate(self.colours):
-            table[:, 0, :] |= (np.abs(values - colour) ** 2 < self._radius_sq).astype(np.uint8) << k
+            table[:, 0, :] |= (np.abs(values - colour) ** 2 < self._radius_sq[k]).astype(np.uint8) << k
         self._channel_table = table
         # Values are integers: under one level of radius, matching every channel is matching
         # exactly, so the table alone decides (the paper's epsilon = 0.001 is 0.255 levels).
-        self._exact_per_channel = self._radius_sq < 1.0
+        self._exact_per_channel = bool(np.all(self._radius_sq < 1.0))
 
     def detect(self, rgb: np.ndarray, categories: Iterable[int] | None = None) -> dict[int, tuple[np.ndarray, np.ndarray]]:
         """Returns {category: (pixel rows, pixel cols)} of kept matches.
@@ -56,6 +60,12 @@ class ColourMatcher:
             rgb: (H, W, 3) uint8 image.
             categories: only these colour indices (all when None).
         """
+        return {k: (np.concatenate([rows for rows, _ in parts]), np.concatenate([cols for _, cols in parts]))
+                for k, parts in self.detect_components(rgb, categories).items()}
+
+    def detect_components(self, rgb: np.ndarray,
+                          categories: Iterable[int] | None = None) -> dict[int, list[tuple[np.ndarray, np.ndarray]]]:
+        """Returns {category: [(pixel rows, pixel cols) of each kept 8-connected region]}."""
         red, green, blue = cv2.split(cv2.LUT(np.ascontiguousarray(rgb), self._channel_table))
         bits = cv2.bitwise_and(cv2.bitwise_and(red, green), blue)
         if categories is not None:
@@ -72,8 +82,8 @@ class ColourMatcher:
         found = {}
         for k in np.unique(best[best >= 0]):
             pick = best == k
-            kept = self._large_components(candidate_rows[pick], candidate_cols[pick])
-            if kept is not None:
+            kept = self._large_components(candidate_rows[pick], candidate_cols[pick], self.min_components[k])
+            if kept:
                 found[int(k)] = kept
         return found
 
@@ -87,23 +97,34 @@ class ColourMatcher:
                 continue
             distance = np.full(len(values), np.inf)
             distance[maybe] = ((values[maybe] - self.colours[k]) ** 2).sum(axis=1)
-            better = (distance < self._radius_sq) & (distance < best_distance)
+            better = (distance < self._radius_sq[k]) & (distance < best_distance)
             best[better] = k
             best_distance[better] = distance[better]
         return best
 
-    def _large_components(self, rows: np.ndarray, cols: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
-        if rows.size < self.min_component:
-            return None
+    @staticmethod
+    def _large_components(rows: np.ndarray, cols: np.ndarray, min_component: int) -> list[tuple[np.ndarray, np.ndarray]]:
+        if rows.size < min_component:
+            return []
         # Label only the bounding box of this colour's pixels: components cannot leave it.
         r0, c0 = rows.min(), cols.min()
         mask = np.zeros((rows.max() - r0 + 1, cols.max() - c0 + 1), np.uint8)
         mask[rows - r0, cols - c0] = 1
         _, labels, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
-        keep = stats[:, cv2.CC_STAT_AREA] >= self.min_component
-        keep[0] = False  # label 0 is the background
-        kept = keep[labels[rows - r0, cols - c0]]
-        return (rows[kept], cols[kept]) if kept.any() else None
+        keep = np.flatnonzero(stats[:, cv2.CC_STAT_AREA] >= min_component)
+        keep = keep[keep > 0]  # label 0 is the background
+        if keep.size == 0:
+            return []
+        label = labels[rows - r0, cols - c0]
+        return [(rows[label == k], cols[label == k]) for k in keep]
+
+
+def _per_colour(value: float | Sequence[float], count: int, name: str) -> np.ndarray:
+    """Returns one value per colour: a scalar for all, or a sequence of exactly count."""
+    values = np.broadcast_to(np.asarray(value, np.float64), (count,)) if np.ndim(value) == 0 else np.asarray(value, np.float64)
+    if values.shape != (count,):
+        raise ValueError(f"{name}: one value or {count} (one per colour), got {len(values)}")
+    return values
 
 
 class GoalMap:
@@ -112,14 +133,19 @@ class GoalMap:
     Args:
         frame: the occupancy map's frame (the same cells).
         categories: n, the number of colours.
+        estimate: "mean" (the paper: the mean of a colour's cells) or "cluster" (the mean of its
+            largest cluster of cells, so a stray detection elsewhere does not pull it away).
     """
 
-    def __init__(self, frame: MapFrame, categories: int):
+    def __init__(self, frame: MapFrame, categories: int, estimate: str = "mean"):
         self.frame = frame
+        self._rule = estimate
         # Channel-first storage keeps one colour's cells contiguous; `grid` shows it as M x M x n.
         self._cells = np.zeros((categories, frame.size, frame.size), bool)
+        self._vetoed = np.zeros((categories, frame.size, frame.size), bool)  # cells of rejected regions
         self._sums = np.zeros((categories, 2))  # sum of (row, col) over non-zero cells
         self._counts = np.zeros(categories, np.int64)
+        self._estimates: dict[int, tuple[float, float]] = {}  # cached until the channel changes
 
     @property
     def grid(self) -> np.ndarray:
@@ -127,34 +153,70 @@ class GoalMap:
         return np.moveaxis(self._cells, 0, -1)
 
     def add(self, category: int, x: np.ndarray, y: np.ndarray) -> None:
-        """Marks the cells holding start-frame points (x, y) [m] for a colour."""
+        """Marks the cells holding start-frame points (x, y) [m] for a colour (not vetoed ones)."""
+        flat = self._flat_cells(x, y)
+        channel = self._cells[category].reshape(-1)
+        new = flat[~channel[flat] & ~self._vetoed[category].reshape(-1)[flat]]
+        if new.size:
+            channel[new] = True
+            self._count(category, new, +1)
+
+    def veto(self, category: int, x: np.ndarray, y: np.ndarray) -> None:
+        """Clears the cells holding points (x, y) [m] of a region that is not the goal, for good."""
+        flat = self._flat_cells(x, y)
+        self._vetoed[category].reshape(-1)[flat] = True
+        channel = self._cells[category].reshape(-1)
+        held = flat[channel[flat]]
+        if held.size:
+            channel[held] = False
+            self._count(category, held, -1)
+
+    def _flat_cells(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
         rows, cols = self.frame.to_index(x, y)
         inside = self.frame.inside(rows, cols)
-        flat = np.unique(rows[inside] * self.frame.size + cols[inside])
-        channel = self._cells[category].reshape(-1)
-        new = flat[~channel[flat]]
-        if new.size == 0:
-            return
-        channel[new] = True
-        self._sums[category] += (np.sum(new // self.frame.size), np.sum(new % self.frame.size))
-        self._counts[category] += new.size
+        return np.unique(rows[inside] * self.frame.size + cols[inside])
+
+    def _count(self, category: int, flat: np.ndarray, sign: int) -> None:
+        self._sums[category] += sign * np.array((np.sum(flat // self.frame.size), np.sum(flat % self.frame.size)))
+        self._counts[category] += sign * flat.size
+        self._estimates.pop(category, None)
 
     def localized(self, category: int) -> bool:
         """Returns whether any cell holds this colour."""
         return bool(self._counts[category])
 
     def estimate(self, category: int) -> tuple[float, float] | None:
-        """Returns the start-frame (x, y) [m] of the mean non-zero cell, or None if none."""
+        """Returns the start-frame (x, y) [m] of the goal by the estimate rule, or None if none."""
         count = self._counts[category]
         if not count:
             return None
-        row, col = self._sums[category] / count
-        x, y = self.frame.to_world(row, col)
-        return float(x), float(y)
+        if category not in self._estimates:
+            row, col = self._sums[category] / count if self._rule == "mean" else self._largest_cluster_mean(category)
+            x, y = self.frame.to_world(row, col)
+            self._estimates[category] = (float(x), float(y))
+        return self._estimates[category]
+
+    def _largest_cluster_mean(self, category: int) -> tuple[float, float]:
+        rows, cols = np.nonzero(self._cells[category])
+        r0, c0 = rows.min(), cols.min()
+        mask = np.zeros((rows.max() - r0 + 1, cols.max() - c0 + 1), np.uint8)
+        mask[rows - r0, cols - c0] = 1
+        # Cells of one cylinder's surface lie within its 0.3 m; joined across gaps of two cells.
+        joined = cv2.dilate(mask, np.ones((5, 5), np.uint8))
+        _, labels, stats, _ = cv2.connectedComponentsWithStats(joined, connectivity=8)
+        label = labels[rows - r0, cols - c0]
+        sizes = np.bincount(label, minlength=len(stats))
+        pick = label == int(np.argmax(sizes))  # ties: the lowest label, a fixed scan order
+        return float(rows[pick].mean()), float(cols[pick].mean())
 
 
 class GoalLocalizer:
     """Detects colours in RGB, back-projects them with depth and caches them in a GoalMap.
+
+    Only points between goals.min_height and goals.max_height count (the entry projected goal
+    pixels from 0.8 m below the camera to its height). With goals.shape_check, a colour region
+    must also look like a goal cylinder as a whole: a region that reaches outside that band or
+    spreads wider than goals.max_width is no goal, and its cells are vetoed for that colour.
 
     Args:
         config: the goals section of the configuration.
@@ -167,19 +229,34 @@ class GoalLocalizer:
                  colours: Sequence[Sequence[int]]):
         self.config = config
         self.camera = camera
-        self.matcher = ColourMatcher(colours, config.epsilon, config.min_component)
-        self.goal_map = GoalMap(frame, len(colours))
+        self.matcher = ColourMatcher(colours, config.colour_epsilon or config.epsilon,
+                                     config.colour_min_component or config.min_component)
+        self.goal_map = GoalMap(frame, len(colours), config.estimate)
         self._right = camera.right_per_depth
+        self._up = camera.up_per_depth
 
     def observe(self, rgb: np.ndarray, depth: np.ndarray, pose: Pose, current_goal: int) -> None:
         """Adds one RGB-D frame taken at pose; maps every colour, or only current_goal."""
-        only = None if self.config.cache_all_colours else (current_goal,)
-        for category, (rows, cols) in self.matcher.detect(rgb, only).items():
-            z = depth[rows, cols]
-            # No return or no depth: the pixel's colour is real but its place is not.
-            valid = self.camera.valid(z)
-            if not valid.any():
-                continue
-            z = z[valid].astype(np.float64)
-            x, y = pose.to_start_frame(z, -self._right[cols[valid]] * z)
-            self.goal_map.add(category, x, y)
+        config = self.config
+        only = None if config.cache_all_colours else (current_goal,)
+        for category, regions in self.matcher.detect_components(rgb, only).items():
+            for rows, cols in regions:
+                z = depth[rows, cols]
+                # No return or no depth: the pixel's colour is real but its place is not.
+                valid = self.camera.valid(z)
+                if not valid.any():
+                    continue
+                rows, cols, z = rows[valid], cols[valid], z[valid].astype(np.float64)
+                height = self.camera.camera_height + self._up[rows] * z
+                forward, left = z, -self._right[cols] * z
+                in_band = (height >= config.min_height) & (height <= config.max_height)
+                if config.shape_check and not (in_band.all() and _spread(forward, left) <= config.max_width):
+                    self.goal_map.veto(category, *pose.to_start_frame(forward, left))
+                    continue
+                if in_band.any():
+                    self.goal_map.add(category, *pose.to_start_frame(forward[in_band], left[in_band]))
+
+
+def _spread(forward: np.ndarray, left: np.ndarray) -> float:
+    """Returns the largest horizontal extent [m] of points: the diagonal of their box."""
+    return float(math.hypot(np.ptp(forward), np.ptp(left)))
