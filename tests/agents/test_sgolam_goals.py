@@ -187,3 +187,18 @@ def test_the_cluster_estimate_ignores_a_stray_cluster_that_pulls_the_mean_away()
     assert mean.estimate(RED)[0] > 2.1  # the paper's mean is pulled towards the stray cells
     cluster.veto(RED, goal[0].ravel(), goal[1].ravel())
     assert cluster.estimate(RED) == pytest.approx((6.05, 4.0), abs=0.1)
+
+
+def test_the_shape_check_leaves_out_legs_and_low_boxes_without_vetoing_them():
+    # 4 px at 2 m is 5 cm across: a table leg. Rows 150-190 top out at 0.6 m: a cabinet, when
+    # goals must reach 0.9 m. Neither is mapped, and neither vetoes the cells for later.
+    leg = scene([(150, 118, 40, 4, 2.0, (255, 255, 255))])
+    assert not localizer_maps(shaped(min_width=0.1), *leg, 7)
+    assert localizer_maps(shaped(min_width=0.0), *leg, 7)
+    low = scene([(150, 118, 40, 20, 2.0, (255, 255, 255))])
+    goals = shaped(min_top_height=0.9)
+    assert not localizer_maps(goals, *low, 7)
+    goal = scene([(118, 118, 72, 20, 2.0, (255, 255, 255))])  # rows 118-190 at 2 m: 1.0 m down to 0.08 m
+    assert localizer_maps(goals, *goal, 7)
+    tall = scene([(80, 118, 110, 20, 2.0, (255, 255, 255))])  # rows 80-190: 1.5 m, above the goal's 1.1
+    assert not localizer_maps(shaped(), *tall, 7)

@@ -84,6 +84,9 @@ class GoalConfig:
             that fails are vetoed for that colour (not in the entry).
         max_width: the largest horizontal extent of a goal region [m] (a cylinder: 0.3 across,
             0.15 deep).
+        min_width: with shape_check, narrower regions are left out, not vetoed [m].
+        min_top_height: with shape_check, a region whose top is in the image (below its first
+            row) must reach this high, or it is left out [m] (a goal's top is at 1 m).
         estimate: "mean" of a colour's cells (the paper) or of its largest "cluster" of cells.
     """
 
@@ -96,6 +99,8 @@ class GoalConfig:
     max_height: float = 0.88
     shape_check: bool = False
     max_width: float = 0.45
+    min_width: float = 0.0
+    min_top_height: float = 0.0
     estimate: str = "mean"
 
 
@@ -216,6 +221,8 @@ _RANGES: dict[str, tuple[float | None, float | None, bool]] = {
     "goals.min_height": (0.0, None, True),
     "goals.max_height": (0.0, None, False),
     "goals.max_width": (0.0, None, False),
+    "goals.min_width": (0.0, None, True),
+    "goals.min_top_height": (0.0, None, True),
     "planner.downsample": (1, 8, True),
     "planner.obstacle_inflation": (0.0, None, True),
     "planner.unknown_cost": (1.0, None, True),
@@ -340,6 +347,9 @@ def _check_consistency(config: SGoLAMConfig, source: str) -> None:
     if config.goals.min_height >= config.goals.max_height:
         raise InputError(source, f"min_height {config.goals.min_height} is not below max_height "
                          f"{config.goals.max_height}", field="goals.min_height", fix="make the goal height band non-empty")
+    if config.goals.min_width >= config.goals.max_width:
+        raise InputError(source, f"min_width {config.goals.min_width} is not below max_width {config.goals.max_width}",
+                         field="goals.min_width", fix="make the goal width range non-empty")
     if mapping.map_size % config.planner.downsample:
         raise InputError(source, f"map_size {mapping.map_size} is not a multiple of "
                          f"downsample {config.planner.downsample}", field="mapping.map_size",

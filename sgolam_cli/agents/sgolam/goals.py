@@ -216,7 +216,9 @@ class GoalLocalizer:
     Only points between goals.min_height and goals.max_height count (the entry projected goal
     pixels from 0.8 m below the camera to its height). With goals.shape_check, a colour region
     must also look like a goal cylinder as a whole: a region that reaches outside that band or
-    spreads wider than goals.max_width is no goal, and its cells are vetoed for that colour.
+    spreads wider than goals.max_width is no goal, and its cells are vetoed for that colour; one
+    narrower than goals.min_width (a table leg, an edge), or whose top is in view but below
+    goals.min_top_height (a white cabinet), is left out.
 
     Args:
         config: the goals section of the configuration.
@@ -250,9 +252,15 @@ class GoalLocalizer:
                 height = self.camera.camera_height + self._up[rows] * z
                 forward, left = z, -self._right[cols] * z
                 in_band = (height >= config.min_height) & (height <= config.max_height)
-                if config.shape_check and not (in_band.all() and _spread(forward, left) <= config.max_width):
-                    self.goal_map.veto(category, *pose.to_start_frame(forward, left))
-                    continue
+                if config.shape_check:
+                    spread = _spread(forward, left)
+                    if not in_band.all() or spread > config.max_width:
+                        self.goal_map.veto(category, *pose.to_start_frame(forward, left))
+                        continue
+                    if spread < config.min_width:
+                        continue  # a leg or an edge, or a goal seen through a slit: no evidence either way
+                    if height.max() < config.min_top_height and rows.min() > 0:
+                        continue  # its top is in view and too low: a box (an occluded goal would be rare)
                 if in_band.any():
                     self.goal_map.add(category, *pose.to_start_frame(forward[in_band], left[in_band]))
 
