@@ -375,3 +375,22 @@ def test_long_flip_lists_are_cut(tmp_path):
     assert ("Success flips: 0 gained, 30 lost (m-0000, m-0001, m-0002, m-0003, m-0004, m-0005, m-0006, m-0007 "
             "and 22 more)") in text
     assert "FAIL: Success dropped 1.000 (95% CI -1.000..-1.000)" in text
+
+
+def test_same_seeds_pairs_another_episode_file_of_the_same_seeds(tmp_path):
+    # The realism ablation: the same generator seed on regenerated scenes gives another file.
+    episodes = base_episodes()
+    base = write_run(tmp_path / "base", episodes)
+    other = write_run(tmp_path / "other", worse(episodes), sha="cd" * 32)
+    for folder, seeds in ((base, list(range(60))), (other, list(range(60)))):
+        meta = json.loads((folder / "run.json").read_text())
+        (folder / "run.json").write_text(json.dumps({**meta, "seeds": seeds, "episodes_file": f"{folder.name}.json"}))
+    with pytest.raises(InputError, match="different episode files"):
+        compare_runs(base, other)
+    result = compare_runs(base, other, same_seeds=True)
+    assert result.overall.episodes == 60 and not result.passed
+    assert "the new run's episodes are those of other.json" in render_text(result)
+    meta = json.loads((other / "run.json").read_text())
+    (other / "run.json").write_text(json.dumps({**meta, "seeds": list(range(1, 61))}))
+    with pytest.raises(InputError, match=r"different seeds \(run.json: seeds\)"):
+        compare_runs(base, other, same_seeds=True)

@@ -199,6 +199,8 @@ def compare_command(
     fmt: str = typer.Option("text", "--format", help="text, or markdown for a pull-request comment."),
     seed: int = typer.Option(0, "--seed", min=0, help="Seed of the bootstrap."),
     resamples: int = typer.Option(10000, "--resamples", min=100, max=MAX_RESAMPLES, help="Bootstrap resamples."),
+    same_seeds: bool = typer.Option(False, "--same-seeds", help="Allow another episode file of the same "
+                                    "episode ids and seeds (regenerated scenes, as in the realism ablation)."),
 ) -> None:
     """Compare two runs of one episode file, episode by episode; exit code 1 on a regression.
 
@@ -209,7 +211,7 @@ def compare_command(
     from sgolam_cli.eval.compare import check_format, compare_runs, render
 
     check_format(fmt)
-    result = compare_runs(base_run, new_run, metrics, max_drop, seed, resamples)
+    result = compare_runs(base_run, new_run, metrics, max_drop, seed, resamples, same_seeds)
     out.print(render(result, fmt), markup=False, highlight=False, soft_wrap=True)
     if not result.passed:
         raise typer.Exit(REGRESSION)

@@ -78,6 +78,7 @@ class Comparison:
     seed: int
     base_privileged: bool = False  # its agent took the task's ground truth
     new_privileged: bool = False
+    new_episodes_file: str = ""  # with same_seeds: the new run's other file of the same episodes
 
     @property
     def regressions(self) -> tuple[MetricDiff, ...]:
@@ -184,7 +185,7 @@ def match_episodes(base: pd.DataFrame, new: pd.DataFrame, base_dir: Path, new_di
 
 
 def compare_runs(base_dir: Path, new_dir: Path, metrics: Iterable[str] | None = None, max_drop: float = 0.02,
-                 seed: int = 0, resamples: int = 10_000) -> Comparison:
+                 seed: int = 0, resamples: int = 10_000, same_seeds: bool = False) -> Comparison:
     """Compare two run folders of the same episode file, episode by episode.
 
     Args:
@@ -194,10 +195,13 @@ def compare_runs(base_dir: Path, new_dir: Path, metrics: Iterable[str] | None = 
         max_drop: tolerated fall of a metric's mean, in the metric's units (0.02 = 2 points).
         seed: seed of the bootstrap.
         resamples: bootstrap resamples.
+        same_seeds: allow another episode file whose episodes have the same ids and seeds, in
+            order (the same generator run on regenerated scenes: the benchmark's ablation).
 
     Raises:
         InputError: a folder is not a finished run of this version, or the runs are of different
-            episode files, episode ids or numbers of goals.
+            episode files (with same_seeds: of different episode seeds), episode ids or numbers of
+            goals.
     """
     base_dir, new_dir = Path(base_dir), Path(new_dir)
     chosen = parse_metrics(metrics)
@@ -209,7 +213,12 @@ def compare_runs(base_dir: Path, new_dir: Path, metrics: Iterable[str] | None = 
         raise InputError("--resamples", f"{resamples} is outside 1-{MAX_RESAMPLES}", fix="e.g. 10000")
     needed = ("episodes_sha256",)
     base_meta, new_meta = read_meta(base_dir, needed), read_meta(new_dir, needed)
-    if base_meta["episodes_sha256"] != new_meta["episodes_sha256"]:
+    other_file = base_meta["episodes_sha256"] != new_meta["episodes_sha256"]
+    if other_file and same_seeds:
+        if not base_meta.get("seeds") or base_meta.get("seeds") != new_meta.get("seeds"):
+            raise InputError(f"{base_dir} vs {new_dir}", "the runs' episodes have different seeds (run.json: seeds)",
+                             fix="generate the new episode file with the base file's seed, count and goals")
+    elif other_file:
         raise InputError(f"{base_dir} vs {new_dir}",
                          f"the runs used different episode files: {base_meta.get('episodes_file', '?')} "
                          f"(sha256 {base_meta['episodes_sha256'][:12]}) vs {new_meta.get('episodes_file', '?')} "
@@ -233,7 +242,8 @@ def compare_runs(base_dir: Path, new_dir: Path, metrics: Iterable[str] | None = 
         str(base_meta.get("episodes_file", "")), str(base_meta["episodes_sha256"]), overall, per_k,
         tuple(map(str, ids[(success_base < 1) & (success_new >= 1)])),
         tuple(map(str, ids[(success_base >= 1) & (success_new < 1)])),
-        max_drop, resamples, seed, is_privileged_run(base_meta), is_privileged_run(new_meta))
+        max_drop, resamples, seed, is_privileged_run(base_meta), is_privileged_run(new_meta),
+        str(new_meta.get("episodes_file", "")) if other_file else "")
 
 
 # ---- rendering ---------------------------------------------------------------------------------
@@ -288,13 +298,17 @@ def _agent(name: str, privileged: bool) -> str:
     return f"{name}, privileged" if privileged else name
 
 
-def _privileged_notes(c: Comparison) -> list[str]:
-    """A note when either run is privileged (none when neither is)."""
+def _notes(c: Comparison) -> list[str]:
+    """A note when either run is privileged, and when the new run's episodes are in another file."""
+    notes = []
     runs = [run for run, privileged in (("base", c.base_privileged), ("new", c.new_privileged)) if privileged]
-    if not runs:
-        return []
-    return [f"note: the {' and the '.join(runs)} run{'s are' if len(runs) > 1 else ' is'} privileged: "
-            f"{PRIVILEGED_NOTE}"]
+    if runs:
+        notes.append(f"note: the {' and the '.join(runs)} run{'s are' if len(runs) > 1 else ' is'} privileged: "
+                     f"{PRIVILEGED_NOTE}")
+    if c.new_episodes_file:
+        notes.append(f"note: the new run's episodes are those of {c.new_episodes_file}: the same ids and seeds "
+                     "on other scenes")
+    return notes
 
 
 def render_text(c: Comparison) -> str:
@@ -305,7 +319,7 @@ def render_text(c: Comparison) -> str:
         f"{c.overall.episodes} episodes matched by episode_id, episode file {c.episodes_file} "
         f"(sha256 {c.episodes_sha256[:12]})",
         f"{LEVEL:.0%} CI: paired bootstrap over episodes, {c.resamples} resamples, seed {c.seed}",
-        *_privileged_notes(c),
+        *_notes(c),
         "",
     ]
     head = ("k", "episodes", "metric", "base", "new", "diff", f"{LEVEL:.0%} CI")
@@ -327,7 +341,7 @@ def render_markdown(c: Comparison) -> str:
         f"`{c.new_dir}` ({_agent(c.new_agent, c.new_privileged)}): "
         f"{c.overall.episodes} episodes of `{c.episodes_file}` matched by id",
         "",
-        *(line for note in _privileged_notes(c) for line in (f"- {note}", "")),
+        *(line for note in _notes(c) for line in (f"- {note}", "")),
         f"| k | Episodes | Metric | Base | New | Diff (new - base) | {LEVEL:.0%} CI |",
         "| --- | ---: | --- | ---: | ---: | ---: | --- |",
     ]
