@@ -1,6 +1,6 @@
 """Commands on runs: `sgolam eval` writes one, `leaderboard` ranks them, `show` replays one
 episode of one, `verify` recomputes all of one from its stored actions, `compare` checks one
-against a reference."""
+against a reference, `report` writes an HTML page about some."""
 
 from __future__ import annotations
 
@@ -111,14 +111,16 @@ def leaderboard_command(
     run_dirs: list[Path] = typer.Argument(..., help="Run folders written by sgolam eval."),
     sort: str = typer.Option("PPL", "--sort", help="Metric to rank by: Progress, PPL, SPL, Success."),
     fmt: str = typer.Option("text", "--format", help="text or markdown."),
+    failures: bool = typer.Option(False, "--failures", help="Also count the failed episodes by reason "
+                                  "(never_seen, seen_not_approached, ...; ? for a run of an older sgolam)."),
 ) -> None:
     """Tabulate runs as the MultiON challenge did (metrics in %, with 95 % intervals).
 
-    Example: sgolam leaderboard runs/sgolam runs/oracle runs/random --format markdown
+    Example: sgolam leaderboard runs/sgolam runs/oracle runs/random --format markdown --failures
     """
     from sgolam_cli.eval.leaderboard import leaderboard
 
-    out.print(leaderboard(run_dirs, sort, fmt), markup=False, highlight=False, soft_wrap=True)
+    out.print(leaderboard(run_dirs, sort, fmt, failures), markup=False, highlight=False, soft_wrap=True)
 
 
 def show_command(
@@ -202,6 +204,8 @@ def compare_command(
     resamples: int = typer.Option(10000, "--resamples", min=100, max=MAX_RESAMPLES, help="Bootstrap resamples."),
     across_tracks: bool = typer.Option(False, "--across-tracks", help="Compare runs of different tracks (e.g. "
                                        "the effect of noise: multion2021 vs multion2021-noisy); it names the rules that differ."),
+    same_seeds: bool = typer.Option(False, "--same-seeds", help="Allow another episode file of the same "
+                                    "episode ids and seeds (regenerated scenes, as in the realism ablation)."),
 ) -> None:
     """Compare two runs of one episode file, episode by episode; exit code 1 on a regression.
 
@@ -212,7 +216,32 @@ def compare_command(
     from sgolam_cli.eval.compare import check_format, compare_runs, render
 
     check_format(fmt)
-    result = compare_runs(base_run, new_run, metrics, max_drop, seed, resamples, across_tracks)
+    result = compare_runs(base_run, new_run, metrics, max_drop, seed, resamples, same_seeds, across_tracks)
     out.print(render(result, fmt), markup=False, highlight=False, soft_wrap=True)
     if not result.passed:
         raise typer.Exit(REGRESSION)
+
+
+def report_command(
+    run_dirs: list[Path] = typer.Argument(..., help="Run folders written by sgolam eval."),
+    out_path: Path = typer.Option(..., "--out", help="The HTML file to write, e.g. report.html."),
+    root: Path = typer.Option(None, "--root", help="The scenes folder, if it moved (default: each run's)."),
+) -> None:
+    """Write one self-contained HTML report of runs: leaderboard, failures, difficulty plots, episodes.
+
+    No server or network is needed to read it: plots and top-down thumbnails are embedded, videos
+    linked relative to it. For two runs it also holds their paired differences and success flips.
+
+    Example: sgolam report runs/sgolam runs/oracle --out report.html
+    """
+    from sgolam_cli.errors import InputError
+    from sgolam_cli.eval.report_html import build_report
+    from sgolam_cli.eval.run_folder import write_file
+
+    if out_path.is_dir():
+        raise InputError(out_path, "is a folder", fix="give a file name for --out, e.g. report.html")
+    text, notes = build_report(run_dirs, out_path, root)
+    write_file(out_path, text.encode())
+    for note in notes:
+        err.print(f"note: {note}", markup=False, highlight=False, soft_wrap=True)
+    out.print(f"wrote {out_path}", markup=False, highlight=False)

@@ -79,6 +79,7 @@ class Comparison:
     seed: int
     base_privileged: bool = False  # its agent took the task's ground truth
     new_privileged: bool = False
+    new_episodes_file: str = ""  # with same_seeds: the new run's other file of the same episodes
     track_change: tuple[str, ...] = ()  # the rules that differ between the runs' tracks ('rule: base -> new')
 
     @property
@@ -186,7 +187,8 @@ def match_episodes(base: pd.DataFrame, new: pd.DataFrame, base_dir: Path, new_di
 
 
 def compare_runs(base_dir: Path, new_dir: Path, metrics: Iterable[str] | None = None, max_drop: float = 0.02,
-                 seed: int = 0, resamples: int = 10_000, across_tracks: bool = False) -> Comparison:
+                 seed: int = 0, resamples: int = 10_000, same_seeds: bool = False,
+                 across_tracks: bool = False) -> Comparison:
     """Compare two run folders of the same episode file, episode by episode.
 
     Args:
@@ -196,12 +198,15 @@ def compare_runs(base_dir: Path, new_dir: Path, metrics: Iterable[str] | None = 
         max_drop: tolerated fall of a metric's mean, in the metric's units (0.02 = 2 points).
         seed: seed of the bootstrap.
         resamples: bootstrap resamples.
+        same_seeds: allow another episode file whose episodes have the same ids and seeds, in
+            order (the same generator run on regenerated scenes: the benchmark's ablation).
         across_tracks: compare runs of different tracks (to measure the effect of a rule, such as
             noise); the report names every rule that differs.
 
     Raises:
         InputError: a folder is not a finished run of this version, or the runs are of different
-            episode files, episode ids or numbers of goals, or (without across_tracks) tracks.
+            episode files (with same_seeds: of different episode seeds), episode ids or numbers of
+            goals, or (without across_tracks) tracks.
     """
     base_dir, new_dir = Path(base_dir), Path(new_dir)
     chosen = parse_metrics(metrics)
@@ -213,7 +218,12 @@ def compare_runs(base_dir: Path, new_dir: Path, metrics: Iterable[str] | None = 
         raise InputError("--resamples", f"{resamples} is outside 1-{MAX_RESAMPLES}", fix="e.g. 10000")
     needed = ("episodes_sha256",)
     base_meta, new_meta = read_meta(base_dir, needed), read_meta(new_dir, needed)
-    if base_meta["episodes_sha256"] != new_meta["episodes_sha256"]:
+    other_file = base_meta["episodes_sha256"] != new_meta["episodes_sha256"]
+    if other_file and same_seeds:
+        if not base_meta.get("seeds") or base_meta.get("seeds") != new_meta.get("seeds"):
+            raise InputError(f"{base_dir} vs {new_dir}", "the runs' episodes have different seeds (run.json: seeds)",
+                             fix="generate the new episode file with the base file's seed, count and goals")
+    elif other_file:
         raise InputError(f"{base_dir} vs {new_dir}",
                          f"the runs used different episode files: {base_meta.get('episodes_file', '?')} "
                          f"(sha256 {base_meta['episodes_sha256'][:12]}) vs {new_meta.get('episodes_file', '?')} "
@@ -243,18 +253,19 @@ def compare_runs(base_dir: Path, new_dir: Path, metrics: Iterable[str] | None = 
         str(base_meta.get("episodes_file", "")), str(base_meta["episodes_sha256"]), overall, per_k,
         tuple(map(str, ids[(success_base < 1) & (success_new >= 1)])),
         tuple(map(str, ids[(success_base >= 1) & (success_new < 1)])),
-        max_drop, resamples, seed, is_privileged_run(base_meta), is_privileged_run(new_meta), track_change)
+        max_drop, resamples, seed, is_privileged_run(base_meta), is_privileged_run(new_meta),
+        str(new_meta.get("episodes_file", "")) if other_file else "", track_change)
 
 
 # ---- rendering ---------------------------------------------------------------------------------
 
-def _signed(x: float) -> str:
+def signed(x: float) -> str:
     text = f"{x:+.3f}"
     return "+0.000" if text == "-0.000" else text
 
 
-def _interval(m: MetricDiff, sep: str = "..") -> str:
-    return f"{_signed(m.low)}{sep}{_signed(m.high)}"
+def interval_text(m: MetricDiff, sep: str = "..") -> str:
+    return f"{signed(m.low)}{sep}{signed(m.high)}"
 
 
 def _rule(c: Comparison) -> str:
@@ -266,7 +277,7 @@ def verdict_lines(c: Comparison) -> list[str]:
     """Notes on drops that did not count, then a FAIL line per regression, or one PASS line."""
     notes, fails = [], []
     for m in c.overall.metrics:
-        ci = f"95% CI {_interval(m)}"
+        ci = f"95% CI {interval_text(m)}"
         if is_regression(m, c.max_drop):
             fails.append(f"FAIL: {m.name} dropped {-m.diff:.3f} ({ci}), more than --max-drop {c.max_drop:g} "
                          f"and the interval is below 0")
@@ -299,12 +310,16 @@ def _agent(name: str, privileged: bool) -> str:
 
 
 def _notes(c: Comparison) -> list[str]:
-    """A note when the runs' tracks differ, and one when either run is privileged (none when neither)."""
+    """A note when the runs' tracks differ, when either run is privileged, and when the new
+    run's episodes are in another file."""
     notes = [f"note: the tracks differ: {'; '.join(c.track_change)}"] if c.track_change else []
     runs = [run for run, privileged in (("base", c.base_privileged), ("new", c.new_privileged)) if privileged]
     if runs:
         notes.append(f"note: the {' and the '.join(runs)} run{'s are' if len(runs) > 1 else ' is'} privileged: "
                      f"{PRIVILEGED_NOTE}")
+    if c.new_episodes_file:
+        notes.append(f"note: the new run's episodes are those of {c.new_episodes_file}: the same ids and seeds "
+                     "on other scenes")
     return notes
 
 
@@ -320,7 +335,7 @@ def render_text(c: Comparison) -> str:
         "",
     ]
     head = ("k", "episodes", "metric", "base", "new", "diff", f"{LEVEL:.0%} CI")
-    rows = [(g.label, str(g.episodes), m.name, f"{m.base:.3f}", f"{m.new:.3f}", _signed(m.diff), _interval(m))
+    rows = [(g.label, str(g.episodes), m.name, f"{m.base:.3f}", f"{m.new:.3f}", signed(m.diff), interval_text(m))
             for g in _groups(c) for m in g.metrics]
     widths = [max(len(r[i]) for r in (head, *rows)) for i in range(len(head))]
     for r in (head, *rows):
@@ -342,8 +357,8 @@ def render_markdown(c: Comparison) -> str:
         f"| k | Episodes | Metric | Base | New | Diff (new - base) | {LEVEL:.0%} CI |",
         "| --- | ---: | --- | ---: | ---: | ---: | --- |",
     ]
-    lines += [f"| {g.label} | {g.episodes} | {m.name} | {m.base:.3f} | {m.new:.3f} | {_signed(m.diff)} | "
-              f"{_interval(m, ' .. ')} |" for g in _groups(c) for m in g.metrics]
+    lines += [f"| {g.label} | {g.episodes} | {m.name} | {m.base:.3f} | {m.new:.3f} | {signed(m.diff)} | "
+              f"{interval_text(m, ' .. ')} |" for g in _groups(c) for m in g.metrics]
     lines += ["", _flips(c, quote="`"), "",
               f"Rule: {_rule(c)} (paired bootstrap, {c.resamples} resamples, seed {c.seed}).", ""]
     for line in verdict:

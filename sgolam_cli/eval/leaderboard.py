@@ -4,7 +4,9 @@ goals (runs of different tracks, task/tracks.py, never rank in one group: their 
 A run whose agent took the task's ground truth (the oracle) is marked ``(privileged)`` after its
 agent's name, with a footnote, so that it never ranks beside honest runs unmarked. The Verified
 column says whether `sgolam verify` recomputed the run's rows from its stored actions and its
-files are unchanged since (``verify_stamp.is_verified``).
+files are unchanged since (``verify_stamp.is_verified``). With ``failures``, the episodes that
+failed for each reason (``task.failures``) stand beside the metrics; a run of an older sgolam,
+which did not record them, shows ``?``.
 """
 
 from __future__ import annotations
@@ -14,8 +16,10 @@ from pathlib import Path
 import pandas as pd
 
 from sgolam_cli.errors import InputError
-from sgolam_cli.eval.run_folder import ci_column, is_privileged_run, read_meta, read_summary, recorded_track
+from sgolam_cli.eval.run_folder import (ci_column, failure_column, is_privileged_run, read_meta, read_summary,
+                                        recorded_track)
 from sgolam_cli.eval.verify_stamp import is_verified
+from sgolam_cli.task.failures import FAILURE_REASONS
 from sgolam_cli.task.metrics import CHALLENGE_ORDER, METRIC_NAMES, metric_key
 
 PRIVILEGED_NOTE = ("a privileged agent reads the task's ground truth (its true pose, exact geodesics), "
@@ -35,12 +39,11 @@ def read_run(run_dir: Path) -> pd.DataFrame:
     return df
 
 
-def leaderboard(run_dirs: list[Path], sort: str = "ppl", fmt: str = "text") -> str:
-    """The table as text or markdown, metrics in %, best first by the sort metric within each
-    track and k."""
+def leaderboard_table(run_dirs: list[Path], sort: str = "ppl", failures: bool = False) -> tuple[pd.DataFrame, bool]:
+    """The table's cells as text (metrics in % with their 95 % half-widths; with ``failures``, a
+    count column per failure reason after the metrics), best first by the sort metric within each
+    track and k, and whether any run is privileged (the table then needs the footnote)."""
     sort = metric_key(sort, "--sort")
-    if fmt not in ("text", "markdown"):
-        raise InputError("--format", f"unknown format {fmt!r}", fix="use text or markdown")
     df = pd.concat([read_run(Path(d)) for d in run_dirs], ignore_index=True)
     df = df.sort_values(["track", "num_goals", sort], ascending=[True, True, False], kind="stable")
     agents = df["agent"].where(~df["privileged"], df["agent"] + " (privileged)")
@@ -49,7 +52,20 @@ def leaderboard(run_dirs: list[Path], sort: str = "ppl", fmt: str = "text") -> s
                           "Episodes": df["episodes"]})
     for m in CHALLENGE_ORDER:
         table[METRIC_NAMES[m]] = [f"{100 * v:.1f} ± {100 * c:.1f}" for v, c in zip(df[m], df[ci_column(m)])]
+    if failures:
+        for reason in FAILURE_REASONS:
+            counts = df.get(failure_column(reason), pd.Series(float("nan"), index=df.index))
+            table[reason] = ["?" if pd.isna(n) else str(int(n)) for n in counts]
     table["Verified"] = df["verified"].map({True: "yes", False: "no"})
+    return table.reset_index(drop=True), bool(df["privileged"].any())
+
+
+def leaderboard(run_dirs: list[Path], sort: str = "ppl", fmt: str = "text", failures: bool = False) -> str:
+    """The table as text or markdown, metrics in %, best first by the sort metric within each track
+    and k; with ``failures``, a count column per failure reason after the metrics."""
+    if fmt not in ("text", "markdown"):
+        raise InputError("--format", f"unknown format {fmt!r}", fix="use text or markdown")
+    table, privileged = leaderboard_table(run_dirs, sort, failures)
     if fmt == "markdown":
         head = "| " + " | ".join(table.columns) + " |"
         rule = "| " + " | ".join("---" for _ in table.columns) + " |"
@@ -57,6 +73,6 @@ def leaderboard(run_dirs: list[Path], sort: str = "ppl", fmt: str = "text") -> s
         text = "\n".join([head, rule, *body])
     else:
         text = table.to_string(index=False)
-    if df["privileged"].any():  # after a blank line, which ends a markdown table
+    if privileged:  # after a blank line, which ends a markdown table
         text += f"\n\n(privileged): {PRIVILEGED_NOTE}"
     return text

@@ -27,17 +27,26 @@ from sgolam_cli.agents.base import is_privileged
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.agent_proxy import Isolation, close_agent, open_agent
 from sgolam_cli.eval.reports import outcome_row
-from sgolam_cli.eval.run_folder import (RESULTS_FILE, ResultsLog, is_privileged_run, read_meta, run_track,
+from sgolam_cli.eval.run_folder import (RESULTS_FILE, ResultsLog, is_privileged_run, read_meta, recorded_path,
+                                        run_track,
                                         write_file)
 from sgolam_cli.eval.runner import ACTION_DIGITS, EpisodeOutcome, EpisodeRunner, RunSpec
 from sgolam_cli.task.metrics import METRICS
 from sgolam_cli.world.episodes import Episode, EpisodeSet, load_episodes
 
-CHECKED = ("steps", "path_length", "collisions", "goals_found", "end_reason", *METRICS)
+CHECKED = ("steps", "path_length", "collisions", "goals_found", "end_reason", "failure", "goals", *METRICS)
 
 
 class ReplayEnded(RuntimeError):
     """The stored actions ran out before the episode ended (the run's episode ended in an error)."""
+
+
+def stored_seen(row: dict[str, Any]) -> list[int | None] | None:
+    """The goals' first-seen steps of a results line (None for a line of an older sgolam), for
+    a replay that does not render: what was in view needs the frames, so it is taken as stored
+    and the failure reason recomputed from it and the replay."""
+    goals = row.get("goals")
+    return [g["first_seen_step"] for g in goals] if goals is not None else None
 
 
 def decode_actions(text: str, source: str = "actions") -> list[int]:
@@ -97,11 +106,6 @@ class ShowResult:
     outcome: EpisodeOutcome | None = None
 
 
-def _first_existing(*candidates: str | None) -> Path:
-    paths = [Path(c) for c in candidates if c]
-    return next((p for p in paths if p.exists()), paths[0])
-
-
 def find_row(run_dir: Path, episode_id: str) -> dict[str, Any]:
     """The results line of one episode of a run, with its actions."""
     rows = ResultsLog(Path(run_dir)).rows()
@@ -120,9 +124,8 @@ def find_row(run_dir: Path, episode_id: str) -> dict[str, Any]:
 
 def run_episode_set(meta: dict[str, Any], episodes: Path | None, root: Path | None) -> tuple[EpisodeSet, Path]:
     """The run's episode file (checked against the hash in run.json) and its scenes root."""
-    root = Path(root) if root else _first_existing(meta.get("scenes_root"), meta.get("scenes_root_resolved"))
-    path = Path(episodes) if episodes else _first_existing(meta.get("episodes_file"),
-                                                            meta.get("episodes_file_resolved"))
+    root = recorded_path(meta, "scenes_root", root)
+    path = recorded_path(meta, "episodes_file", episodes)
     episode_set = load_episodes(path, root)
     if meta.get("episodes_sha256") and episode_set.sha256 != meta["episodes_sha256"]:
         raise InputError(path, "is not the episode file of the run (its sha256 differs from run.json's)",
@@ -181,7 +184,8 @@ def replay(run_dir: Path, episode_id: str, video: bool = False, episodes: Path |
     rules = run_track(meta, run_dir).rules
     runner = EpisodeRunner(RunSpec(root, meta["agent"], task_config=rules, topdown=True, video=video), render=render)
     try:
-        outcome = runner.run(int(row["index"]), episode, agent=agent)
+        seen = None if render else stored_seen(row)  # a replay that draws nothing takes them as stored
+        outcome = runner.run(int(row["index"]), episode, agent=agent, stored_seen=seen)
     finally:
         runner.close()
         close_agent(shadow)
