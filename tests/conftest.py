@@ -1,14 +1,26 @@
-"""Shared test set-up: the GL backend is chosen before any test module imports mujoco."""
+"""Shared test set-up: the GL backend is chosen before any test module imports mujoco, and the
+cache is a temporary folder."""
 
 from __future__ import annotations
 
+import atexit
 import math
+import os
+import shutil
+import tempfile
 
 import pytest
 
 from sgolam_cli.sim import gl_backend
+from sgolam_cli.world.array_cache import DIR_VAR, OFF_VAR
 
 gl_backend.configure()  # must precede `import mujoco` anywhere in the test session
+
+# The session's caches (the navigation graphs) go to a folder of its own, empty at the start as in
+# a fresh CI clone, never the user's; workers and subprocesses inherit it.
+os.environ[DIR_VAR] = tempfile.mkdtemp(prefix="sgolam-test-cache-")
+os.environ.pop(OFF_VAR, None)
+atexit.register(shutil.rmtree, os.environ[DIR_VAR], True)
 
 from sgolam_cli.world.layout import Door, Furniture, Layout, Wall, rectangle  # noqa: E402
 

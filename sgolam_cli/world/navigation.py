@@ -13,13 +13,21 @@ Goal cylinders change per episode, so they are not baked into the region: each o
 centre, and whose circumscribed 24-gon supplies the vertices a path wraps around it by. The
 rounded corners of the eroded region are chords of the true arcs (6 per quarter circle, under
 1 mm off), so distances are exact up to well below 0.1 %.
+
+The static graph is the slow part of a scene start (0.1-0.8 s in a realistic house), so it is kept
+in the user's cache (``array_cache``), keyed by a hash of everything it follows from: the region's
+exact geometry (which the layout's walls and furniture, the agent radius and GEOS make), the
+radius, a format version and this module's source. A moved piece of furniture changes the region,
+hence the key; an entry whose nodes are not the region's is a miss.
 """
 
 from __future__ import annotations
 
+import functools
 import math
 from collections import OrderedDict
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import shapely
@@ -30,11 +38,14 @@ from shapely.geometry import MultiPolygon, Point, Polygon
 from shapely.geometry.polygon import orient
 
 from sgolam_cli.embodiment import AGENT_RADIUS
+from sgolam_cli.world.array_cache import ArrayCache, digest
 
 ARC_SEGMENTS = 6  # per quarter circle in the eroded region
 DISC_SIDES = 24  # polygon that approximates a cylinder's inflated disc from outside
 _EPS = 1e-9
 SNAP_DISTANCE = 0.02  # a query point this close outside the region is moved onto it [m]
+GRAPH_FORMAT = "static-graph-1"  # of a cache entry: nodes, edge_i, edge_j
+CACHE_FOLDER = "navigation"
 
 
 @dataclass(frozen=True)
@@ -203,10 +214,14 @@ class NavigationMap:
     Args:
         free_floor: the floor minus static obstacles (``Layout.free_floor()``).
         agent_radius: the agent body's radius [m].
+        cache: where the static graph is kept between processes (default: the user's cache, as
+            the environment says; ``ArrayCache(None)`` for none).
     """
 
-    def __init__(self, free_floor: Polygon | MultiPolygon, agent_radius: float = AGENT_RADIUS):
+    def __init__(self, free_floor: Polygon | MultiPolygon, agent_radius: float = AGENT_RADIUS,
+                 cache: ArrayCache | None = None):
         self.agent_radius = agent_radius
+        self._cache = cache if cache is not None else ArrayCache.from_environment(CACHE_FOLDER)
         self.region = navigable_region(free_floor, agent_radius)
         self.components = sorted(getattr(self.region, "geoms", [self.region]), key=lambda g: -g.area)
         self.nodes, self.node_prev, self.node_next = _reflex_vertices(self.region)
@@ -273,8 +288,33 @@ class NavigationMap:
         """The visibility edges among reflex vertices, built on first use (0.2-1 s in a big
         house): checks that only place points (``snap``, ``is_navigable``) never need them."""
         if self._static is None:
-            self._static = self._static_edges()
+            self._static = self._cached_static_edges()
         return self._static
+
+    def graph_key(self) -> str:
+        """The cache key of the static graph: a hash of all it is built from."""
+        return digest(GRAPH_FORMAT, _code_digest(), repr(float(self.agent_radius)), str(ARC_SEGMENTS),
+                      shapely.to_wkb(self.region))
+
+    def _cached_static_edges(self) -> tuple[np.ndarray, np.ndarray]:
+        key = self.graph_key()
+        entry = self._cache.get(key)
+        if entry is not None and self._is_graph_of_region(entry):
+            return entry["edge_i"], entry["edge_j"]
+        edges = self._static_edges()
+        self._cache.put(key, {"nodes": self.nodes, "edge_i": edges[0], "edge_j": edges[1]})
+        return edges
+
+    def _is_graph_of_region(self, entry: dict[str, np.ndarray]) -> bool:
+        """Whether a cache entry is a static graph over exactly this region's reflex vertices."""
+        if set(entry) != {"nodes", "edge_i", "edge_j"}:
+            return False
+        nodes, ei, ej = entry["nodes"], entry["edge_i"], entry["edge_j"]
+        if nodes.dtype != self.nodes.dtype or not np.array_equal(nodes, self.nodes):
+            return False
+        if ei.dtype != np.int64 or ej.dtype != np.int64 or ei.ndim != 1 or ei.shape != ej.shape:
+            return False
+        return bool(len(ei) == 0 or (ei.min() >= 0 and ej.max() < len(nodes) and (ei < ej).all()))
 
     def _static_edges(self) -> tuple[np.ndarray, np.ndarray]:
         n, prev, nxt = self.nodes, self.node_prev, self.node_next
@@ -378,6 +418,12 @@ class NavigationMap:
             if need <= 0:
                 break
         return np.concatenate(out) if out else np.zeros((0, 2))
+
+
+@functools.cache
+def _code_digest() -> str:
+    """This module's source: a change to how the graph is built makes every cached graph a miss."""
+    return digest(Path(__file__).read_bytes())
 
 
 class GoalDistance:
