@@ -30,12 +30,14 @@ def bench_loop(episodes_path: Path, root: Path, steps: int = 1000, agent_spec: s
     collisions, rules, observations), ``agent_ms`` (act(), with its 95th percentile
     ``agent_p95_ms``), ``steps_per_s`` overall with ``task_overhead`` = task_ms / render_ms,
     and ``load_ms``, the scene's start (navigation, compiled model, renderer). ``agent_sections`` is the agent's own breakdown by module
-    ({section: {median_ms, p95_ms, mean_ms, max_ms}}) when it has a ``timings()`` method.
+    ({section: {median_ms, p95_ms, mean_ms, max_ms}}) when it has a ``timings()`` method. ``gl``
+    is what drew the frames: GL vendor, renderer and version (a GPU's, or llvmpipe).
     """
     episodes = load_episodes(episodes_path, root).episodes
     load_start = time.perf_counter()
     scene = LoadedScene.from_disk(root, episodes[0].scene_id)
     load_ms = (time.perf_counter() - load_start) * 1e3
+    gl = dict(scene.renderer.gl_info)
     render_times: list[float] = []
     render = scene.render
 
@@ -79,7 +81,7 @@ def bench_loop(episodes_path: Path, root: Path, steps: int = 1000, agent_spec: s
             "render_p95_ms": render_p95_ms, "load_ms": load_ms, "task_ms": task_ms,
             "agent_ms": float(np.median(agent_times)) * 1e3,
             "agent_p95_ms": float(np.percentile(agent_times, 95)) * 1e3, "task_overhead": task_ms / render_ms,
-            "steps_per_s": steps / total, "agent_sections": timings() if callable(timings) else {}}
+            "steps_per_s": steps / total, "agent_sections": timings() if callable(timings) else {}, "gl": gl}
 
 
 def render_comparison(worlds: Sequence[tuple[Path, Path]], steps: int, rounds: int) -> list[str]:

@@ -34,8 +34,8 @@ from sgolam_cli.eval.bounds import LOCAL_WORKERS_PER_CORE, MAX_WORKERS
 from sgolam_cli.eval.reports import outcome_row, run_tables
 from sgolam_cli.eval.process_pool import ignore_stop_signals
 from sgolam_cli.eval.run_folder import (ResultsLog, RunLock, WriteFailed, check_free_space, check_resumable,
-                                        check_resumable_rows, prepare_out_dir, remove_partial_files, write_file, write_meta,
-                                        write_tables)
+                                        check_resumable_rows, prepare_out_dir, record_gl, remove_partial_files,
+                                        write_file, write_meta, write_tables)
 from sgolam_cli.eval.runner import EpisodeOutcome, RunSpec
 from sgolam_cli.eval.scheduler import RunStopped
 from sgolam_cli.eval.selection import Selection
@@ -209,10 +209,14 @@ def execute(run: PreparedRun, on_done: Callable[[dict[str, Any]], None] = lambda
     req = run.req
     log = ResultsLog(req.out_dir)
     selected = dict(run.selected)
+    gl_seen: list[dict[str, str]] = []
 
     def finished(outcome: EpisodeOutcome) -> None:
         if outcome.invalid_action:  # no new episode starts; those running finish and are logged
             raise RunStopped(outcome.invalid_action)
+        if outcome.gl and outcome.gl not in gl_seen:  # a worker's first scene: what GL drew it
+            gl_seen.append(outcome.gl)
+            record_gl(req.out_dir, gl_seen)
         for name, data in outcome.files.items():  # pictures first: a logged row has its files
             write_file(req.out_dir / name, data)
         row = outcome_row(outcome, req.agent)

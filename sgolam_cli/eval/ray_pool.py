@@ -4,8 +4,9 @@ Each worker is one actor holding an ``EpisodeRunner``, so it keeps its renderer,
 between episodes exactly as a local worker process (``process_pool``) does, and runs
 ``EpisodeRunner.run``: the rows, actions and pictures it returns are the local backend's. The
 ``scheduler`` hands out the episodes, one per actor at a time. The GL backend chosen here
-(``MUJOCO_GL``, ``PYOPENGL_PLATFORM``, ``SGOLAM_GL_BACKEND``) goes to the actors through their
-``runtime_env``, since mujoco reads it when imported. Scene and config paths are made absolute;
+(``MUJOCO_GL``, ``PYOPENGL_PLATFORM``, ``SGOLAM_GL_BACKEND``, a user's ``MUJOCO_EGL_DEVICE_ID``)
+goes to the actors through their ``runtime_env``, since mujoco reads it when imported, and so do
+the cache's switches (``SGOLAM_CACHE_DIR``, ``SGOLAM_NO_CACHE``). Scene and config paths are made absolute;
 on a cluster of several machines they must exist at the same paths on every node (a shared
 folder), and every node needs this sgolam and the GL packages installed.
 
@@ -22,10 +23,12 @@ from typing import Any
 
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.runner import EpisodeOutcome, EpisodeRunner, RunSpec, crashed_outcome
-from sgolam_cli.sim.gl_backend import CHOSEN_VAR
+from sgolam_cli.sim.gl_backend import CHOSEN_VAR, DEVICE_VAR
+from sgolam_cli.world.array_cache import DIR_VAR as CACHE_DIR_VAR
+from sgolam_cli.world.array_cache import OFF_VAR as CACHE_OFF_VAR
 from sgolam_cli.world.episodes import Episode
 
-GL_VARS = ("MUJOCO_GL", "PYOPENGL_PLATFORM", CHOSEN_VAR)
+GL_VARS = ("MUJOCO_GL", "PYOPENGL_PLATFORM", CHOSEN_VAR, DEVICE_VAR, CACHE_DIR_VAR, CACHE_OFF_VAR)
 
 
 def import_ray() -> Any:
@@ -41,10 +44,11 @@ def import_ray() -> Any:
 class EpisodeActor:
     """A Ray actor running episodes with one EpisodeRunner (one renderer, the last scene, the agent)."""
 
-    def __init__(self, spec: RunSpec):
-        from sgolam_cli.sim.gl_backend import configure
+    def __init__(self, spec: RunSpec, worker: int):
+        from sgolam_cli.sim.gl_backend import configure, place_worker
 
         configure()  # MUJOCO_GL and friends came in the runtime_env: no probing again
+        place_worker(worker)  # its own GPU of its node, where EGL has several
         self.runner = EpisodeRunner(spec)
 
     def run(self, index: int, episode: Episode) -> EpisodeOutcome:
@@ -100,7 +104,7 @@ class RayPool:
 
     def submit(self, worker: int, index: int, episode: Episode) -> None:
         if self._actors[worker] is None:
-            self._actors[worker] = self._cls.remote(self._spec)
+            self._actors[worker] = self._cls.remote(self._spec, worker)
         ref = self._actors[worker].run.remote(index, episode)
         self._running[ref] = (worker, index, episode)
 

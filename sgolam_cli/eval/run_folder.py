@@ -1,6 +1,7 @@
 """The run folder of ``sgolam eval --out DIR``: its files, and every read and write of them.
 
-    run.json        what the run needs to be reproduced, written once, when it starts
+    run.json        what the run needs to be reproduced, written when it starts; the GL its
+                    workers drew with (``gl``) is added as they report it
     results.jsonl   one line per finished episode, appended and synced at once, so a killed run
                     keeps whole rows (and resumes from them); each also holds the episode's actions
     errors.log      the traceback of every episode that ended in an error
@@ -232,6 +233,17 @@ def _run_file(run_dir: Path, name: str) -> Path:
 
 def write_meta(out_dir: Path, meta: dict[str, Any]) -> None:
     write_file(out_dir / RUN_FILE, (json.dumps(meta, indent=1) + "\n").encode())
+
+
+def record_gl(out_dir: Path, seen: list[dict[str, str]]) -> list[dict[str, str]]:
+    """Adds the GL strings workers reported to run.json's ``gl`` (each distinct one once, sorted:
+    one entry when every worker drew on the same GL), keeping those of a run resumed; returns them."""
+    meta = read_meta(out_dir)
+    known = [*meta.get("gl", []), *seen]
+    unique = {json.dumps(g, sort_keys=True): g for g in known}
+    meta["gl"] = [unique[k] for k in sorted(unique)]
+    write_meta(out_dir, meta)
+    return meta["gl"]
 
 
 def read_meta(run_dir: Path, required: tuple[str, ...] = (), fix: str = RERUN) -> dict[str, Any]:

@@ -123,6 +123,8 @@ META_FIELDS: dict[str, Check] = {
     "episodes_selected": COUNT,
     "selection": (lambda v: isinstance(v, dict), "an object"),
     "seeds": (lambda v: isinstance(v, list) and all(map(_integer, v)), "a list of whole numbers"),
+    "gl": (lambda v: isinstance(v, list) and all(isinstance(g, dict) and all(isinstance(x, str) for x in g.values())
+                                                 for g in v), "a list of objects of strings"),
 }
 
 

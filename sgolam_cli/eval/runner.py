@@ -50,6 +50,7 @@ class EpisodeOutcome:
     files: dict[str, bytes] = field(default_factory=dict)
     cpu_time_s: float = 0.0  # of the worker process, all its threads (llvmpipe renders on several)
     invalid_action: str = ""  # what the agent returned instead of an action: the run must stop
+    gl: dict[str, str] = field(default_factory=dict)  # the worker's GL vendor, renderer, version: once
 
 
 @dataclass(frozen=True)
@@ -125,6 +126,7 @@ class EpisodeRunner:
         self.task: MultiONTask | None = None
         self.agent: Any = None
         self._pictures: Any = None  # pictures.ScenePictures of the loaded scene, made when needed
+        self._gl_told = False  # whether an outcome carried this worker's GL strings yet
 
     def _scene_for(self, scene_id: str) -> MultiONTask:
         if self.scene is None or self.scene.scene_id != scene_id:
@@ -184,7 +186,16 @@ class EpisodeRunner:
                 record.end_reason = "error"
         if failed:
             self._drop_agent()  # a clean agent for the next episode, once its map is drawn
-        return EpisodeOutcome(index, record, wall_time, error, encode_actions(actions), files, cpu_time)
+        return EpisodeOutcome(index, record, wall_time, error, encode_actions(actions), files, cpu_time,
+                              gl=self._gl_news())
+
+    def _gl_news(self) -> dict[str, str]:
+        """The renderer's GL strings the first time there is one, for run.json; then nothing."""
+        renderer = self.scene.renderer if self.scene is not None else None
+        if self._gl_told or renderer is None:
+            return {}
+        self._gl_told = True
+        return dict(renderer.gl_info)
 
     def _draw(self, episode: Episode, record: EpisodeRecord, video: Any, agent: Any) -> dict[str, bytes]:
         files = {}

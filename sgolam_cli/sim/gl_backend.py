@@ -13,6 +13,10 @@ a display. So :func:`context_class` takes the chosen backend's own class (``mujo
 ``mujoco.osmesa``), which works whenever PyOpenGL was not yet loaded for another platform.
 PyOpenGL fixes its platform (``PYOPENGL_PLATFORM``) when ``OpenGL`` is first imported; only
 then is the choice out of our hands, and the error says what to do.
+
+With EGL on a machine of several GPUs, :func:`place_worker` puts worker i on GPU i mod GPUs
+(``MUJOCO_EGL_DEVICE_ID``, unless the user set it) before its first context; Mesa's software
+device (llvmpipe) is no GPU, so a machine without one is left exactly as it was.
 """
 
 from __future__ import annotations
@@ -27,6 +31,9 @@ from dataclasses import dataclass
 from sgolam_cli.errors import SgolamError
 
 CHOSEN_VAR = "SGOLAM_GL_BACKEND"  # set once a backend was probed and works
+DEVICE_VAR = "MUJOCO_EGL_DEVICE_ID"  # mujoco.egl's choice of EGL device (GPUs first, in CUDA order)
+EGL_EXTENSIONS = 0x3055
+SOFTWARE_DEVICE = b"EGL_MESA_device_software"  # the extension of Mesa's llvmpipe device
 PROBE_TIMEOUT_S = 60.0
 
 
@@ -182,6 +189,39 @@ def context_class(environ: MutableMapping[str, str] | None = None) -> type:
     except ImportError as e:  # mujoco's check of PYOPENGL_PLATFORM
         raise GLBackendError(f"{_platform_conflict(name, env.get('PYOPENGL_PLATFORM', ''))} ({e})") from None
     return GLContext
+
+
+def worker_device(worker: int, gpus: int, environ: Mapping[str, str]) -> str | None:
+    """The MUJOCO_EGL_DEVICE_ID for a worker: worker mod gpus when EGL renders and there are
+    several GPUs, else None (one GPU or none, another backend, or the user's own choice)."""
+    if environ.get("MUJOCO_GL") != "egl" or DEVICE_VAR in environ or gpus < 2:
+        return None
+    return str(worker % gpus)
+
+
+def place_worker(worker: int, environ: MutableMapping[str, str] | None = None) -> None:
+    """Puts a worker process on its GPU (:func:`worker_device`); call it after :func:`configure`,
+    before the process's first GL context."""
+    env = os.environ if environ is None else environ
+    if env.get("MUJOCO_GL") == "egl" and DEVICE_VAR not in env:
+        device = worker_device(worker, egl_gpu_count(), env)
+        if device is not None:
+            env[DEVICE_VAR] = device
+
+
+def egl_gpu_count() -> int:
+    """The EGL devices that are not Mesa's software renderer (0 when they cannot be listed)."""
+    try:
+        from mujoco.egl import egl_ext as EGL
+
+        devices = EGL.eglQueryDevicesEXT()
+        address = EGL.eglGetProcAddress("eglQueryDeviceStringEXT")
+    except Exception:  # no EGL, or no device enumeration: nothing to place on
+        return 0
+    if not address:
+        return 0
+    query = ctypes.CFUNCTYPE(ctypes.c_char_p, EGL.EGLDeviceEXT, EGL.EGLint)(address)
+    return sum(SOFTWARE_DEVICE not in (query(d, EGL_EXTENSIONS) or b"") for d in devices)
 
 
 def _loaded_pyopengl_platform() -> str:

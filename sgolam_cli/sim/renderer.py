@@ -14,7 +14,9 @@ and height when they differ from what scene.xml was built with, so the images ag
 ``TaskInfo`` tells the agent.
 
 The renderer takes its GL context from the backend ``sgolam_cli.sim.gl_backend`` chose (choosing
-one first if nobody did), whatever mujoco bound at import. Create one renderer per process: a GL
+one first if nobody did), whatever mujoco bound at import, through ``gl_context``, which keeps a
+closed renderer's context for the next one (a scene switch) and says what it runs on
+(``gl_info``: GL vendor, renderer, version). Create renderers in the process that renders: a GL
 context does not survive ``fork``.
 """
 
@@ -27,6 +29,7 @@ import mujoco
 import numpy as np
 
 from sgolam_cli.embodiment import MULTION_CAMERA, CameraSpec
+from sgolam_cli.sim import gl_context
 from sgolam_cli.sim.gl_backend import GLBackendError, context_class
 from sgolam_cli.world.mjcf import AGENT_BODY, AGENT_CAMERA, CYLINDER_NAMES, DEPTH_HOLES_FLAG, PARK_Z, VISUAL_GROUP
 
@@ -43,13 +46,15 @@ class SceneRenderer:
         camera: the sensor: image size [px] (at most the model's offscreen buffer), horizontal
             field of view, height above the floor and depth clip (within the far plane).
 
-    The GL context is created here (one per renderer); call :meth:`close` when done (OSMesa
-    prints an error at exit otherwise), or use the renderer as a context manager.
+    The GL context is taken here (``gl_context.acquire``: one per live renderer); call
+    :meth:`close` when done, which hands it on to the next renderer, or use the renderer as a
+    context manager.
     """
 
     def __init__(self, model: mujoco.MjModel, camera: CameraSpec = MULTION_CAMERA):
         self._gl = None
         self._con = None
+        self.gl_info: dict[str, str] = {}  # GL_VENDOR, GL_RENDERER, GL_VERSION of its context
         width, height = int(camera.width), int(camera.height)
         buf_w, buf_h = model.vis.global_.offwidth, model.vis.global_.offheight
         if width > buf_w or height > buf_h:
@@ -83,14 +88,17 @@ class SceneRenderer:
         self.park_cylinders()
 
     def _open_context(self) -> None:
-        gl_context = context_class()
         try:
-            self._gl = gl_context(self.width, self.height)
-            self._gl.make_current()
+            self._gl = gl_context.acquire(self.width, self.height)
             self._con = mujoco.MjrContext(self.model, mujoco.mjtFontScale.mjFONTSCALE_50)
         except Exception as e:  # the GL stack reports missing pieces with many exception types
-            self.close()
-            raise GLBackendError(f"cannot create an OpenGL context ({gl_context.__module__}): {e}") from e
+            if self._gl is not None:  # a context that failed is not kept for the next renderer
+                self._gl.free()
+                self._gl = None
+            if isinstance(e, GLBackendError):
+                raise
+            raise GLBackendError(f"cannot create an OpenGL context ({context_class().__module__}): {e}") from e
+        self.gl_info = gl_context.describe()
         mujoco.mjr_setBuffer(mujoco.mjtFramebuffer.mjFB_OFFSCREEN, self._con)
         self._con.readDepthMap = mujoco.mjtDepthMap.mjDEPTH_ZEROFAR
 
@@ -182,7 +190,7 @@ class SceneRenderer:
             self._con.free()
             self._con = None
         if self._gl is not None:
-            self._gl.free()
+            gl_context.release(self._gl, self.width, self.height)  # for the next renderer: far faster than a new one
             self._gl = None
 
     def __enter__(self) -> SceneRenderer:

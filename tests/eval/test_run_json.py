@@ -1,6 +1,6 @@
 """What run.json records of the agent: whether it is privileged (takes the task's ground truth),
-and the configuration it runs with, even a built-in one, which --resume checks; and the seeds of
-the episodes it runs."""
+and the configuration it runs with, even a built-in one, which --resume checks; the seeds of
+the episodes it runs; and the GL its workers drew with."""
 
 from __future__ import annotations
 
@@ -13,7 +13,8 @@ import pytest
 
 from sgolam_cli.agents.sgolam.config import CONFIG_DIR
 from sgolam_cli.errors import InputError
-from sgolam_cli.eval.evaluate import EvalRequest, prepare
+from sgolam_cli.eval.evaluate import EvalRequest, execute, prepare
+from sgolam_cli.eval.run_folder import read_meta, record_gl
 from sgolam_cli.eval.selection import Selection
 from sgolam_cli.world.episodes import load_episodes
 from tests.eval.helpers import two_rooms_world
@@ -98,3 +99,20 @@ def test_run_json_records_the_seeds_of_the_selected_episodes(tmp_path):
     seeds = {e.episode_id: e.seed for e in load_episodes(minival).episodes}
     meta = json.loads((req.out_dir / "run.json").read_text())
     assert meta["seeds"] == [seeds["minival-0001"], seeds["minival-0003"]] and meta["episodes_selected"] == 2
+
+
+def test_run_json_records_the_gl_the_workers_drew_with(world, tmp_path):
+    req = request(world, tmp_path / "run", "oracle")
+    execute(prepare(req))
+    (gl,) = json.loads((req.out_dir / "run.json").read_text())["gl"]
+    assert list(gl) == ["vendor", "renderer", "version"] and all(gl.values())
+
+
+def test_gl_entries_are_kept_once_each_across_a_resume(world, tmp_path):
+    req = request(world, tmp_path / "run", "oracle")
+    prepare(req)
+    gpu = {"vendor": "NVIDIA Corporation", "renderer": "H100", "version": "4.6"}
+    cpu = {"vendor": "Mesa", "renderer": "llvmpipe", "version": "4.5"}
+    assert record_gl(req.out_dir, [gpu]) == [gpu]
+    assert record_gl(req.out_dir, [cpu, gpu]) == [gpu, cpu]  # a resumed run's workers on another GL; sorted
+    assert read_meta(req.out_dir)["gl"] == [gpu, cpu]
