@@ -10,7 +10,7 @@ and vectorised with numpy.
 
 Prefilter: a uniform grid whose every cell lists the edges and circles that a centre in it can
 touch within ``reach``, so a move of at most ``reach`` from a point needs only that point's cell (one dict look-up,
-no concatenation); longer moves test everything.
+no concatenation, once the cell was visited); longer moves test everything.
 """
 
 from __future__ import annotations
@@ -112,9 +112,7 @@ class KinematicBody:
             for cell in self._cell_span(v - r, v + r):
                 self._vertex_cells.setdefault(cell, []).append(k)
         self._cylinder_cells: dict[tuple[int, int], list[int]] = {}
-        self._cells: dict[tuple[int, int], _Candidates] = {}
-        for cell in self._edge_cells.keys() | self._vertex_cells.keys():
-            self._update_cell(cell)
+        self._cells: dict[tuple[int, int], _Candidates] = {}  # laid out when first visited
         self._everything = self._candidates(range(len(self._a)), range(len(self._verts)),
                                             range(len(self._cylinders)))
         self._nothing = self._candidates([], [], [])
@@ -128,13 +126,15 @@ class KinematicBody:
         return _Candidates(self._a[edges].reshape(-1, 2), self._b[edges].reshape(-1, 2),
                            centres, radii)
 
-    def _update_cell(self, cell: tuple[int, int]) -> None:
-        lists = [index.get(cell, []) for index in (self._edge_cells, self._vertex_cells,
-                                                   self._cylinder_cells)]
-        if any(lists):
-            self._cells[cell] = self._candidates(*lists)
-        else:
-            self._cells.pop(cell, None)
+    def _cell_candidates(self, cell: tuple[int, int]) -> _Candidates:
+        """A cell's candidates, laid out on its first visit: an episode visits a few of a
+        house's thousand cells, and laying them all out took most of a scene's body start."""
+        found = self._cells.get(cell)
+        if found is None:
+            lists = [index.get(cell, []) for index in (self._edge_cells, self._vertex_cells,
+                                                       self._cylinder_cells)]
+            found = self._cells[cell] = self._candidates(*lists) if any(lists) else self._nothing
+        return found
 
     def set_cylinders(self, cylinders: Sequence[tuple[float, float, float]]) -> None:
         """Sets the movable round obstacles: (x, y, radius) [m] each; replaces the previous ones."""
@@ -147,7 +147,7 @@ class KinematicBody:
                                         np.array([x + grow, y + grow])):
                 self._cylinder_cells.setdefault(cell, []).append(k)
         for cell in stale | set(self._cylinder_cells):
-            self._update_cell(cell)
+            self._cells.pop(cell, None)  # laid out again, with the new cylinders, when visited
         self._everything = self._candidates(range(len(self._a)), range(len(self._verts)),
                                             range(len(self._cylinders)))
 
@@ -182,7 +182,7 @@ class KinematicBody:
         px, py = float(pos[0]), float(pos[1])
         ux, uy = math.cos(yaw), math.sin(yaw)
         if distance <= self.reach:
-            cand = self._cells.get(self._cell_of(px, py), self._nothing)
+            cand = self._cell_candidates(self._cell_of(px, py))
         else:
             cand = self._everything
         pu = np.array([[px, ux], [py, uy]])
