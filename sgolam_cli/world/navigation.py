@@ -17,8 +17,9 @@ rounded corners of the eroded region are chords of the true arcs (6 per quarter 
 The static graph is the slow part of a scene start (0.1-0.8 s in a realistic house), so it is kept
 in the user's cache (``array_cache``), keyed by a hash of everything it follows from: the region's
 exact geometry (which the layout's walls and furniture, the agent radius and GEOS make), the
-radius, a format version and this module's source. A moved piece of furniture changes the region,
-hence the key; an entry whose nodes are not the region's is a miss.
+radius, a format version, this module's source and the GEOS and numpy versions that compute it.
+A moved piece of furniture changes the region, hence the key; an entry whose nodes are not the
+region's is a miss.
 """
 
 from __future__ import annotations
@@ -293,8 +294,8 @@ class NavigationMap:
 
     def graph_key(self) -> str:
         """The cache key of the static graph: a hash of all it is built from."""
-        return digest(GRAPH_FORMAT, _code_digest(), repr(float(self.agent_radius)), str(ARC_SEGMENTS),
-                      shapely.to_wkb(self.region))
+        return digest(GRAPH_FORMAT, _code_digest(), shapely.geos_version_string, np.__version__,
+                      repr(float(self.agent_radius)), str(ARC_SEGMENTS), shapely.to_wkb(self.region))
 
     def _cached_static_edges(self) -> tuple[np.ndarray, np.ndarray]:
         key = self.graph_key()
