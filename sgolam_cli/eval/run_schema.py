@@ -124,6 +124,8 @@ META_FIELDS: dict[str, Check] = {
     "selection": (lambda v: isinstance(v, dict), "an object"),
     "seeds": (lambda v: isinstance(v, list) and all(map(_integer, v)), "a list of whole numbers"),
     "track": (lambda v: isinstance(v, dict) and isinstance(v.get("name"), str), "an object with a name"),
+    "gl": (lambda v: isinstance(v, list) and all(isinstance(g, dict) and all(isinstance(x, str) for x in g.values())
+                                                 for g in v), "a list of objects of strings"),
 }
 
 
