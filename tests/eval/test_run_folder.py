@@ -119,23 +119,26 @@ class FillingFile:
         self.f.close()
 
 
-@pytest.mark.parametrize("after", [1, 3])  # during the episodes (after 1 row), or writing the tables
-def test_a_full_disk_stops_the_run_with_one_line_and_resume_finishes_it(world, tmp_path, monkeypatch, after):
+# During the episodes (the log fills after 1 row), or writing the tables (the disk fills after 4
+# writes: run.json's gl, which the first episode reports, and the 3 rows).
+@pytest.mark.parametrize("after, only, kept", [(1, "results.jsonl", 1), (4, "", 3)])
+def test_a_full_disk_stops_the_run_with_one_line_and_resume_finishes_it(world, tmp_path, monkeypatch, after, only,
+                                                                         kept):
     req = request(world, tmp_path / "run", workers=1)
     run = prepare(req)
-    monkeypatch.setattr(run_folder, "open", FullDisk(after), raising=False)
+    monkeypatch.setattr(run_folder, "open", FullDisk(after, only), raising=False)
     with pytest.raises(InputError) as e:
         execute(run)
     assert "cannot be written (No space left on device): the run stopped" in str(e.value)
-    assert f"rerun with --resume to finish the run (the {after} episode(s) finished are kept)" in e.value.fix
+    assert f"rerun with --resume to finish the run (the {kept} episode(s) finished are kept)" in e.value.fix
     for table in ("episodes.csv", "timing.csv", "summary.csv"):
         assert not (req.out_dir / table).exists()  # no table cut short
     assert not list(req.out_dir.glob("*.part"))
     monkeypatch.undo()
     resumed = prepare(dataclasses.replace(req, resume=True))
-    if after == 1:  # the second row was cut: read as torn, it runs again
+    if kept == 1:  # the second row was cut: read as torn, it runs again
         assert resumed.warnings and "line 2 is not a valid row" in resumed.warnings[0]
-    assert len(resumed.todo) == 3 - after
+    assert len(resumed.todo) == 3 - kept
     execute(resumed)
     episodes = pd.read_csv(req.out_dir / "episodes.csv")
     assert list(episodes["episode_id"]) == ["t-0000", "t-0001", "t-0002"]
