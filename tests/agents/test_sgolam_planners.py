@@ -12,6 +12,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 from sgolam_house_grid import far_corners, house_grid
 
+from sgolam_cli.agents.sgolam import dijkstra as dijkstra_module
 from sgolam_cli.agents.sgolam.astar import AStar
 from sgolam_cli.agents.sgolam.dijkstra import Dijkstra
 from sgolam_cli.agents.sgolam.dstar_lite import DStarLite
@@ -152,6 +153,29 @@ def test_the_dijkstra_field_is_searched_again_only_when_its_path_is_blocked():
     assert search.compute() and search.searches == 2
     assert agrees(search.cost_to_goal(), reference(cost, goal)[path[3]])
     assert (row, col) not in search.path()
+
+
+def _off_path_walk_after_a_stale_change() -> tuple[list, int]:
+    """A field searched to a near goal, a cheap corridor opened beside the path (the field is
+    stale, not broken), then a walk from a start beyond the lazy first stop: returns its path
+    and the vertices settled by the first search."""
+    search = Dijkstra(np.full((30, 60), 2.0), (15, 12), (15, 10))
+    assert search.compute()
+    first = search.expansions
+    search.update_cells(np.full(45, 13), np.arange(15, 60), np.ones(45))
+    search.move_start((15, 28))
+    assert search.compute() and search.searches == 1
+    return search.path(), first
+
+
+def test_the_lazy_field_walks_as_the_field_settled_in_full_at_its_search(monkeypatch):
+    lazy_path, lazy_first = _off_path_walk_after_a_stale_change()
+    monkeypatch.setattr(dijkstra_module, "_FIRST_FACTOR", dijkstra_module._LIMIT_FACTOR)
+    monkeypatch.setattr(dijkstra_module, "_FIRST_SLACK", dijkstra_module._LIMIT_SLACK)
+    full_path, full_first = _off_path_walk_after_a_stale_change()
+    assert lazy_first < full_first / 4  # the first search stopped early...
+    assert lazy_path == full_path  # ...and the later walk read the field of the old costs
+    assert lazy_path == [(15, col) for col in range(28, 9, -1)]  # straight: the corridor is not in it
 
 
 def test_walking_the_path_needs_no_new_expansions():

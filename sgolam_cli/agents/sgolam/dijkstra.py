@@ -11,6 +11,13 @@ path becomes blocked (the path is broken) or the walk down it fails; after any o
 (the path may only have become a little worse than another) at most every refresh_interval
 computes. A search reaches only a few times the straight-line cost to the start when that
 suffices, as most targets are near.
+
+Speed: that reach (the field's extent) is settled lazily. The search first stops at a smaller
+multiple of the straight-line cost, which most paths stay within; it goes on to the full reach
+only when that missed the start, or later when a walk starts from a cell it left at inf (then on
+the graph's weights as they were at the search, kept from the first cost change on). A walk only
+reads cells cheaper than its start, and settled costs do not depend on where a search stops, so
+every path is the one the full field gives.
 """
 
 from __future__ import annotations
@@ -23,6 +30,11 @@ from sgolam_cli.agents.sgolam.grid_graph import EXTRA, INF, STRAIGHT, UNIT, Cell
 
 # A search first reaches this times the straight-line cost, plus 30 free cells of slack.
 _LIMIT_FACTOR, _LIMIT_SLACK = 4.0, 30 * STRAIGHT
+# The lazy first stop: 1.5 times the straight-line cost plus 5 free cells, which about 80 % of
+# the agent's paths stay within (their median is 1.15 times it, on train); fewer vertices settled
+# in all than with 1.25 or 2 times, or with the full slack.
+_FIRST_FACTOR = 1.5
+_FIRST_SLACK = 5 * STRAIGHT
 
 
 class Dijkstra(GridPlanner):
@@ -41,6 +53,8 @@ class Dijkstra(GridPlanner):
         self._near_path = np.zeros(len(self.grid.cost), bool)
         self._broken, self._stale, self._since = True, False, 0
         self._refresh_interval = refresh_interval
+        self._settled = self._reach = INF  # the field holds every cost up to _settled, of the _reach due
+        self._weights_then: np.ndarray | None = None  # the graph's edge costs at the search, once changed
         self.searches = 0
 
     def move_start(self, start: Cell) -> None:
@@ -59,6 +73,8 @@ class Dijkstra(GridPlanner):
 
     def update_cells(self, rows: np.ndarray, cols: np.ndarray, costs: np.ndarray) -> int:
         """Applies new cell costs; returns how many cells really changed."""
+        if self._settled < self._reach and self._weights_then is None:
+            self._weights_then = self.grid.edge_weights()  # a later _extend searches on these
         changed = self.grid.set_costs(rows, cols, costs)
         if changed:
             cost = self.grid.cost
@@ -87,21 +103,34 @@ class Dijkstra(GridPlanner):
 
     def _search(self) -> None:
         """Searches out from the goals only as far as a few times the straight-line cost to the
-        start, and over the whole grid if that did not reach it."""
+        start, and over the whole grid if that did not reach it; settled lazily (the module's
+        note): first only to _FIRST_FACTOR times it."""
         grid = self.grid
         row, col = divmod(self._start, grid.width)
         rows, cols = np.divmod(np.array(sorted(self._goals)), grid.width)
         dr, dc = np.abs(rows - row), np.abs(cols - col)
         straight = float((STRAIGHT * np.maximum(dr, dc) + EXTRA * np.minimum(dr, dc)).min())
-        for limit in (_LIMIT_FACTOR * straight + _LIMIT_SLACK, INF):
-            field = grid.settled_costs(self._goals, limit=limit)
-            self.expansions += int(np.count_nonzero(np.isfinite(field)))  # the vertices it settled
+        reach = _LIMIT_FACTOR * straight + _LIMIT_SLACK
+        for limit in (min(_FIRST_FACTOR * straight + _FIRST_SLACK, reach), reach, INF):
+            field = self._settle(limit)
             if field[self._start] < INF:
                 break
-        self._field = field.tolist()
+        self._settled, self._reach = limit, (reach if limit <= reach else INF)
+        self._weights_then = None
         self.searches += 1
         self._broken, self._stale, self._since = False, False, 0
         self._path = []
+
+    def _settle(self, limit: float, weights: np.ndarray | None = None) -> np.ndarray:
+        field = self.grid.settled_costs(self._goals, limit=limit, weights=weights)
+        self.expansions += int(np.count_nonzero(np.isfinite(field)))  # the vertices it settled
+        self._field = field.tolist()
+        return field
+
+    def _extend(self) -> None:
+        """Settles the field on to its due reach, on the costs of its search."""
+        self._settle(self._reach, self._weights_then)
+        self._settled, self._weights_then = self._reach, None
 
     def _mark_path(self) -> None:
         self._near_path[:] = False
@@ -113,6 +142,9 @@ class Dijkstra(GridPlanner):
     def _walk_field(self) -> list[int]:
         grid, field = self.grid, self._field
         u = self._start
+        if field[u] == INF and self._settled < self._reach:
+            self._extend()  # the start lies beyond what was settled so far
+            field = self._field
         if field[u] == INF:
             return []
         path = [u]

@@ -110,7 +110,12 @@ class PaddedGrid:
         dr, dc = abs(self.row_of[a] - self.row_of[b]), abs(self.col_of[a] - self.col_of[b])
         return STRAIGHT * dr + EXTRA * dc if dr > dc else STRAIGHT * dc + EXTRA * dr
 
-    def settled_costs(self, goals: frozenset[int], limit: float = INF) -> np.ndarray:
+    def edge_weights(self) -> np.ndarray:
+        """Returns a copy of the kept graph's edge costs, for settled_costs(weights=...) after
+        set_costs has moved on (the graph must exist: after a settled_costs call)."""
+        return self._graph.data.copy()
+
+    def settled_costs(self, goals: frozenset[int], limit: float = INF, weights: np.ndarray | None = None) -> np.ndarray:
         """Returns every vertex's exact path cost to the nearest goal (inf if none), by one
         compiled Dijkstra search over the whole grid (scipy.sparse.csgraph) with this graph's
         integer edge costs: floats holding the integers the Python searches would compute
@@ -118,14 +123,18 @@ class PaddedGrid:
 
         The graph is built on the first call and then kept in step by set_costs, so a search
         costs the search alone. With a limit, vertices costlier than it are left at inf (the
-        search stops there)."""
+        search stops there). With weights (an edge_weights copy), the search runs on the graph
+        as it was then."""
         if self._graph is None:
             size = self.scaled.size
             self._heads = np.clip(np.arange(size)[:, None] + np.array([n[0] for n in self.neighbours]), 0, size - 1)
             self._weights = self._edge_weights(np.arange(size))
             self._graph = csr_matrix((self._weights.ravel(), self._heads.ravel(), np.arange(0, 8 * size + 1, 8)),
                                      shape=(size, size))
-        return dijkstra(self._graph, directed=True, indices=sorted(goals), min_only=True,
+        graph = self._graph
+        if weights is not None:
+            graph = csr_matrix((weights, graph.indices, graph.indptr), shape=graph.shape)
+        return dijkstra(graph, directed=True, indices=sorted(goals), min_only=True,
                         limit=limit if math.isfinite(limit) else np.inf)
 
     def _edge_weights(self, vertices: np.ndarray) -> np.ndarray:
