@@ -5,7 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from sgolam_cli.agents.sgolam.frontier import (choose_frontier, frontier_cells, medoid, path_distances,
+from scipy.sparse import coo_matrix
+
+from sgolam_cli.agents.sgolam.frontier import (choose_frontier, frontier_cells, grid_edges, medoid, path_distances,
                                                reachable_from)
 
 AGENT = (20, 8)
@@ -108,3 +110,29 @@ def test_path_distances_go_around_walls():
 def test_medoid_of_a_line_is_its_middle():
     cells = np.array([[3, c] for c in range(10, 21)])
     assert medoid(cells) == (3, 15)
+
+
+def coo_grid_edges(passable: np.ndarray) -> coo_matrix:
+    """The same graph edge by edge: (r, c) -> the 4 later neighbours, no corner cutting."""
+    rows, cols = passable.shape
+    number = np.cumsum(passable).reshape(passable.shape) - 1
+    edges = []
+    for r, c in zip(*np.nonzero(passable)):
+        for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1)):
+            r2, c2 = r + dr, c + dc
+            if 0 <= r2 < rows and 0 <= c2 < cols and passable[r2, c2] and (
+                    not (dr and dc) or (passable[r2, c] and passable[r, c2])):
+                edges.append((number[r, c], number[r2, c2], np.hypot(dr, dc)))
+    heads, tails, weights = zip(*edges)
+    return coo_matrix((weights, (heads, tails)), shape=(passable.sum(),) * 2)
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_grid_edges_are_the_matrix_of_an_edge_by_edge_build(seed):
+    # The same CSR arrays, so scipy's search (and its ties) are the same.
+    passable = np.random.default_rng(seed).random((23, 31)) < 0.7
+    graph, index = grid_edges(passable)
+    want = coo_grid_edges(passable).tocsr()
+    assert np.array_equal(graph.indptr, want.indptr) and np.array_equal(graph.indices, want.indices)
+    assert np.array_equal(graph.data, want.data)
+    assert np.array_equal(index[passable], np.arange(passable.sum())) and (index[~passable] == -1).all()

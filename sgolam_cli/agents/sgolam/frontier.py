@@ -15,6 +15,7 @@ as free): inflated obstacles often cut the known free space into pieces that unk
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import cv2
@@ -59,28 +60,36 @@ def path_distances(passable: np.ndarray, start: tuple[int, int]) -> np.ndarray:
 
     Diagonal steps cost sqrt 2 and may not cut past an impassable cell, as in the planner.
     """
-    rows, cols = passable.shape
-    index = np.full(passable.shape, -1, np.int64)
-    nodes = np.flatnonzero(passable)
-    index.flat[nodes] = np.arange(nodes.size)
-    sources, targets, weights = [], [], []
-    for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1)):
-        # Edges (r, c) -> (r + dr, c + dc) over every r, c where both ends are on the grid.
-        here_rows, there_rows = slice(0, rows - dr), slice(dr, rows)
-        here_cols = slice(max(-dc, 0), cols - max(dc, 0))
-        there_cols = slice(max(-dc, 0) + dc, cols - max(dc, 0) + dc)
-        ok = passable[here_rows, here_cols] & passable[there_rows, there_cols]
-        if dr and dc:  # no corner cutting: both cells the diagonal passes must be passable
-            ok &= passable[there_rows, here_cols] & passable[here_rows, there_cols]
-        sources.append(index[here_rows, here_cols][ok])
-        targets.append(index[there_rows, there_cols][ok])
-        weights.append(np.full(int(ok.sum()), np.hypot(dr, dc)))
-    graph = csr_matrix((np.concatenate(weights), (np.concatenate(sources), np.concatenate(targets))),
-                       shape=(nodes.size, nodes.size))
     distances = np.full(passable.shape, np.inf)
     if passable[start]:
-        distances.flat[nodes] = dijkstra(graph, directed=False, indices=int(index[start]))
+        graph, index = grid_edges(passable)
+        distances[passable] = dijkstra(graph, directed=False, indices=int(index[start]))
     return distances
+
+
+def grid_edges(passable: np.ndarray) -> tuple[csr_matrix, np.ndarray]:
+    """Returns the passable cells' graph (each edge once, from the cell first in row-major order,
+    weights 1 and sqrt 2, no corner cutting) as a CSR matrix over the cells numbered in row-major
+    order, and the (rows, cols) map of those numbers (-1 elsewhere).
+
+    Built straight in CSR form, a row's edges in the order of their ends' numbers (right,
+    down-left, down, down-right): the matrix a COO build would give, without its sort.
+    """
+    rows, cols = passable.shape
+    # Padded by a row below and a column either side, so every neighbour is an array slice.
+    open_ = np.zeros((rows + 1, cols + 2), bool)
+    open_[:rows, 1:-1] = passable
+    index = np.full(open_.shape, -1, np.int64)
+    nodes = np.flatnonzero(open_)
+    index.flat[nodes] = np.arange(nodes.size)
+    here, left, right = open_[:rows, 1:-1], open_[:rows, :-2], open_[:rows, 2:]
+    below_left, below, below_right = open_[1:, :-2], open_[1:, 1:-1], open_[1:, 2:]
+    ok = np.stack([right, below_left & left & below, below, below_right & right & below], axis=-1)[here]
+    ends = np.stack([index[:rows, 2:], index[1:, :-2], index[1:, 1:-1], index[1:, 2:]], axis=-1)[here]
+    weights = np.broadcast_to(np.array([1.0, math.sqrt(2), 1.0, math.sqrt(2)]), ok.shape)
+    indptr = np.concatenate([[0], np.cumsum(ok.sum(axis=1))])
+    graph = csr_matrix((weights[ok], ends[ok], indptr), shape=(nodes.size, nodes.size))
+    return graph, index[:rows, 1:-1]
 
 
 def medoid(cells: np.ndarray) -> tuple[int, int]:
