@@ -131,21 +131,28 @@ def choose_frontier(free: np.ndarray, unknown: np.ndarray, start: tuple[int, int
     if rule == "largest":
         # Ties go to the lowest label: deterministic.
         label = int(kept[np.argmax(sizes[kept - 1])])
-        cluster = np.argwhere(labels == label)
+        cluster = _cluster_cells(labels, stats, label)
         return FrontierChoice(medoid(cluster), cluster, frontier)
     distances = path_distances(reachable, start)
     if rule == "nearest":
         masked = np.where(np.isin(labels, kept), distances, np.inf)
         nearest = np.unravel_index(int(np.argmin(masked)), masked.shape)
-        cluster = np.argwhere(labels == labels[nearest])
+        cluster = _cluster_cells(labels, stats, int(labels[nearest]))
         return FrontierChoice((int(nearest[0]), int(nearest[1])), cluster, frontier)
     if rule == "utility":
         best, best_score = None, -np.inf
         for label in kept:
-            cluster = np.argwhere(labels == label)
+            cluster = _cluster_cells(labels, stats, int(label))
             centre = medoid(cluster)
             score = len(cluster) / (distances[centre] + 1.0)  # +1 cell: no division by zero at the agent
             if score > best_score:
                 best, best_score = (centre, cluster), score
         return FrontierChoice(best[0], best[1], frontier)
     raise ValueError(f"unknown frontier rule {rule!r}; use one of: largest, nearest, utility")
+
+
+def _cluster_cells(labels: np.ndarray, stats: np.ndarray, label: int) -> np.ndarray:
+    """Returns the (n, 2) cells of one labelled cluster in row-major order, found within its
+    bounding box (stats from cv2.connectedComponentsWithStats) rather than the whole grid."""
+    col, row, width, height = stats[label, :4]
+    return np.argwhere(labels[row:row + height, col:col + width] == label) + (row, col)
