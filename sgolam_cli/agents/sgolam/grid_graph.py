@@ -164,23 +164,27 @@ class PaddedGrid:
         self._graph.data.reshape(-1, 8)[vertices] = self._edge_weights(vertices)
 
     def set_costs(self, rows: np.ndarray, cols: np.ndarray, costs: np.ndarray) -> list[int]:
-        """Writes new costs; returns the flat indices whose cost really changed."""
-        changed = []
-        cost = self.cost
-        for row, col, value in zip(np.asarray(rows).tolist(), np.asarray(cols).tolist(),
-                                   np.asarray(costs, dtype=float).tolist()):
-            if value < 1.0:
-                raise ValueError(f"finite costs must be >= 1, got {value} at {(row, col)}")
-            index = self.index((row, col))
-            value = INF if value == INF else int(round(value * CELL_SCALE))
-            if cost[index] != value:
-                cost[index] = value
-                changed.append(index)
-        if changed:  # keep the array copy in step, for settled_costs
-            flat = np.array(changed)
-            values = np.array([cost[i] for i in changed], dtype=float)
-            self.blocked.ravel()[flat] = np.isinf(values)
-            self.scaled.ravel()[flat] = np.where(np.isinf(values), 0, values).astype(np.int64)
+        """Writes new costs of distinct cells; returns the flat indices whose cost really
+        changed, in the order given."""
+        rows, cols = np.asarray(rows, np.int64).ravel(), np.asarray(cols, np.int64).ravel()
+        costs = np.asarray(costs, dtype=float).ravel()
+        bad = ~(costs >= 1.0) | (rows < 0) | (rows >= self.rows) | (cols < 0) | (cols >= self.cols)
+        if bad.any():  # the first bad cell names the fault
+            k = int(np.argmax(bad))
+            if not costs[k] >= 1.0:
+                raise ValueError(f"finite costs must be >= 1, got {costs[k]} at {(int(rows[k]), int(cols[k]))}")
+            self.index((int(rows[k]), int(cols[k])))  # raises: outside the grid
+        flat = (rows + 1) * self.width + cols + 1
+        blocked = np.isinf(costs)
+        scaled = np.where(blocked, 0, np.rint(np.where(blocked, 0.0, costs) * CELL_SCALE)).astype(np.int64)
+        moved = (blocked != self.blocked.ravel()[flat]) | (scaled != self.scaled.ravel()[flat])
+        changed = flat[moved].tolist()
+        if changed:
+            cost = self.cost
+            for index, is_blocked, value in zip(changed, blocked[moved].tolist(), scaled[moved].tolist()):
+                cost[index] = INF if is_blocked else value
+            self.blocked.ravel()[flat[moved]] = blocked[moved]
+            self.scaled.ravel()[flat[moved]] = scaled[moved]
             self._refresh_edges(changed)
         return changed
 
