@@ -15,7 +15,7 @@ suffices, as most targets are near.
 Speed: that reach (the field's extent) is settled lazily. The search first stops at a smaller
 multiple of the straight-line cost, which most paths stay within; it goes on to the full reach
 only when that missed the start, or later when a walk starts from a cell it left at inf (then on
-the graph's weights as they were at the search, kept from the first cost change on). A walk only
+the edge costs as they were at the search: the grid journals the rows it overwrites). A walk only
 reads cells cheaper than its start, and settled costs do not depend on where a search stops, so
 every path is the one the full field gives.
 """
@@ -54,7 +54,6 @@ class Dijkstra(GridPlanner):
         self._broken, self._stale, self._since = True, False, 0
         self._refresh_interval = refresh_interval
         self._settled = self._reach = INF  # the field holds every cost up to _settled, of the _reach due
-        self._weights_then: np.ndarray | None = None  # the graph's edge costs at the search, once changed
         self.searches = 0
 
     def move_start(self, start: Cell) -> None:
@@ -73,8 +72,6 @@ class Dijkstra(GridPlanner):
 
     def update_cells(self, rows: np.ndarray, cols: np.ndarray, costs: np.ndarray) -> int:
         """Applies new cell costs; returns how many cells really changed."""
-        if self._settled < self._reach and self._weights_then is None:
-            self._weights_then = self.grid.edge_weights()  # a later _extend searches on these
         changed = self.grid.set_costs(rows, cols, costs)
         if changed:
             cost = self.grid.cost
@@ -116,7 +113,7 @@ class Dijkstra(GridPlanner):
             if field[self._start] < INF:
                 break
         self._settled, self._reach = limit, (reach if limit <= reach else INF)
-        self._weights_then = None
+        self.grid.mark(self._settled < self._reach)  # a later _extend searches on these costs
         self.searches += 1
         self._broken, self._stale, self._since = False, False, 0
         self._path = []
@@ -129,8 +126,9 @@ class Dijkstra(GridPlanner):
 
     def _extend(self) -> None:
         """Settles the field on to its due reach, on the costs of its search."""
-        self._settle(self._reach, self._weights_then)
-        self._settled, self._weights_then = self._reach, None
+        self._settle(self._reach, self.grid.weights_at_mark())
+        self._settled = self._reach
+        self.grid.mark(False)
 
     def _mark_path(self) -> None:
         self._near_path[:] = False

@@ -63,6 +63,8 @@ class PaddedGrid:
         scaled = np.where(np.isfinite(padded), np.rint(padded * CELL_SCALE), 0).astype(np.int64)
         self.scaled, self.blocked = scaled, np.isinf(padded)  # the same grid as arrays
         self._graph: csr_matrix | None = None  # for settled_costs, built on first use
+        # After mark(): (vertices, their edge-cost rows before each refresh), oldest first.
+        self._journal: list[tuple[np.ndarray, np.ndarray]] | None = None
         self.cost: list[int | float] = [INF if blocked else value for blocked, value in
                                         zip(np.isinf(padded).ravel().tolist(), scaled.ravel().tolist())]
         self.row_of = np.repeat(np.arange(self.rows + 2), width).tolist()
@@ -110,10 +112,18 @@ class PaddedGrid:
         dr, dc = abs(self.row_of[a] - self.row_of[b]), abs(self.col_of[a] - self.col_of[b])
         return STRAIGHT * dr + EXTRA * dc if dr > dc else STRAIGHT * dc + EXTRA * dr
 
-    def edge_weights(self) -> np.ndarray:
-        """Returns a copy of the kept graph's edge costs, for settled_costs(weights=...) after
-        set_costs has moved on (the graph must exist: after a settled_costs call)."""
-        return self._graph.data.copy()
+    def mark(self, keep: bool = True) -> None:
+        """Starts remembering the kept graph's edge costs as they are now, for weights_at_mark
+        (keep=False: stops, and forgets). Only the rows that set_costs overwrites are saved."""
+        self._journal = [] if keep else None
+
+    def weights_at_mark(self) -> np.ndarray:
+        """Returns the kept graph's edge costs as they were at mark(), for settled_costs(weights=...)."""
+        weights = self._graph.data.copy()
+        rows = weights.reshape(-1, 8)
+        for vertices, before in reversed(self._journal):  # the oldest saved row wins
+            rows[vertices] = before
+        return weights
 
     def settled_costs(self, goals: frozenset[int], limit: float = INF, weights: np.ndarray | None = None) -> np.ndarray:
         """Returns every vertex's exact path cost to the nearest goal (inf if none), by one
@@ -123,7 +133,7 @@ class PaddedGrid:
 
         The graph is built on the first call and then kept in step by set_costs, so a search
         costs the search alone. With a limit, vertices costlier than it are left at inf (the
-        search stops there). With weights (an edge_weights copy), the search runs on the graph
+        search stops there). With weights (from weights_at_mark), the search runs on the graph
         as it was then."""
         if self._graph is None:
             size = self.scaled.size
@@ -161,7 +171,10 @@ class PaddedGrid:
         around = np.array([0] + [n[0] for n in self.neighbours])
         vertices = np.unique((np.array(changed)[:, None] + around).ravel())
         vertices = vertices[(vertices >= 0) & (vertices < self.scaled.size)]
-        self._graph.data.reshape(-1, 8)[vertices] = self._edge_weights(vertices)
+        rows = self._graph.data.reshape(-1, 8)
+        if self._journal is not None:
+            self._journal.append((vertices, rows[vertices]))
+        rows[vertices] = self._edge_weights(vertices)
 
     def set_costs(self, rows: np.ndarray, cols: np.ndarray, costs: np.ndarray) -> list[int]:
         """Writes new costs of distinct cells; returns the flat indices whose cost really

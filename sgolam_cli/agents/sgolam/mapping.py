@@ -277,12 +277,11 @@ class OccupancyMap:
         self._grow_bbox(rows, cols, touched)
 
     def _grow_bbox(self, rows: slice, cols: slice, touched: np.ndarray) -> None:
-        touched_rows = np.flatnonzero(touched.any(axis=1))
-        if touched_rows.size == 0:
+        # cv2's bounding box of the non-zero cells: one pass, no row and column reductions.
+        col, row, width, height = cv2.boundingRect(np.ascontiguousarray(touched).view(np.uint8))
+        if width == 0:
             return
-        touched_cols = np.flatnonzero(touched.any(axis=0))
-        box = (rows.start + int(touched_rows[0]), rows.start + int(touched_rows[-1]) + 1,
-               cols.start + int(touched_cols[0]), cols.start + int(touched_cols[-1]) + 1)
+        box = (rows.start + row, rows.start + row + height, cols.start + col, cols.start + col + width)
         self.bbox = _union(self.bbox, box)
         self._dirty = box if self._dirty is None else _union(self._dirty, box)
 
