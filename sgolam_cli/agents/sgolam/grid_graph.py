@@ -63,6 +63,8 @@ class PaddedGrid:
         scaled = np.where(np.isfinite(padded), np.rint(padded * CELL_SCALE), 0).astype(np.int64)
         self.scaled, self.blocked = scaled, np.isinf(padded)  # the same grid as arrays
         self._graph: csr_matrix | None = None  # for settled_costs, built on first use
+        # After mark(): (vertices, their edge-cost rows before each refresh), oldest first.
+        self._journal: list[tuple[np.ndarray, np.ndarray]] | None = None
         self.cost: list[int | float] = [INF if blocked else value for blocked, value in
                                         zip(np.isinf(padded).ravel().tolist(), scaled.ravel().tolist())]
         self.row_of = np.repeat(np.arange(self.rows + 2), width).tolist()
@@ -110,7 +112,20 @@ class PaddedGrid:
         dr, dc = abs(self.row_of[a] - self.row_of[b]), abs(self.col_of[a] - self.col_of[b])
         return STRAIGHT * dr + EXTRA * dc if dr > dc else STRAIGHT * dc + EXTRA * dr
 
-    def settled_costs(self, goals: frozenset[int], limit: float = INF) -> np.ndarray:
+    def mark(self, keep: bool = True) -> None:
+        """Starts remembering the kept graph's edge costs as they are now, for weights_at_mark
+        (keep=False: stops, and forgets). Only the rows that set_costs overwrites are saved."""
+        self._journal = [] if keep else None
+
+    def weights_at_mark(self) -> np.ndarray:
+        """Returns the kept graph's edge costs as they were at mark(), for settled_costs(weights=...)."""
+        weights = self._graph.data.copy()
+        rows = weights.reshape(-1, 8)
+        for vertices, before in reversed(self._journal):  # the oldest saved row wins
+            rows[vertices] = before
+        return weights
+
+    def settled_costs(self, goals: frozenset[int], limit: float = INF, weights: np.ndarray | None = None) -> np.ndarray:
         """Returns every vertex's exact path cost to the nearest goal (inf if none), by one
         compiled Dijkstra search over the whole grid (scipy.sparse.csgraph) with this graph's
         integer edge costs: floats holding the integers the Python searches would compute
@@ -118,14 +133,18 @@ class PaddedGrid:
 
         The graph is built on the first call and then kept in step by set_costs, so a search
         costs the search alone. With a limit, vertices costlier than it are left at inf (the
-        search stops there)."""
+        search stops there). With weights (from weights_at_mark), the search runs on the graph
+        as it was then."""
         if self._graph is None:
             size = self.scaled.size
             self._heads = np.clip(np.arange(size)[:, None] + np.array([n[0] for n in self.neighbours]), 0, size - 1)
             self._weights = self._edge_weights(np.arange(size))
             self._graph = csr_matrix((self._weights.ravel(), self._heads.ravel(), np.arange(0, 8 * size + 1, 8)),
                                      shape=(size, size))
-        return dijkstra(self._graph, directed=True, indices=sorted(goals), min_only=True,
+        graph = self._graph
+        if weights is not None:
+            graph = csr_matrix((weights, graph.indices, graph.indptr), shape=graph.shape)
+        return dijkstra(graph, directed=True, indices=sorted(goals), min_only=True,
                         limit=limit if math.isfinite(limit) else np.inf)
 
     def _edge_weights(self, vertices: np.ndarray) -> np.ndarray:
@@ -152,26 +171,33 @@ class PaddedGrid:
         around = np.array([0] + [n[0] for n in self.neighbours])
         vertices = np.unique((np.array(changed)[:, None] + around).ravel())
         vertices = vertices[(vertices >= 0) & (vertices < self.scaled.size)]
-        self._graph.data.reshape(-1, 8)[vertices] = self._edge_weights(vertices)
+        rows = self._graph.data.reshape(-1, 8)
+        if self._journal is not None:
+            self._journal.append((vertices, rows[vertices]))
+        rows[vertices] = self._edge_weights(vertices)
 
     def set_costs(self, rows: np.ndarray, cols: np.ndarray, costs: np.ndarray) -> list[int]:
-        """Writes new costs; returns the flat indices whose cost really changed."""
-        changed = []
-        cost = self.cost
-        for row, col, value in zip(np.asarray(rows).tolist(), np.asarray(cols).tolist(),
-                                   np.asarray(costs, dtype=float).tolist()):
-            if value < 1.0:
-                raise ValueError(f"finite costs must be >= 1, got {value} at {(row, col)}")
-            index = self.index((row, col))
-            value = INF if value == INF else int(round(value * CELL_SCALE))
-            if cost[index] != value:
-                cost[index] = value
-                changed.append(index)
-        if changed:  # keep the array copy in step, for settled_costs
-            flat = np.array(changed)
-            values = np.array([cost[i] for i in changed], dtype=float)
-            self.blocked.ravel()[flat] = np.isinf(values)
-            self.scaled.ravel()[flat] = np.where(np.isinf(values), 0, values).astype(np.int64)
+        """Writes new costs of distinct cells; returns the flat indices whose cost really
+        changed, in the order given."""
+        rows, cols = np.asarray(rows, np.int64).ravel(), np.asarray(cols, np.int64).ravel()
+        costs = np.asarray(costs, dtype=float).ravel()
+        bad = ~(costs >= 1.0) | (rows < 0) | (rows >= self.rows) | (cols < 0) | (cols >= self.cols)
+        if bad.any():  # the first bad cell names the fault
+            k = int(np.argmax(bad))
+            if not costs[k] >= 1.0:
+                raise ValueError(f"finite costs must be >= 1, got {costs[k]} at {(int(rows[k]), int(cols[k]))}")
+            self.index((int(rows[k]), int(cols[k])))  # raises: outside the grid
+        flat = (rows + 1) * self.width + cols + 1
+        blocked = np.isinf(costs)
+        scaled = np.where(blocked, 0, np.rint(np.where(blocked, 0.0, costs) * CELL_SCALE)).astype(np.int64)
+        moved = (blocked != self.blocked.ravel()[flat]) | (scaled != self.scaled.ravel()[flat])
+        changed = flat[moved].tolist()
+        if changed:
+            cost = self.cost
+            for index, is_blocked, value in zip(changed, blocked[moved].tolist(), scaled[moved].tolist()):
+                cost[index] = INF if is_blocked else value
+            self.blocked.ravel()[flat[moved]] = blocked[moved]
+            self.scaled.ravel()[flat[moved]] = scaled[moved]
             self._refresh_edges(changed)
         return changed
 
