@@ -91,6 +91,8 @@ def test_per_colour_lists_need_one_value_per_colour_in_range():
     with pytest.raises(InputError, match=r"goals.colour_min_component\[2\]: value 0 out of range"):
         config_from_dict({"goals": {"colour_min_component": [10, 10, 0, 10, 10, 10, 50, 50]}}, "mine.toml")
     assert load_config("paper").goals.colour_epsilon[3:5] == (0.5, 0.5)  # the entry's cyan and pink
+    with pytest.raises(InputError, match=r"goals.min_top_height: min_top_height 1.2 is above max_height 0.88"):
+        config_from_dict({"goals": {"min_top_height": 1.2}}, "mine.toml")
 
 
 def test_to_dict_round_trips():

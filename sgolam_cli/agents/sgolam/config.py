@@ -218,7 +218,7 @@ _RANGES: dict[str, tuple[float | None, float | None, bool]] = {
     "mapping.logodds_limit": (0.0, None, False),
     "goals.epsilon": (0.0, 0.5, False),
     "goals.min_component": (1, None, True),
-    "goals.min_height": (0.0, None, True),
+    "goals.min_height": (-1.0, None, True),  # below 0: a margin for noisy depth at the floor
     "goals.max_height": (0.0, None, False),
     "goals.max_width": (0.0, None, False),
     "goals.min_width": (0.0, None, True),
@@ -347,6 +347,10 @@ def _check_consistency(config: SGoLAMConfig, source: str) -> None:
     if config.goals.min_height >= config.goals.max_height:
         raise InputError(source, f"min_height {config.goals.min_height} is not below max_height "
                          f"{config.goals.max_height}", field="goals.min_height", fix="make the goal height band non-empty")
+    if config.goals.min_top_height > config.goals.max_height:
+        raise InputError(source, f"min_top_height {config.goals.min_top_height} is above max_height "
+                         f"{config.goals.max_height}", field="goals.min_top_height",
+                         fix="keep the least top of a goal region inside the goal height band")
     if config.goals.min_width >= config.goals.max_width:
         raise InputError(source, f"min_width {config.goals.min_width} is not below max_width {config.goals.max_width}",
                          field="goals.min_width", fix="make the goal width range non-empty")

@@ -201,7 +201,8 @@ class GoalMap:
         r0, c0 = rows.min(), cols.min()
         mask = np.zeros((rows.max() - r0 + 1, cols.max() - c0 + 1), np.uint8)
         mask[rows - r0, cols - c0] = 1
-        # Cells of one cylinder's surface lie within its 0.3 m; joined across gaps of two cells.
+        # Cells of one cylinder's surface lie within its 0.3 m; the 5 x 5 dilation joins cells up to
+        # four empty cells apart (20 cm at 5 cm cells).
         joined = cv2.dilate(mask, np.ones((5, 5), np.uint8))
         _, labels, stats, _ = cv2.connectedComponentsWithStats(joined, connectivity=8)
         label = labels[rows - r0, cols - c0]
