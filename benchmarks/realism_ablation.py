@@ -22,6 +22,7 @@ import sys
 from pathlib import Path
 
 from sgolam_cli.eval.compare import compare_runs
+from sgolam_cli.eval.run_folder import read_summary
 from sgolam_cli.world.style import REALISTIC, SWITCHES
 
 VAL_SEED, VAL_SCENES, VAL_EPISODES = 200, 10, 110  # the Makefile's realistic-data
@@ -71,8 +72,8 @@ def main() -> None:
     base = {a: run(Path("episodes/val.json"), Path("scenes"), a, args.out / "realistic" / a, args.limit, args.workers)
             for a in agents}
     for agent in agents:
-        means = compare_runs(base[agent], base[agent], ("Success", "PPL")).overall.metrics
-        rows.append(f"| none (realistic) | `{agent}` | {means[0].base:.3f} | {means[1].base:.3f} | | |")
+        summary = read_summary(base[agent]).iloc[0]
+        rows.append(f"| none (realistic) | `{agent}` | {summary['success']:.3f} | {summary['ppl']:.3f} | | |")
     for switch in switches:
         episodes = make_world(args.out / switch, switch)
         for agent in agents:

@@ -107,9 +107,7 @@ class ColourMatcher:
         if rows.size < min_component:
             return []
         # Label only the bounding box of this colour's pixels: components cannot leave it.
-        r0, c0 = rows.min(), cols.min()
-        mask = np.zeros((rows.max() - r0 + 1, cols.max() - c0 + 1), np.uint8)
-        mask[rows - r0, cols - c0] = 1
+        mask, r0, c0 = _box_mask(rows, cols)
         _, labels, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
         keep = np.flatnonzero(stats[:, cv2.CC_STAT_AREA] >= min_component)
         keep = keep[keep > 0]  # label 0 is the background
@@ -119,9 +117,19 @@ class ColourMatcher:
         return [(rows[label == k], cols[label == k]) for k in keep]
 
 
+def _box_mask(rows: np.ndarray, cols: np.ndarray) -> tuple[np.ndarray, int, int]:
+    """Returns (mask, r0, c0): a uint8 mask of the cells' bounding box, 1 at each cell."""
+    r0, c0 = rows.min(), cols.min()
+    mask = np.zeros((rows.max() - r0 + 1, cols.max() - c0 + 1), np.uint8)
+    mask[rows - r0, cols - c0] = 1
+    return mask, r0, c0
+
+
 def _per_colour(value: float | Sequence[float], count: int, name: str) -> np.ndarray:
     """Returns one value per colour: a scalar for all, or a sequence of exactly count."""
-    values = np.broadcast_to(np.asarray(value, np.float64), (count,)) if np.ndim(value) == 0 else np.asarray(value, np.float64)
+    values = np.asarray(value, np.float64)
+    if values.ndim == 0:
+        values = np.full(count, values)
     if values.shape != (count,):
         raise ValueError(f"{name}: one value or {count} (one per colour), got {len(values)}")
     return values
@@ -198,9 +206,7 @@ class GoalMap:
 
     def _largest_cluster_mean(self, category: int) -> tuple[float, float]:
         rows, cols = np.nonzero(self._cells[category])
-        r0, c0 = rows.min(), cols.min()
-        mask = np.zeros((rows.max() - r0 + 1, cols.max() - c0 + 1), np.uint8)
-        mask[rows - r0, cols - c0] = 1
+        mask, r0, c0 = _box_mask(rows, cols)
         # Cells of one cylinder's surface lie within its 0.3 m; the 5 x 5 dilation joins cells up to
         # four empty cells apart (20 cm at 5 cm cells).
         joined = cv2.dilate(mask, np.ones((5, 5), np.uint8))
