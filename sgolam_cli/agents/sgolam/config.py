@@ -287,21 +287,21 @@ def _section_from_table(cls: type, section: str, table: dict[str, Any], source: 
                              fix=f"use one of: {', '.join(fields)}")
         default = getattr(defaults, key)
         if isinstance(default, tuple):
-            values[key] = _checked_per_colour(dotted, value, fields[key].type, source)
+            # A per-colour list refines its scalar key (colour_epsilon: epsilon): its type and range.
+            scalar = key.removeprefix("colour_")
+            values[key] = _checked_per_colour(dotted, value, type(getattr(defaults, scalar)), f"{section}.{scalar}",
+                                              source)
         else:
             values[key] = _checked_value(dotted, value, type(default), source)
     return cls(**values)
 
 
-def _checked_per_colour(dotted: str, value: Any, annotation: str, source: str) -> tuple:
-    """A list of one value per colour (or empty), each checked like a scalar key of the range
-    of the key it refines (colour_epsilon like epsilon)."""
+def _checked_per_colour(dotted: str, value: Any, kind: type, rule: str, source: str) -> tuple:
+    """A list of one value per colour (or empty), each checked as a `kind` in the range of `rule`."""
     fix = f"give {len(COLOURS)} values in the order {', '.join(COLOURS)}, or []"
     if not isinstance(value, (list, tuple)) or len(value) not in (0, len(COLOURS)):
         raise InputError(source, f"expected a list of {len(COLOURS)} values, got {value!r}", field=dotted, fix=fix)
-    kind = float if "float" in annotation else int
-    scalar = dotted.replace("colour_", "")
-    return tuple(_checked_value(f"{dotted}[{i}]", item, kind, source, rule=scalar) for i, item in enumerate(value))
+    return tuple(_checked_value(f"{dotted}[{i}]", item, kind, source, rule=rule) for i, item in enumerate(value))
 
 
 def _checked_value(dotted: str, value: Any, kind: type, source: str, rule: str | None = None) -> Any:
