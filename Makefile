@@ -46,6 +46,7 @@ realistic-data:
 	sgolam episodes generate --split val --goals 1 --count 110 --seed $(SEEDS_VAL)1 --out episodes/1_ON/val.json
 	sgolam episodes generate --split val --goals 2 --count 110 --seed $(SEEDS_VAL)2 --out episodes/2_ON/val.json
 	sgolam episodes generate --split val --goals 5 --distractors 3 --track multion2022 --count 110 --seed $(SEEDS_VAL)5 --out episodes/5_ON/val.json
+	sgolam episodes generate --split val --goals 3 --distractors 5 --track multion2023-cylinders --count 110 --seed $(SEEDS_VAL)23 --out episodes/2023_cylinders/val.json
 
 clean-data:
 	rm -rf $(CLEAN)

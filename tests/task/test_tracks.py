@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -16,7 +17,7 @@ from sgolam_cli.task.multion import MultiONTask
 from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.task.spec import FOUND, MOVE_FORWARD, TURN_LEFT, NoiseSpec, TaskConfig
 from sgolam_cli.task.tracks import DEFAULT_TRACK, TRACKS, check_track_episodes, get_track, rule_differences
-from sgolam_cli.world.episodes import EpisodeSet
+from sgolam_cli.world.episodes import EpisodeSet, load_episodes
 from tests.layouts import wide_two_rooms
 from tests.task.test_multion import episode
 
@@ -53,6 +54,15 @@ def test_an_episode_file_of_another_track_is_refused():
     with pytest.raises(InputError, match="1 distractors; track multion2022 has 1 to 5 goals and 3"):
         check_track_episodes(TRACKS["multion2022"], mine)
     check_track_episodes(TRACKS["multion2021"], EpisodeSet("old.json", (ep,), "0"))  # names none: runs anywhere
+
+
+@pytest.mark.parametrize("path, track", [("5_ON/val.json", "multion2022"),
+                                         ("2023_cylinders/val.json", "multion2023-cylinders")])
+def test_each_shipped_track_val_set_names_its_track_and_holds_its_counts(path, track):
+    episode_set = load_episodes(Path(__file__).parents[2] / "episodes" / path)
+    assert episode_set.track == track and len(episode_set.episodes) == 110
+    check_track_episodes(TRACKS[track], episode_set)  # raises on another goal or distractor count
+    assert {ep.num_goals for ep in episode_set.episodes} == {TRACKS[track].goals}
 
 
 def test_five_on_metrics_by_hand():
