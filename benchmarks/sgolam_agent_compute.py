@@ -2,6 +2,7 @@
 
     python benchmarks/sgolam_agent_compute.py [--episodes episodes/val.json] [--count 4]
         [--steps 400] [--config default] [--repeats 3] [--root scenes] [--cache DIR]
+        [--baseline GIT_REF]
 
 Each of --count episodes (spread evenly over the file, so over its scenes) is run once in the
 MuJoCo task with the agent, and every observation it was given (256 x 256 RGB-D, GPS, compass,
@@ -11,15 +12,25 @@ deterministic, so every replay takes the recorded actions (checked). A step's ti
 its minimum over the replays, which filters out other processes on a shared machine; rendering
 and the task's own work are not in it. Prints the median, p95, mean and max per module
 (mapping, goals, costmap, frontier, planner, policy) and of the whole step.
+
+With --baseline, the agent package of that git commit (sgolam_cli/agents/sgolam, imported under
+another name) is replayed too, step by step in turn with this tree's, so that both see the same
+load; both must take the recorded actions (a pure speed-up changes none), and the table gets the
+baseline's figures and the ratio of the means.
 """
 
 from __future__ import annotations
 
 import argparse
 import hashlib
+import importlib
 import json
+import subprocess
 import sys
+import tarfile
+import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -35,6 +46,8 @@ from sgolam_cli.task.scene import LoadedScene  # noqa: E402
 from sgolam_cli.world.episodes import load_episodes  # noqa: E402
 
 _ARRAYS = ("rgb", "depth", "gps", "compass", "objectgoal", "collided")
+_PACKAGE = "sgolam_cli.agents.sgolam"
+_BASELINE_PACKAGE = "sgolam_baseline_agent"
 
 
 def record(root: Path, episode, config, steps: int) -> tuple[TaskInfo, list[dict], list[int]]:
@@ -73,17 +86,46 @@ def load(path: Path) -> tuple[TaskInfo, list[dict], list[int]]:
     return info, observations, data["actions"].tolist()
 
 
-def replay(config, info: TaskInfo, observations: list[dict], actions: list[int], repeats: int) -> dict[str, np.ndarray]:
-    """Returns {section: (steps,) seconds}, the minimum over repeats fresh agents."""
-    runs = []
+def baseline_agent(ref: str, into: Path, config_name: str) -> Callable[[], object]:
+    """Returns a maker of git commit ref's SGoLAMAgent with its own reading of config_name: its
+    agent package is extracted into a folder and imported as _BASELINE_PACKAGE (its own imports
+    renamed to match)."""
+    archive = into / "baseline.tar"
+    folder = _PACKAGE.replace(".", "/")
+    try:
+        subprocess.run(["git", "archive", "--output", str(archive), ref, folder], check=True,
+                       capture_output=True, text=True)
+    except subprocess.CalledProcessError as error:
+        sys.exit(f"--baseline {ref}: git archive failed: {error.stderr.strip()}")
+    with tarfile.open(archive) as tar:
+        tar.extractall(into, filter="data")
+    package = into / _BASELINE_PACKAGE
+    (into / folder).rename(package)
+    for source in package.rglob("*.py"):
+        source.write_text(source.read_text().replace(_PACKAGE, _BASELINE_PACKAGE))
+    sys.path.insert(0, str(into))
+    module = importlib.import_module(_BASELINE_PACKAGE)
+    config = module.load_config(config_name)
+    return lambda: module.SGoLAMAgent(config)
+
+
+def replay(makers: dict[str, Callable[[], object]], info: TaskInfo, observations: list[dict], actions: list[int],
+           repeats: int) -> dict[str, dict[str, np.ndarray]]:
+    """Returns {agent: {section: (steps,) seconds}}, the minimum over repeats fresh agents from
+    each maker, the agents acting in turn on each observation."""
+    runs: dict[str, list[dict[str, np.ndarray]]] = {name: [] for name in makers}
     for _ in range(repeats):
-        agent = SGoLAMAgent(config)
-        agent.reset(info)
-        taken = [agent.act(o) for o in observations]
-        if taken != actions:
-            raise RuntimeError("the agent is not deterministic: a replay took other actions")
-        runs.append(agent.profiler.times())
-    return {name: np.min([run[name] for run in runs], axis=0) for name in runs[0]}
+        agents = {name: make() for name, make in makers.items()}
+        for agent in agents.values():
+            agent.reset(info)
+        for step, (observation, action) in enumerate(zip(observations, actions)):
+            for name, agent in agents.items():
+                if agent.act(observation) != action:
+                    raise RuntimeError(f"the {name} agent took another action than the recording at step {step}")
+        for name, agent in agents.items():
+            runs[name].append(agent.profiler.times())
+    return {name: {section: np.min([run[section] for run in agent_runs], axis=0) for section in agent_runs[0]}
+            for name, agent_runs in runs.items()}
 
 
 def main() -> None:
@@ -95,36 +137,53 @@ def main() -> None:
     parser.add_argument("--config", default="default", help="paper, default or a TOML file")
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--cache", type=Path, default=None, help="keep and reuse recordings here")
+    parser.add_argument("--baseline", default=None, help="a git commit whose agent is replayed in turn with this one")
     args = parser.parse_args()
     config = load_config(args.config)
     digest = hashlib.sha1(json.dumps(config.to_dict(), sort_keys=True).encode()).hexdigest()[:10]
     episodes = load_episodes(args.episodes, args.root).episodes
     picked = [episodes[int(i)] for i in np.linspace(0, len(episodes) - 1, args.count).round()]
-    per_step: dict[str, list[np.ndarray]] = {}
-    for episode in picked:
-        cached = args.cache / f"{episode.episode_id}-{digest}-{args.steps}.npz" if args.cache else None
-        tic = time.perf_counter()
-        if cached is not None and cached.is_file():
-            info, observations, actions = load(cached)
-            source = "cached"
-        else:
-            info, observations, actions = record(args.root, episode, config, args.steps)
-            source = "recorded"
-            if cached is not None:
-                cached.parent.mkdir(parents=True, exist_ok=True)
-                save(cached, info, observations, actions)
-        print(f"{episode.episode_id} ({episode.scene_id}): {len(actions)} steps {source} "
-              f"in {time.perf_counter() - tic:.1f} s", file=sys.stderr)
-        for name, seconds in replay(config, info, observations, actions, args.repeats).items():
-            per_step.setdefault(name, []).append(seconds)
+    with tempfile.TemporaryDirectory() as scratch:
+        makers = {"this": lambda: SGoLAMAgent(config)}
+        if args.baseline:
+            makers = {"baseline": baseline_agent(args.baseline, Path(scratch), args.config)} | makers
+        per_step: dict[str, dict[str, list[np.ndarray]]] = {name: {} for name in makers}
+        for episode in picked:
+            info, observations, actions = recording(args, episode, config, digest)
+            for name, sections in replay(makers, info, observations, actions, args.repeats).items():
+                for section, seconds in sections.items():
+                    per_step[name].setdefault(section, []).append(seconds)
     height, width = info.image_size
-    total_steps = sum(len(chunk) for chunk in per_step["total"])
+    total_steps = sum(len(chunk) for chunk in per_step["this"]["total"])
     print(f"SGoLAM agent compute per step: config {args.config!r}, {width} x {height} RGB-D, "
           f"{total_steps} steps of {len(picked)} episodes of {args.episodes}, min over {args.repeats} replays")
-    print(f"{'module':9s} {'median':>8s} {'p95':>8s} {'mean':>8s} {'max':>8s}   [ms]")
-    for name, chunks in per_step.items():
-        ms = np.concatenate(chunks) * 1e3
-        print(f"{name:9s} {np.median(ms):8.3f} {np.percentile(ms, 95):8.3f} {ms.mean():8.3f} {ms.max():8.1f}")
+    if args.baseline:
+        print(f"baseline {args.baseline} and this tree in turn, step by step; ratio = this mean / baseline mean")
+    print(f"{'module':9s} {'agent':8s} {'median':>8s} {'p95':>8s} {'mean':>8s} {'max':>8s}   [ms]")
+    for section in per_step["this"]:
+        means = {}
+        for name in per_step:
+            ms = np.concatenate(per_step[name][section]) * 1e3
+            means[name] = ms.mean()
+            ratio = f"  ratio {means['this'] / means['baseline']:.3f}" if name == "this" and len(means) == 2 else ""
+            print(f"{section:9s} {name:8s} {np.median(ms):8.3f} {np.percentile(ms, 95):8.3f} {ms.mean():8.3f} "
+                  f"{ms.max():8.1f}{ratio}")
+
+
+def recording(args: argparse.Namespace, episode, config, digest: str) -> tuple[TaskInfo, list[dict], list[int]]:
+    """Returns an episode's recording: from the cache if there, else recorded (and cached)."""
+    cached = args.cache / f"{episode.episode_id}-{digest}-{args.steps}.npz" if args.cache else None
+    tic = time.perf_counter()
+    if cached is not None and cached.is_file():
+        recorded, source = load(cached), "cached"
+    else:
+        recorded, source = record(args.root, episode, config, args.steps), "recorded"
+        if cached is not None:
+            cached.parent.mkdir(parents=True, exist_ok=True)
+            save(cached, *recorded)
+    print(f"{episode.episode_id} ({episode.scene_id}): {len(recorded[2])} steps {source} "
+          f"in {time.perf_counter() - tic:.1f} s", file=sys.stderr)
+    return recorded
 
 
 if __name__ == "__main__":
