@@ -49,7 +49,7 @@ class Dijkstra(GridPlanner):
 
     def __init__(self, cost: np.ndarray, start: Cell, goal: Cell | Sequence[Cell], refresh_interval: int = 10):
         super().__init__(cost, start, goal)
-        self._field: list[float] = []
+        self._field: np.ndarray | None = None  # cost to the nearest goal per vertex, inf beyond
         self._near_path = np.zeros(len(self.grid.cost), bool)
         self._broken, self._stale, self._since = True, False, 0
         self._refresh_interval = refresh_interval
@@ -84,7 +84,7 @@ class Dijkstra(GridPlanner):
     def compute(self) -> bool:
         """Recomputes the field if needed and walks the path; returns whether a goal is reachable."""
         self._since += 1
-        if self._broken or not self._field or (self._stale and self._since >= self._refresh_interval):
+        if self._broken or self._field is None or (self._stale and self._since >= self._refresh_interval):
             self._search()
         if not self._path:
             self._path = self._walk_field()
@@ -96,7 +96,7 @@ class Dijkstra(GridPlanner):
 
     def cost_to_goal(self) -> float:
         """Returns the field's cost from the start [cells] (after compute), inf if unreachable."""
-        return self._field[self._start] / UNIT if self._field else INF
+        return float(self._field[self._start]) / UNIT if self._field is not None else INF
 
     def _search(self) -> None:
         """Searches out from the goals only as far as a few times the straight-line cost to the
@@ -121,7 +121,7 @@ class Dijkstra(GridPlanner):
     def _settle(self, limit: float, weights: np.ndarray | None = None) -> np.ndarray:
         field = self.grid.settled_costs(self._goals, limit=limit, weights=weights)
         self.expansions += int(np.count_nonzero(np.isfinite(field)))  # the vertices it settled
-        self._field = field.tolist()
+        self._field = field  # a walk reads only a path's neighbours: no list conversion
         return field
 
     def _extend(self) -> None:
