@@ -16,6 +16,7 @@ from sgolam_cli.agents.sgolam import dijkstra as dijkstra_module
 from sgolam_cli.agents.sgolam.astar import AStar
 from sgolam_cli.agents.sgolam.dijkstra import Dijkstra
 from sgolam_cli.agents.sgolam.dstar_lite import DStarLite
+from sgolam_cli.agents.sgolam.grid_graph import PaddedGrid
 
 SETTLED_DSTAR = functools.partial(DStarLite, settle=True)
 EAGER_DIJKSTRA = functools.partial(Dijkstra, refresh_interval=1)  # recomputes after any change
@@ -225,3 +226,33 @@ def test_a_blocked_goal_is_unreachable():
         assert not search.compute()
         assert search.path() == [] and math.isinf(search.cost_to_goal())
 
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_the_kept_graph_holds_edge_cost_for_every_edge_before_and_after_changes(seed):
+    # The compiled search's graph is built by slices and refreshed by index: both must give
+    # the Python searches' edge costs, and the flat cost list their cells.
+    rng = np.random.default_rng(seed)
+    cost = random_grid(rng)
+    grid = PaddedGrid(cost)
+
+    def assert_graph_is_edge_cost():
+        padded = np.pad(cost, 1, constant_values=np.inf).ravel()
+        want_cells = [math.inf if math.isinf(v) else int(round(v * 1000)) for v in padded.tolist()]
+        assert grid.cost == want_cells and all(type(a) is type(b) for a, b in zip(grid.cost, want_cells))
+        weights = grid._graph.data.reshape(-1, 8)
+        for u in range(grid.width + 1, len(grid.cost) - grid.width - 1):
+            want = [grid.edge_cost(u, *neighbour) for neighbour in grid.neighbours]
+            assert weights[u].tolist() == want
+        assert np.isinf(weights[:grid.width + 1]).all() and np.isinf(weights[-grid.width - 1:]).all()
+
+    grid.settled_costs(frozenset([grid.index(random_open_cell(rng, cost))]))
+    assert_graph_is_edge_cost()
+    rows, cols = rng.integers(0, cost.shape[0], 6), rng.integers(0, cost.shape[1], 6)
+    cells = sorted(set(zip(rows.tolist(), cols.tolist())))
+    rows, cols = np.array(cells).T
+    new = np.where(rng.random(len(cells)) < 0.5, np.inf, 2.0)
+    cost[rows, cols] = new
+    grid.set_costs(rows, cols, new)
+    assert_graph_is_edge_cost()
+    assert grid.row_of[grid.index((2, 3))] == 3 and grid.col_of[grid.index((2, 3))] == 4

@@ -19,7 +19,8 @@ from __future__ import annotations
 
 import math
 from abc import ABC, abstractmethod
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from functools import cached_property
 
 import numpy as np
 from scipy.sparse import csr_matrix
@@ -65,16 +66,25 @@ class PaddedGrid:
         self._graph: csr_matrix | None = None  # for settled_costs, built on first use
         # After mark(): (vertices, their edge-cost rows before each refresh), oldest first.
         self._journal: list[tuple[np.ndarray, np.ndarray]] | None = None
-        self.cost: list[int | float] = [INF if blocked else value for blocked, value in
-                                        zip(np.isinf(padded).ravel().tolist(), scaled.ravel().tolist())]
-        self.row_of = np.repeat(np.arange(self.rows + 2), width).tolist()
-        self.col_of = np.tile(np.arange(width), self.rows + 2).tolist()
+        self.cost: list[int | float] = scaled.ravel().tolist()
+        for index in np.flatnonzero(self.blocked).tolist():
+            self.cost[index] = INF
         # (offset, length, corner offsets); corners are 0 for straight edges.
         self.neighbours = (
             (-width, STRAIGHT, 0, 0), (width, STRAIGHT, 0, 0), (-1, STRAIGHT, 0, 0), (1, STRAIGHT, 0, 0),
             (-width - 1, DIAGONAL, -width, -1), (-width + 1, DIAGONAL, -width, 1),
             (width - 1, DIAGONAL, width, -1), (width + 1, DIAGONAL, width, 1),
         )
+
+    @cached_property
+    def row_of(self) -> list[int]:
+        """Each flat index's padded row (for the heuristics of A* and D* Lite: built on first use)."""
+        return np.repeat(np.arange(self.rows + 2), self.width).tolist()
+
+    @cached_property
+    def col_of(self) -> list[int]:
+        """Each flat index's padded column."""
+        return np.tile(np.arange(self.width), self.rows + 2).tolist()
 
     def index(self, cell: Cell) -> int:
         row, col = cell
@@ -138,7 +148,10 @@ class PaddedGrid:
         if self._graph is None:
             size = self.scaled.size
             self._heads = np.clip(np.arange(size)[:, None] + np.array([n[0] for n in self.neighbours]), 0, size - 1)
-            self._weights = self._edge_weights(np.arange(size))
+            # Every vertex at once: the inner ones, a contiguous range, are read by slices.
+            self._weights = np.full((size, 8), INF)
+            inner = slice(self.width + 1, size - self.width - 1)
+            self._weights[inner] = self._weights_out(lambda offset: slice(inner.start + offset, inner.stop + offset))
             self._graph = csr_matrix((self._weights.ravel(), self._heads.ravel(), np.arange(0, 8 * size + 1, 8)),
                                      shape=(size, size))
         graph = self._graph
@@ -151,18 +164,24 @@ class PaddedGrid:
         """Returns the (k, 8) costs of the edges out of vertices (in self.neighbours' order),
         inf where blocked, as edge_cost computes them."""
         size = self.scaled.size
-        scaled, blocked = self.scaled.ravel(), self.blocked.ravel()
         weights = np.full((vertices.size, 8), INF)
         inside = (vertices > self.width) & (vertices < size - self.width - 1)  # the border is blocked
         u = vertices[inside]
+        weights[inside] = self._weights_out(lambda offset: u + offset)
+        return weights
+
+    def _weights_out(self, at: Callable[[int], np.ndarray | slice]) -> np.ndarray:
+        """Returns the (k, 8) edge costs out of the k inner vertices that at(0) indexes in the flat
+        grid (at(offset): those vertices plus offset, as an index array or a slice)."""
+        scaled, blocked = self.scaled.ravel(), self.blocked.ravel()
+        here = at(0)
         columns = []
         for offset, length, corner_a, corner_b in self.neighbours:
-            ok = ~blocked[u] & ~blocked[u + offset]
+            ok = ~blocked[here] & ~blocked[at(offset)]
             if corner_a:
-                ok &= ~blocked[u + corner_a] & ~blocked[u + corner_b]
-            columns.append(np.where(ok, (scaled[u] + scaled[u + offset]) * length // 2000, INF))
-        weights[inside] = np.stack(columns, axis=1)
-        return weights
+                ok &= ~blocked[at(corner_a)] & ~blocked[at(corner_b)]
+            columns.append(np.where(ok, (scaled[here] + scaled[at(offset)]) * length // 2000, INF))
+        return np.stack(columns, axis=1)
 
     def _refresh_edges(self, changed: list[int]) -> None:
         """Recomputes the kept graph's edges that touch changed vertices (as ends or corners)."""
