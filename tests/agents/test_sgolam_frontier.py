@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+import cv2
 from scipy.sparse import coo_matrix
 
 from sgolam_cli.agents.sgolam.frontier import (choose_frontier, frontier_cells, grid_edges, medoid, path_distances,
@@ -136,3 +137,58 @@ def test_grid_edges_are_the_matrix_of_an_edge_by_edge_build(seed):
     assert np.array_equal(graph.indptr, want.indptr) and np.array_equal(graph.indices, want.indices)
     assert np.array_equal(graph.data, want.data)
     assert np.array_equal(index[passable], np.arange(passable.sum())) and (index[~passable] == -1).all()
+
+
+def random_map(seed: int) -> tuple[np.ndarray, np.ndarray, tuple[int, int]]:
+    """Returns (free, unknown, start): scattered walls, unknown blobs, an open start."""
+    rng = np.random.default_rng(seed)
+    shape = (int(rng.integers(30, 60)), int(rng.integers(30, 60)))
+    wall = rng.random(shape) < 0.15
+    unknown = (rng.random(shape) < 0.03) & ~wall
+    for _ in range(4):  # grow the unknown seeds into blobs
+        unknown |= np.roll(unknown, 1, axis=int(rng.integers(2))) & ~wall
+    free = ~wall & ~unknown
+    start = tuple(int(v) for v in np.argwhere(free)[rng.integers(int(free.sum()))])
+    return free, unknown, start
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_a_limited_search_gives_the_full_lengths_up_to_its_limit(seed):
+    free, unknown, start = random_map(seed)
+    passable = reachable_from(free | unknown, start)
+    full = path_distances(passable, start)
+    for limit in (3.0, 10.5, 25.0):
+        limited = path_distances(passable, start, limit=limit)
+        within = full <= limit
+        assert np.array_equal(limited[within], full[within])  # bit for bit
+        assert np.isinf(limited[~within]).all()
+
+
+def utility_by_full_search(free, unknown, start, min_cluster, excluded):
+    """The utility rule as its definition reads: every medoid's length from one full search."""
+    reachable = reachable_from(free | unknown, start)
+    frontier = frontier_cells(free, unknown) & reachable & ~excluded
+    count, labels = cv2.connectedComponents(frontier.astype(np.uint8), connectivity=8)
+    distances = path_distances(reachable, start)
+    best, best_score = None, -np.inf
+    for label in range(1, count):
+        cluster = np.argwhere(labels == label)
+        if len(cluster) < min_cluster:
+            continue
+        centre = medoid(cluster)
+        score = len(cluster) / (distances[centre] + 1.0)
+        if score > best_score:
+            best, best_score = centre, score
+    return best
+
+
+@pytest.mark.parametrize("seed", range(12))
+def test_the_utility_rule_chooses_as_a_full_search_would(seed):
+    # The first search stops short of far medoids; the choice must be the same.
+    free, unknown, start = random_map(seed)
+    excluded = np.zeros_like(free)
+    excluded[:, :seed] = True
+    for min_cluster in (1, 3):
+        choice = choose_frontier(free, unknown, start, "utility", min_cluster, excluded, through_unknown=True)
+        want = utility_by_full_search(free, unknown, start, min_cluster, excluded)
+        assert (choice.target if choice else None) == want

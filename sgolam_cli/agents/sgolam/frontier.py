@@ -25,6 +25,10 @@ from scipy.sparse.csgraph import dijkstra
 
 _MEDOID_CANDIDATES = 400  # exact medoid up to this many cells, an evenly spaced subset above
 _EIGHT = np.ones((3, 3), np.uint8)
+# The utility rule's first search reaches 1.5 times the octile distance to the most promising
+# medoid plus 5 cells: on train, it settles half the cells of a full search, and 4 % of the
+# choices need the full one after it.
+_UTILITY_REACH_FACTOR, _UTILITY_REACH_SLACK = 1.5, 5.0
 
 
 @dataclass(frozen=True)
@@ -55,15 +59,29 @@ def reachable_from(free: np.ndarray, start: tuple[int, int]) -> np.ndarray:
     return labels == labels[start]
 
 
-def path_distances(passable: np.ndarray, start: tuple[int, int]) -> np.ndarray:
+def path_distances(passable: np.ndarray, start: tuple[int, int], limit: float = math.inf) -> np.ndarray:
     """Returns 8-connected path lengths [cells] from start over passable cells (inf elsewhere).
 
-    Diagonal steps cost sqrt 2 and may not cut past an impassable cell, as in the planner.
+    Diagonal steps cost sqrt 2 and may not cut past an impassable cell, as in the planner. With a
+    finite limit, lengths above it are inf, and the search covers only the box such paths stay
+    in (every step moves at least a cell); the lengths up to it are those of the full search
+    (a length is the least over its neighbours' lengths plus a step, whatever the search order).
     """
     distances = np.full(passable.shape, np.inf)
-    if passable[start]:
-        graph, index = grid_edges(passable)
-        distances[passable] = dijkstra(graph, directed=False, indices=int(index[start]))
+    if not passable[start]:
+        return distances
+    if math.isfinite(limit):
+        reach = int(math.ceil(limit)) + 1
+        r0, c0 = max(start[0] - reach, 0), max(start[1] - reach, 0)
+        box = (slice(r0, start[0] + reach + 1), slice(c0, start[1] + reach + 1))
+        local = passable[box]
+        graph, index = grid_edges(local)
+        distances[box][local] = dijkstra(graph, directed=False, indices=int(index[start[0] - r0, start[1] - c0]),
+                                         limit=limit)
+        distances[distances > limit] = np.inf
+        return distances
+    graph, index = grid_edges(passable)
+    distances[passable] = dijkstra(graph, directed=False, indices=int(index[start]))
     return distances
 
 
@@ -133,22 +151,48 @@ def choose_frontier(free: np.ndarray, unknown: np.ndarray, start: tuple[int, int
         label = int(kept[np.argmax(sizes[kept - 1])])
         cluster = _cluster_cells(labels, stats, label)
         return FrontierChoice(medoid(cluster), cluster, frontier)
-    distances = path_distances(reachable, start)
     if rule == "nearest":
+        distances = path_distances(reachable, start)
         masked = np.where(np.isin(labels, kept), distances, np.inf)
         nearest = np.unravel_index(int(np.argmin(masked)), masked.shape)
         cluster = _cluster_cells(labels, stats, int(labels[nearest]))
         return FrontierChoice((int(nearest[0]), int(nearest[1])), cluster, frontier)
     if rule == "utility":
+        clusters = [_cluster_cells(labels, stats, int(label)) for label in kept]
+        centres = [medoid(cluster) for cluster in clusters]
+        distances = _medoid_distances(reachable, start, clusters, centres)
         best, best_score = None, -np.inf
-        for label in kept:
-            cluster = _cluster_cells(labels, stats, int(label))
-            centre = medoid(cluster)
+        for cluster, centre in zip(clusters, centres):
             score = len(cluster) / (distances[centre] + 1.0)  # +1 cell: no division by zero at the agent
             if score > best_score:
                 best, best_score = (centre, cluster), score
         return FrontierChoice(best[0], best[1], frontier)
     raise ValueError(f"unknown frontier rule {rule!r}; use one of: largest, nearest, utility")
+
+
+def _medoid_distances(reachable: np.ndarray, start: tuple[int, int], clusters: list[np.ndarray],
+                      centres: list[tuple[int, int]]) -> np.ndarray:
+    """Returns path distances that are exact at every medoid that may win the utility rule.
+
+    A path is never shorter than the octile distance, so size / (octile + 1) bounds a cluster's
+    score. The search first reaches only _UTILITY_REACH_FACTOR times the octile distance of the
+    cluster with the highest bound, plus _UTILITY_REACH_SLACK cells; a medoid left beyond that
+    lies farther than it, which bounds its score lower still. Only when some such bound is not
+    below the best score found is the whole region searched."""
+    sizes = np.array([len(cluster) for cluster in clusters], float)
+    gaps = np.abs(np.array(centres, float) - np.array(start, float))
+    octile = np.maximum(gaps[:, 0], gaps[:, 1]) + (math.sqrt(2) - 1) * np.minimum(gaps[:, 0], gaps[:, 1])
+    octile *= 1 - 1e-9  # a margin for the rounding of the path sums
+    lead = int(np.argmax(sizes / (octile + 1.0)))
+    reach = _UTILITY_REACH_FACTOR * float(octile[lead]) + _UTILITY_REACH_SLACK
+    distances = path_distances(reachable, start, limit=reach)
+    found = np.array([distances[centre] for centre in centres])
+    settled = np.isfinite(found)
+    if settled.any():
+        best = (sizes[settled] / (found[settled] + 1.0)).max()
+        if (sizes[~settled] / (np.maximum(octile[~settled], reach) + 1.0) < best).all():
+            return distances
+    return path_distances(reachable, start)
 
 
 def _cluster_cells(labels: np.ndarray, stats: np.ndarray, label: int) -> np.ndarray:
