@@ -256,3 +256,30 @@ def test_the_kept_graph_holds_edge_cost_for_every_edge_before_and_after_changes(
     grid.set_costs(rows, cols, new)
     assert_graph_is_edge_cost()
     assert grid.row_of[grid.index((2, 3))] == 3 and grid.col_of[grid.index((2, 3))] == 4
+
+
+def _paths_while_the_path_is_blocked_again_and_again() -> tuple[list, int]:
+    """A wall between start and goal, open only at its top end, so that the path is far longer
+    than the straight line; a field searched again each time a cell of its path ahead gets
+    blocked. Returns the paths and the vertices settled in all."""
+    cost = np.ones((40, 40))
+    cost[3:, 20] = np.inf
+    search = Dijkstra(cost, (30, 12), (30, 28))
+    paths = []
+    for _ in range(5):
+        assert search.compute()
+        paths.append(search.path())
+        row, col = paths[-1][6]
+        cost[row, col] = np.inf
+        search.update_cells(np.array([row]), np.array([col]), np.array([np.inf]))
+        search.move_start(paths[-1][2])
+    return paths, search.expansions
+
+
+def test_the_old_fields_cost_as_a_first_reach_changes_no_path(monkeypatch):
+    hinted, hinted_settled = _paths_while_the_path_is_blocked_again_and_again()
+    monkeypatch.setattr(dijkstra_module, "_HINT_FACTOR", 0.0)  # the first reach from the straight line alone
+    monkeypatch.setattr(dijkstra_module, "_HINT_SLACK", 0)
+    plain, plain_settled = _paths_while_the_path_is_blocked_again_and_again()
+    assert hinted == plain
+    assert hinted_settled < plain_settled  # the searches again stopped where the start was

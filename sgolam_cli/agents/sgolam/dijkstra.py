@@ -35,6 +35,10 @@ _LIMIT_FACTOR, _LIMIT_SLACK = 4.0, 30 * STRAIGHT
 # in all than with 1.25 or 2 times, or with the full slack.
 _FIRST_FACTOR = 1.5
 _FIRST_SLACK = 5 * STRAIGHT
+# A search for the same goals (after cost changes) first reaches at least 1.1 times the old
+# field's cost at the start plus 5 cells: paths change little, and a first stop that the start
+# just misses costs a second search to the full reach (on train: 17 % fewer vertices settled).
+_HINT_FACTOR, _HINT_SLACK = 1.1, 5 * STRAIGHT
 
 
 class Dijkstra(GridPlanner):
@@ -69,6 +73,7 @@ class Dijkstra(GridPlanner):
         """Aims at new goals on the same grid; the next compute searches again."""
         self._goals = frozenset(self.grid.index(cell) for cell in goal_cells(goal))
         self._broken, self._path = True, []
+        self._field = None  # the old goals' costs: no hint for the new search's reach
 
     def update_cells(self, rows: np.ndarray, cols: np.ndarray, costs: np.ndarray) -> int:
         """Applies new cell costs; returns how many cells really changed."""
@@ -101,14 +106,18 @@ class Dijkstra(GridPlanner):
     def _search(self) -> None:
         """Searches out from the goals only as far as a few times the straight-line cost to the
         start, and over the whole grid if that did not reach it; settled lazily (the module's
-        note): first only to _FIRST_FACTOR times it."""
+        note): first only to _FIRST_FACTOR times it, or to _HINT_FACTOR times the cost that the
+        field of the same goals gave the start, if more."""
         grid = self.grid
         row, col = divmod(self._start, grid.width)
         rows, cols = np.divmod(np.array(sorted(self._goals)), grid.width)
         dr, dc = np.abs(rows - row), np.abs(cols - col)
         straight = float((STRAIGHT * np.maximum(dr, dc) + EXTRA * np.minimum(dr, dc)).min())
         reach = _LIMIT_FACTOR * straight + _LIMIT_SLACK
-        for limit in (min(_FIRST_FACTOR * straight + _FIRST_SLACK, reach), reach, INF):
+        first = _FIRST_FACTOR * straight + _FIRST_SLACK
+        if self._field is not None and self._field[self._start] < INF:
+            first = max(first, _HINT_FACTOR * float(self._field[self._start]) + _HINT_SLACK)
+        for limit in sorted({min(first, reach), reach, INF}):
             field = self._settle(limit)
             if field[self._start] < INF:
                 break
