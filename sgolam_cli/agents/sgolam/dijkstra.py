@@ -17,7 +17,9 @@ multiple of the straight-line cost, which most paths stay within; it goes on to 
 only when that missed the start, or later when a walk starts from a cell it left at inf (then on
 the edge costs as they were at the search: the grid journals the rows it overwrites). A walk only
 reads cells cheaper than its start, and settled costs do not depend on where a search stops, so
-every path is the one the full field gives.
+every path is the one the full field gives. For the same reason the first stop is free to
+choose: a search again for the same goals (after cost changes) first reaches a little past the
+cost that the old field gave the start, which most new paths stay within.
 """
 
 from __future__ import annotations

@@ -8,7 +8,8 @@ into 8-connected clusters, and one cluster is chosen by a rule:
   * "largest": the cluster with most cells, aiming at its medoid (the challenge entry);
   * "nearest": the cluster with the cell closest by path, aiming at that cell (Yamauchi);
   * "utility": the largest size / path distance to the medoid (a common middle ground).
-Path distances are 8-connected grid distances over the reachable free cells (scipy's Dijkstra).
+Path distances are 8-connected grid distances over the reachable free cells (scipy's Dijkstra);
+for the utility rule the search first stops short of medoids too far away to win.
 Optionally reachability runs through unknown cells too (the planner's view, when it treats unknown
 as free): inflated obstacles often cut the known free space into pieces that unknown joins.
 """
