@@ -17,6 +17,13 @@ directly. Left out: Habitat's per-pixel depth *distortion*
 table (``redwood-depth-dist-model.npy``, a measured data file we do not have); without it the
 model is the undistorted sensor. Depth 0 (a hole) stays 0; the result is clipped to the
 camera's max_depth.
+
+How it is computed (the same numbers as the formulas above, in fewer passes): disparity in 1/8
+units, 8 x 35.130 / d, is computed once per 2:1 block (a hole's is infinite, a no-return's set
+infinite, so both give depth 0 with no mask) and the block image is up-sampled. A one-pixel move
+changes the block a pixel reads only towards one side (an even row's upwards, an odd row's
+downwards; the same for columns), so only the few pixels whose draw moves them that way (2.3 %
+per axis at multiplier 1) are read again from their neighbouring block.
 """
 
 from __future__ import annotations
@@ -24,6 +31,7 @@ from __future__ import annotations
 import functools
 from dataclasses import dataclass
 
+import cv2
 import numpy as np
 from scipy.special import ndtr
 
@@ -34,6 +42,7 @@ DISPARITY_SIGMA = 0.027778  # (1/36) disparity units
 SUBPIXEL = 8.0  # disparity is quantised to 1/8
 JITTER_SIGMA = 0.25  # [px]
 NO_RETURN = 10.0  # [m] the sensor returns nothing at or beyond it
+BELOW_NO_RETURN = float(np.nextafter(np.float32(NO_RETURN), np.float32(0)))  # float32 d >= 10 is d > this
 
 
 @dataclass(frozen=True)
@@ -48,21 +57,71 @@ class RedwoodDepthNoise:
 
     @functools.cached_property
     def disparity_noise(self) -> np.ndarray:
-        """float32 disparity noise per normal quantile."""
-        return (normal_quantiles() * (DISPARITY_SIGMA * self.multiplier)).astype(np.float32)
+        """float32 disparity noise per normal quantile, in 1/8 disparity units."""
+        return (normal_quantiles() * (DISPARITY_SIGMA * self.multiplier)).astype(np.float32) * np.float32(SUBPIXEL)
 
     def apply(self, depth: np.ndarray, max_depth: float, rng: np.random.Generator) -> np.ndarray:
         """A noisy copy of an (H, W) float32 depth image [m]."""
         h, w = depth.shape
-        draws = quantile_indices(rng, (3, h, w))
-        odds = self.jitter_odds
-        shift = (draws[:2] >= QUANTILES - odds).astype(np.int32) - (draws[:2] < odds)
-        y = np.clip(np.arange(h, dtype=np.int32)[:, None] + shift[0], 0, h - 1) & ~1  # down-sampled 2:1
-        x = np.clip(np.arange(w, dtype=np.int32)[None, :] + shift[1], 0, w - 1) & ~1
-        d = np.take(depth, y * w + x, mode="wrap")  # in range: mode="wrap" only skips the bounds checks
-        noise = np.take(self.disparity_noise, draws[2], mode="wrap")
-        with np.errstate(divide="ignore", invalid="ignore"):
-            disparity = np.round((np.float32(FOCAL_BASELINE) / d + noise) * np.float32(SUBPIXEL))
-            noisy = np.float32(FOCAL_BASELINE * SUBPIXEL) / disparity
-        noisy[(disparity <= 1e-5) | (d >= NO_RETURN) | (d <= 0)] = 0.0
-        return np.clip(noisy, 0.0, max_depth, out=noisy)
+        grid = block_grid(h, w)
+        draws = quantile_indices(rng, (3, h * w))
+        # a no-return reading (>= 10 m) becomes a hole, and a hole's disparity is infinite
+        blocks = cv2.threshold(np.ascontiguousarray(depth[::2, ::2]), BELOW_NO_RETURN, 0.0, cv2.THRESH_TOZERO_INV)[1]
+        with np.errstate(divide="ignore"):
+            units = np.divide(np.float32(FOCAL_BASELINE * SUBPIXEL), blocks.ravel())
+        disparity = grid.upsample(units)
+        crossed_row = (draws[0] ^ grid.row_flip) < self.jitter_odds  # N <= -2 / m, or N >= 2 / m on odd rows
+        crossed_column = (draws[1] ^ grid.column_flip) < self.jitter_odds
+        moved = np.flatnonzero(crossed_row | crossed_column)
+        disparity[moved] = units[grid.block[moved] + grid.row_step[moved] * crossed_row[moved]
+                                 + grid.column_step[moved] * crossed_column[moved]]
+        # x 8 is exact in float32, so this is round((35.130 / d + noise) * 8) to the last bit
+        disparity += np.take(self.disparity_noise, draws[2], mode="wrap")  # a uint16 index is in range
+        np.rint(disparity, out=disparity)
+        noisy = np.divide(np.float32(FOCAL_BASELINE * SUBPIXEL), disparity, out=disparity)  # disparity >= 28 below 10 m
+        return np.clip(noisy, 0.0, max_depth, out=noisy).reshape(h, w)
+
+
+@dataclass(frozen=True)
+class BlockGrid:
+    """Per pixel of an (h, w) image (flat, read-only): ``block``, the index of its 2:1 block in the
+    block image (h+1)//2 x (w+1)//2; ``row_step`` (``column_step``), the change of that index
+    when a one-pixel move crosses the block's edge (0 where the image ends); ``row_flip``
+    (``column_flip``), 0xFFFF on odd rows (columns), which turns a draw's upper tail into its
+    lower one so that one comparison tests either side."""
+
+    shape: tuple[int, int]
+    block: np.ndarray
+    row_step: np.ndarray
+    column_step: np.ndarray
+    row_flip: np.ndarray
+    column_flip: np.ndarray
+
+    def upsample(self, units: np.ndarray) -> np.ndarray:
+        """The flat block image, each block copied onto its 2 x 2 pixels (a new array)."""
+        h, w = self.shape
+        h2, w2 = (h + 1) // 2, (w + 1) // 2
+        image = cv2.resize(units.reshape(h2, w2), (2 * w2, 2 * h2), interpolation=cv2.INTER_NEAREST)
+        return np.ascontiguousarray(image[:h, :w]).ravel()
+
+
+@functools.cache
+def block_grid(h: int, w: int) -> BlockGrid:
+    def crossing(n: int) -> tuple[np.ndarray, np.ndarray]:
+        """Per row (column): the block change of its one crossing move, and its flip."""
+        i = np.arange(n)
+        odd = i % 2 == 1
+        step = (np.clip(i + np.where(odd, 1, -1), 0, n - 1) >> 1) - (i >> 1)
+        return step, np.where(odd, 0xFFFF, 0).astype(np.uint16)
+
+    def per_pixel(along_rows: np.ndarray, along_columns: np.ndarray) -> np.ndarray:
+        flat = np.ascontiguousarray(np.broadcast_to(along_rows[:, None] + along_columns[None, :], (h, w))).ravel()
+        flat.flags.writeable = False
+        return flat
+
+    w2 = (w + 1) // 2
+    (rows, row_flip), (columns, column_flip) = crossing(h), crossing(w)
+    no_rows, no_columns = np.zeros(h, np.intp), np.zeros(w, np.intp)
+    return BlockGrid((h, w), per_pixel((np.arange(h) >> 1) * w2, np.arange(w) >> 1),
+                     per_pixel(rows * w2, no_columns), per_pixel(no_rows, columns),
+                     per_pixel(row_flip, no_columns.astype(np.uint16)), per_pixel(no_rows.astype(np.uint16), column_flip))

@@ -6,7 +6,9 @@ challenge ran it with intensity 0.1 (facebookresearch/habitat-challenge,
 configs/challenge_pointnav2020.local.rgbd.yaml); sigma 1 and mean 0 are the model's defaults.
 
 For an integer value v, floor(clip(v + 255 x)) = clip(v + floor(255 x)), so the noise is one
-table of integer offsets floor(255 x) over the normal quantiles (noise_normal.py), added in int16.
+table of integer offsets floor(255 x) over the normal quantiles (noise_normal.py): the offsets are
+looked up, the image added to them in place and the sum clipped in place, then narrowed to uint8
+(one int16 array, no other temporaries).
 """
 
 from __future__ import annotations
@@ -34,5 +36,6 @@ class GaussianRGBNoise:
     def apply(self, rgb: np.ndarray, rng: np.random.Generator) -> np.ndarray:
         """A noisy copy of an (H, W, 3) uint8 image."""
         # take(mode="wrap") skips the bounds checks of indexing: a uint16 index is always in range
-        noisy = rgb.astype(np.int16) + np.take(self.offsets, quantile_indices(rng, rgb.shape), mode="wrap")
-        return np.clip(noisy, 0, 255).astype(np.uint8)
+        noisy = np.take(self.offsets, quantile_indices(rng, rgb.shape), mode="wrap")
+        noisy += rgb
+        return np.clip(noisy, 0, 255, out=noisy).astype(np.uint8)
