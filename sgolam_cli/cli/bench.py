@@ -66,6 +66,9 @@ def bench_command(
               f"{100 * r['task_overhead']:.0f} % of a frame (target < 25 %)")
     out.print(f"step          {r['step_ms']:.2f} ms per task.step ({track}: median; mean {r['step_mean_ms']:.2f} ms, "
               f"p95 {r['step_p95_ms']:.2f} ms)")
+    for name, (mean, median, p95) in r["noise"].items():
+        out.print(f"noise {name:<9s} {median:.3f} ms per step (median; mean {mean:.3f} ms, p95 {p95:.3f} ms), "
+                  "inside the task's", markup=False, highlight=False)
     out.print(f"agent         {r['agent_ms']:.3f} ms per step ({agent}, median; p95 {r['agent_p95_ms']:.3f} ms)")
     for section, t in r["agent_sections"].items():
         out.print(f"  {section:11s} {t['median_ms']:.3f} ms median, {t['p95_ms']:.3f} ms p95, {t['mean_ms']:.3f} ms mean",

@@ -33,7 +33,9 @@ def bench_loop(episodes_path: Path, root: Path, steps: int = 1000, agent_spec: s
     task.step, with ``step_mean_ms`` and ``step_p95_ms``), ``agent_ms`` (act(), with its 95th percentile
     ``agent_p95_ms``), ``steps_per_s`` overall with ``task_overhead`` = task_ms / render_ms,
     and ``load_ms``, the scene's start (navigation, compiled model, renderer). ``agent_sections`` is the agent's own breakdown by module
-    ({section: {median_ms, p95_ms, mean_ms, max_ms}}) when it has a ``timings()`` method. ``gl``
+    ({section: {median_ms, p95_ms, mean_ms, max_ms}}) when it has a ``timings()`` method. ``noise``
+    is each noise model's own cost under ``rules`` ({"rgb" | "depth" | "actuation": (mean, median,
+    p95) ms per call}, only the models switched on; inside ``task_ms``). ``gl``
     is what drew the frames: GL vendor, renderer and version (a GPU's, or llvmpipe).
     """
     episodes = load_episodes(episodes_path, root).episodes
@@ -42,16 +44,9 @@ def bench_loop(episodes_path: Path, root: Path, steps: int = 1000, agent_spec: s
     load_ms = (time.perf_counter() - load_start) * 1e3
     gl = dict(scene.renderer.gl_info)
     render_times: list[float] = []
-    render = scene.render
-
-    def timed_render(position, yaw):
-        t = time.perf_counter()
-        out = render(position, yaw)
-        render_times.append(time.perf_counter() - t)
-        return out
-
-    scene.render = timed_render
+    scene.render = timed(scene.render, render_times)
     task, agent = MultiONTask(scene, rules), load_agent(agent_spec)
+    noise_times = time_noise_models(task)
     step_times, agent_times, frame_of_step = [], [], []
     same_scene = [e for e in episodes if e.scene_id == episodes[0].scene_id]
     start = time.perf_counter()
@@ -86,7 +81,43 @@ def bench_loop(episodes_path: Path, root: Path, steps: int = 1000, agent_spec: s
             "step_p95_ms": float(np.percentile(step, 95)) * 1e3,
             "agent_ms": float(np.median(agent_times)) * 1e3,
             "agent_p95_ms": float(np.percentile(agent_times, 95)) * 1e3, "task_overhead": task_ms / render_ms,
-            "steps_per_s": steps / total, "agent_sections": timings() if callable(timings) else {}, "gl": gl}
+            "steps_per_s": steps / total, "agent_sections": timings() if callable(timings) else {},
+            "noise": {name: _statistics_ms(times) for name, times in noise_times.items() if times}, "gl": gl}
+
+
+def timed(function, times: list[float]):
+    """``function``, appending the seconds of each call to ``times``."""
+    def call(*args, **kwargs):
+        t = time.perf_counter()
+        out = function(*args, **kwargs)
+        times.append(time.perf_counter() - t)
+        return out
+    return call
+
+
+class _TimedModel:
+    """Stands in for a noise model (frozen, so its methods cannot be wrapped in place), timing every call."""
+
+    def __init__(self, model, times: list[float]):
+        self._model, self._times = model, times
+
+    def __getattr__(self, name: str):
+        return timed(getattr(self._model, name), self._times)
+
+
+def time_noise_models(task: MultiONTask) -> dict[str, list[float]]:
+    """Times every call of the task's noise models from now on: {"rgb" | "depth" | "actuation": seconds}."""
+    times: dict[str, list[float]] = {}
+    for name in ("rgb", "depth", "actuation"):
+        model = getattr(task, f"{name}_noise")
+        if model is not None:
+            setattr(task, f"{name}_noise", _TimedModel(model, times.setdefault(name, [])))
+    return times
+
+
+def _statistics_ms(seconds: list[float]) -> tuple[float, float, float]:
+    ms = np.asarray(seconds) * 1e3
+    return float(np.mean(ms)), float(np.median(ms)), float(np.percentile(ms, 95))
 
 
 def render_comparison(worlds: Sequence[tuple[Path, Path]], steps: int, rounds: int) -> list[str]:

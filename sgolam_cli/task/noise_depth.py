@@ -63,65 +63,44 @@ class RedwoodDepthNoise:
     def apply(self, depth: np.ndarray, max_depth: float, rng: np.random.Generator) -> np.ndarray:
         """A noisy copy of an (H, W) float32 depth image [m]."""
         h, w = depth.shape
-        grid = block_grid(h, w)
-        draws = quantile_indices(rng, (3, h * w))
+        draws = quantile_indices(rng, (3, h, w))
         # a no-return reading (>= 10 m) becomes a hole, and a hole's disparity is infinite
         blocks = cv2.threshold(np.ascontiguousarray(depth[::2, ::2]), BELOW_NO_RETURN, 0.0, cv2.THRESH_TOZERO_INV)[1]
         with np.errstate(divide="ignore"):
-            units = np.divide(np.float32(FOCAL_BASELINE * SUBPIXEL), blocks.ravel())
-        disparity = grid.upsample(units)
-        crossed_row = (draws[0] ^ grid.row_flip) < self.jitter_odds  # N <= -2 / m, or N >= 2 / m on odd rows
-        crossed_column = (draws[1] ^ grid.column_flip) < self.jitter_odds
-        moved = np.flatnonzero(crossed_row | crossed_column)
-        disparity[moved] = units[grid.block[moved] + grid.row_step[moved] * crossed_row[moved]
-                                 + grid.column_step[moved] * crossed_column[moved]]
+            units = np.divide(np.float32(FOCAL_BASELINE * SUBPIXEL), blocks)
+        disparity = np.ascontiguousarray(cv2.resize(units, (2 * units.shape[1], 2 * units.shape[0]),
+                                                    interpolation=cv2.INTER_NEAREST)[:h, :w])
+        rows, columns = block_crossings(h), block_crossings(w)
+        crossed_row = (draws[0] ^ rows.flip[:, None]) < self.jitter_odds  # N <= -2 / m, or N >= 2 / m on odd rows
+        crossed_column = (draws[1] ^ columns.flip) < self.jitter_odds
+        moved = np.flatnonzero(crossed_row | crossed_column)  # ~4.5 % of the pixels at multiplier 1
+        r, c = np.divmod(moved, w)
+        disparity.ravel()[moved] = units[(r >> 1) + rows.step[r] * crossed_row.ravel()[moved],
+                                         (c >> 1) + columns.step[c] * crossed_column.ravel()[moved]]
         # x 8 is exact in float32, so this is round((35.130 / d + noise) * 8) to the last bit
         disparity += np.take(self.disparity_noise, draws[2], mode="wrap")  # a uint16 index is in range
         np.rint(disparity, out=disparity)
         noisy = np.divide(np.float32(FOCAL_BASELINE * SUBPIXEL), disparity, out=disparity)  # disparity >= 28 below 10 m
-        return np.clip(noisy, 0.0, max_depth, out=noisy).reshape(h, w)
+        return np.clip(noisy, 0.0, max_depth, out=noisy)
 
 
 @dataclass(frozen=True)
-class BlockGrid:
-    """Per pixel of an (h, w) image (flat, read-only): ``block``, the index of its 2:1 block in the
-    block image (h+1)//2 x (w+1)//2; ``row_step`` (``column_step``), the change of that index
-    when a one-pixel move crosses the block's edge (0 where the image ends); ``row_flip``
-    (``column_flip``), 0xFFFF on odd rows (columns), which turns a draw's upper tail into its
-    lower one so that one comparison tests either side."""
+class BlockCrossings:
+    """Per row (or column) of an image: ``step``, how far the block it reads moves (-1, 0 or +1
+    block) when a one-pixel move crosses its 2:1 block's edge (0 where the image ends); ``flip``,
+    0xFFFF on odd ones, which turns a uniform draw's upper tail into its lower one so that one
+    comparison tests the crossing side of either."""
 
-    shape: tuple[int, int]
-    block: np.ndarray
-    row_step: np.ndarray
-    column_step: np.ndarray
-    row_flip: np.ndarray
-    column_flip: np.ndarray
-
-    def upsample(self, units: np.ndarray) -> np.ndarray:
-        """The flat block image, each block copied onto its 2 x 2 pixels (a new array)."""
-        h, w = self.shape
-        h2, w2 = (h + 1) // 2, (w + 1) // 2
-        image = cv2.resize(units.reshape(h2, w2), (2 * w2, 2 * h2), interpolation=cv2.INTER_NEAREST)
-        return np.ascontiguousarray(image[:h, :w]).ravel()
+    step: np.ndarray
+    flip: np.ndarray
 
 
 @functools.cache
-def block_grid(h: int, w: int) -> BlockGrid:
-    def crossing(n: int) -> tuple[np.ndarray, np.ndarray]:
-        """Per row (column): the block change of its one crossing move, and its flip."""
-        i = np.arange(n)
-        odd = i % 2 == 1
-        step = (np.clip(i + np.where(odd, 1, -1), 0, n - 1) >> 1) - (i >> 1)
-        return step, np.where(odd, 0xFFFF, 0).astype(np.uint16)
-
-    def per_pixel(along_rows: np.ndarray, along_columns: np.ndarray) -> np.ndarray:
-        flat = np.ascontiguousarray(np.broadcast_to(along_rows[:, None] + along_columns[None, :], (h, w))).ravel()
-        flat.flags.writeable = False
-        return flat
-
-    w2 = (w + 1) // 2
-    (rows, row_flip), (columns, column_flip) = crossing(h), crossing(w)
-    no_rows, no_columns = np.zeros(h, np.intp), np.zeros(w, np.intp)
-    return BlockGrid((h, w), per_pixel((np.arange(h) >> 1) * w2, np.arange(w) >> 1),
-                     per_pixel(rows * w2, no_columns), per_pixel(no_rows, columns),
-                     per_pixel(row_flip, no_columns.astype(np.uint16)), per_pixel(no_rows.astype(np.uint16), column_flip))
+def block_crossings(n: int) -> BlockCrossings:
+    """Of n rows (or columns): an even one crosses its block's edge moving up (-1), an odd one moving down."""
+    i = np.arange(n)
+    odd = i % 2 == 1
+    step = (np.clip(i + np.where(odd, 1, -1), 0, n - 1) >> 1) - (i >> 1)
+    flip = np.where(odd, 0xFFFF, 0).astype(np.uint16)
+    step.flags.writeable = flip.flags.writeable = False
+    return BlockCrossings(step, flip)

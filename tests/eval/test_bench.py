@@ -6,6 +6,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from sgolam_cli.eval.bench import bench_loop, throughput_header, throughput_medians, throughput_row
+from sgolam_cli.task.spec import NoiseSpec, TaskConfig
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -22,7 +23,15 @@ def test_the_loop_times_rendering_the_task_and_each_module_of_sgolam():
 
 def test_an_agent_without_timings_has_no_breakdown():
     r = bench_loop(REPO / "episodes" / "minival.json", REPO / "scenes", steps=20, agent_spec="random")
-    assert r["agent_sections"] == {}
+    assert r["agent_sections"] == {} and r["noise"] == {}  # and a noiseless track has no noise models
+
+
+def test_each_noise_model_switched_on_is_timed_inside_the_task():
+    rules = TaskConfig(noise=NoiseSpec(rgb_intensity=0.1, depth_multiplier=1.0))
+    r = bench_loop(REPO / "episodes" / "minival.json", REPO / "scenes", steps=20, agent_spec="random", rules=rules)
+    assert set(r["noise"]) == {"rgb", "depth"}  # actuation noise is off
+    for mean, median, p95 in r["noise"].values():
+        assert 0 < median <= p95 and 0 < mean
 
 
 def timed_run(round_: int, workers: int, wall_s: float, identical: bool = True) -> dict:
