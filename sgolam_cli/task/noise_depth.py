@@ -35,7 +35,7 @@ import cv2
 import numpy as np
 from scipy.special import ndtr
 
-from sgolam_cli.task.noise_normal import QUANTILES, normal_quantiles, quantile_indices
+from sgolam_cli.task.noise_normal import QUANTILES, look_up, normal_quantiles, quantile_indices
 
 FOCAL_BASELINE = 35.130  # disparity units x m: disparity = FOCAL_BASELINE / depth
 DISPARITY_SIGMA = 0.027778  # (1/36) disparity units
@@ -78,7 +78,7 @@ class RedwoodDepthNoise:
         disparity.ravel()[moved] = units[(r >> 1) + rows.step[r] * crossed_row.ravel()[moved],
                                          (c >> 1) + columns.step[c] * crossed_column.ravel()[moved]]
         # x 8 is exact in float32, so this is round((35.130 / d + noise) * 8) to the last bit
-        disparity += np.take(self.disparity_noise, draws[2], mode="wrap")  # a uint16 index is in range
+        disparity += look_up(self.disparity_noise, draws[2])
         np.rint(disparity, out=disparity)
         noisy = np.divide(np.float32(FOCAL_BASELINE * SUBPIXEL), disparity, out=disparity)  # disparity >= 28 below 10 m
         return np.clip(noisy, 0.0, max_depth, out=noisy)

@@ -12,6 +12,7 @@ import numpy as np
 from scipy.special import ndtri
 
 QUANTILES = 1 << 16
+CHUNK = 1 << 15  # indices per np.take: its intp copy of them (256 KiB) stays in the core's cache
 
 
 @functools.cache
@@ -28,3 +29,15 @@ def quantile_indices(rng: np.random.Generator, shape) -> np.ndarray:
     count = int(np.prod(shape))
     return rng.bit_generator.random_raw(-(-count // 4)).view(np.uint16)[:count].reshape(shape)
 
+
+
+def look_up(table: np.ndarray, indices: np.ndarray) -> np.ndarray:
+    """table[indices] for uint16 indices (a new array of the table's dtype), in chunks: np.take
+    copies its indices to intp first, and a whole frame's copy (1.5 MiB for RGB) costs more in
+    cache misses, right after a render has filled the cache, than the look-up itself."""
+    out = np.empty(indices.shape, table.dtype)
+    flat_indices, flat_out = indices.ravel(), out.ravel()
+    for start in range(0, flat_indices.size, CHUNK):
+        # mode="wrap" skips the bounds checks: a uint16 index is always in range of 2^16 quantiles
+        np.take(table, flat_indices[start:start + CHUNK], mode="wrap", out=flat_out[start:start + CHUNK])
+    return out

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sgolam_cli.task.noise_normal import normal_quantiles, quantile_indices
+from sgolam_cli.task.noise_normal import look_up, normal_quantiles, quantile_indices
 
 
 @dataclass(frozen=True)
@@ -35,7 +35,6 @@ class GaussianRGBNoise:
 
     def apply(self, rgb: np.ndarray, rng: np.random.Generator) -> np.ndarray:
         """A noisy copy of an (H, W, 3) uint8 image."""
-        # take(mode="wrap") skips the bounds checks of indexing: a uint16 index is always in range
-        noisy = np.take(self.offsets, quantile_indices(rng, rgb.shape), mode="wrap")
+        noisy = look_up(self.offsets, quantile_indices(rng, rgb.shape))
         noisy += rgb
         return np.clip(noisy, 0, 255, out=noisy).astype(np.uint8)

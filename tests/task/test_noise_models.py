@@ -11,7 +11,8 @@ import pytest
 from scipy.stats import norm, truncnorm
 
 from sgolam_cli.task.noise_actuation import LOCOBOT_LINEAR, LOCOBOT_ROTATIONAL, LoCoBotActuationNoise
-from sgolam_cli.task.noise_depth import FOCAL_BASELINE, SUBPIXEL, RedwoodDepthNoise
+from sgolam_cli.task.noise_depth import DISPARITY_SIGMA, FOCAL_BASELINE, NO_RETURN, SUBPIXEL, RedwoodDepthNoise
+from sgolam_cli.task.noise_normal import QUANTILES, normal_quantiles, quantile_indices
 from sgolam_cli.task.noise_rgb import GaussianRGBNoise
 from sgolam_cli.task.noise_seeds import ACTUATION_STREAM, DEPTH_STREAM, noise_rng
 
@@ -66,6 +67,42 @@ def test_gaussian_rgb_noise_has_the_intensity_as_its_spread():
     assert noisy.mean() == pytest.approx(127.5, abs=0.5)
     assert noisy.std() == pytest.approx(25.5, rel=0.03)
     assert GaussianRGBNoise(0.1).apply(image, np.random.default_rng(0)).dtype == np.uint8
+
+
+def test_gaussian_rgb_noise_is_the_formula_on_its_draws():
+    image = np.random.default_rng(1).integers(0, 256, (9, 7, 3), dtype=np.uint8)
+    noisy = GaussianRGBNoise(0.1).apply(image, np.random.default_rng(2))
+    x = normal_quantiles()[quantile_indices(np.random.default_rng(2), image.shape)] * 0.1  # N(0, 1) * sigma + mean, x intensity
+    assert np.array_equal(noisy, np.floor(np.clip(image + 255.0 * x, 0, 255)))
+
+
+def redwood_by_the_formulas(depth: np.ndarray, max_depth: float, multiplier: float, draws: np.ndarray) -> np.ndarray:
+    """The module docstring's model written plainly on whole images, in float32: each pixel's
+    jitter drawn either way (the lowest and highest quantiles), read on the even rows and columns."""
+    h, w = depth.shape
+    odds = RedwoodDepthNoise(multiplier).jitter_odds
+    shift = (draws[:2] >= QUANTILES - odds).astype(int) - (draws[:2] < odds)
+    y = np.clip(np.arange(h)[:, None] + shift[0], 0, h - 1) & ~1
+    x = np.clip(np.arange(w)[None, :] + shift[1], 0, w - 1) & ~1
+    d = depth[y, x]
+    noise = (normal_quantiles() * (DISPARITY_SIGMA * multiplier)).astype(np.float32)[draws[2]]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        disparity = np.round((np.float32(FOCAL_BASELINE) / d + noise) * np.float32(SUBPIXEL))
+        noisy = np.float32(FOCAL_BASELINE * SUBPIXEL) / disparity
+    noisy[(disparity <= 0) | (d >= NO_RETURN) | (d <= 0)] = 0.0
+    return np.clip(noisy, 0.0, max_depth)
+
+
+@pytest.mark.parametrize("shape", [(48, 64), (7, 9), (1, 2)])
+@pytest.mark.parametrize("multiplier", [1.0, 0.5, 3.0])
+def test_redwood_depth_noise_is_the_formulas_to_the_bit(shape, multiplier):
+    rng = np.random.default_rng(shape[0] * 10 + shape[1])
+    depth = rng.uniform(0.1, 10.0, shape).astype(np.float32)
+    depth[rng.random(shape) < 0.1] = 0.0  # holes
+    depth[rng.random(shape) < 0.2] = 10.0  # no return
+    noisy = RedwoodDepthNoise(multiplier).apply(depth, 10.0, np.random.default_rng(3))
+    want = redwood_by_the_formulas(depth, 10.0, multiplier, quantile_indices(np.random.default_rng(3), (3, *shape)))
+    assert noisy.dtype == np.float32 and noisy.tobytes() == want.tobytes()
 
 
 def test_redwood_depth_is_quantised_in_disparity_and_keeps_holes():
