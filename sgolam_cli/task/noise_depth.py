@@ -18,12 +18,13 @@ table (``redwood-depth-dist-model.npy``, a measured data file we do not have); w
 model is the undistorted sensor. Depth 0 (a hole) stays 0; the result is clipped to the
 camera's max_depth.
 
-How it is computed (the same numbers as the formulas above, in fewer passes): disparity in 1/8
-units, 8 x 35.130 / d, is computed once per 2:1 block (a hole's is infinite, a no-return's set
-infinite, so both give depth 0 with no mask) and the block image is up-sampled. A one-pixel move
-changes the block a pixel reads only towards one side (an even row's upwards, an odd row's
-downwards; the same for columns), so only the few pixels whose draw moves them that way (2.3 %
-per axis at multiplier 1) are read again from their neighbouring block.
+How it is computed (the numbers of the formulas above to the last bit, in fewer passes; the
+tests check it): the disparity in 1/8 units, 8 x 35.130 / d (x 8 is exact in float32), is
+computed once per 2:1 block, a no-return reading made a hole first and a hole's disparity
+infinite, so that both end as depth 0 without a mask; the block image is up-sampled. A one-pixel
+move changes the block a pixel reads only towards one side (an even row's upwards, an odd row's
+downwards; the same for columns), so only the pixels whose draw moves them that way (2.3 % per
+axis at multiplier 1) are read again, from the neighbouring block.
 """
 
 from __future__ import annotations
@@ -77,7 +78,6 @@ class RedwoodDepthNoise:
         r, c = np.divmod(moved, w)
         disparity.ravel()[moved] = units[(r >> 1) + rows.step[r] * crossed_row.ravel()[moved],
                                          (c >> 1) + columns.step[c] * crossed_column.ravel()[moved]]
-        # x 8 is exact in float32, so this is round((35.130 / d + noise) * 8) to the last bit
         disparity += look_up(self.disparity_noise, draws[2])
         np.rint(disparity, out=disparity)
         noisy = np.divide(np.float32(FOCAL_BASELINE * SUBPIXEL), disparity, out=disparity)  # disparity >= 28 below 10 m

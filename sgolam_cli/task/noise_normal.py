@@ -30,7 +30,6 @@ def quantile_indices(rng: np.random.Generator, shape) -> np.ndarray:
     return rng.bit_generator.random_raw(-(-count // 4)).view(np.uint16)[:count].reshape(shape)
 
 
-
 def look_up(table: np.ndarray, indices: np.ndarray) -> np.ndarray:
     """table[indices] for uint16 indices (a new array of the table's dtype), in chunks: np.take
     copies its indices to intp first, and a whole frame's copy (1.5 MiB for RGB) costs more in

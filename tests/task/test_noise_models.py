@@ -72,7 +72,8 @@ def test_gaussian_rgb_noise_has_the_intensity_as_its_spread():
 def test_gaussian_rgb_noise_is_the_formula_on_its_draws():
     image = np.random.default_rng(1).integers(0, 256, (9, 7, 3), dtype=np.uint8)
     noisy = GaussianRGBNoise(0.1).apply(image, np.random.default_rng(2))
-    x = normal_quantiles()[quantile_indices(np.random.default_rng(2), image.shape)] * 0.1  # N(0, 1) * sigma + mean, x intensity
+    draws = quantile_indices(np.random.default_rng(2), image.shape)
+    x = normal_quantiles()[draws] * 0.1  # (N(0, 1) * sigma + mean) * intensity
     assert np.array_equal(noisy, np.floor(np.clip(image + 255.0 * x, 0, 255)))
 
 
