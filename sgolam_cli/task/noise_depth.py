@@ -11,20 +11,21 @@ habitat_sim/sensors/noise_models/redwood_depth_noise_model.py):
   i.e. disparity (35.130 / d, focal length times baseline over depth) gets Gaussian noise and is
   quantised to 1/8 of a disparity unit; a non-positive disparity returns 0.
 
-Each noise draw is scaled by the multiplier; the normals come from noise_normal.py, and the
-jitter, which moves a pixel only when |0.25 N| rounds to a pixel, is drawn as that event
-directly. Left out: Habitat's per-pixel depth *distortion*
-table (``redwood-depth-dist-model.npy``, a measured data file we do not have); without it the
-model is the undistorted sensor. Depth 0 (a hole) stays 0; the result is clipped to the
-camera's max_depth.
+Each noise draw is scaled by the multiplier; the normals come from noise_normal.py. Left out:
+Habitat's per-pixel depth *distortion* table (``redwood-depth-dist-model.npy``, a measured data
+file we do not have); without it the model is the undistorted sensor. Depth 0 (a hole) stays 0;
+the result is clipped to the camera's max_depth.
 
 How it is computed (the numbers of the formulas above to the last bit, in fewer passes; the
 tests check it): the disparity in 1/8 units, 8 x 35.130 / d (x 8 is exact in float32), is
 computed once per 2:1 block, a no-return reading made a hole first and a hole's disparity
 infinite, so that both end as depth 0 without a mask; the block image is up-sampled. A one-pixel
 move changes the block a pixel reads only towards one side (an even row's upwards, an odd row's
-downwards; the same for columns), so only the pixels whose draw moves them that way (2.3 % per
-axis at multiplier 1) are read again, from the neighbouring block.
+downwards; the same for columns), with probability P(0.25 m N <= -0.5) = Phi(-2 / m), 2.3 % at
+multiplier 1 (to 2^-16). Those pixels are drawn directly, per axis: a binomial count, then that
+many distinct pixels, uniformly, the law of one independent draw per pixel at a few percent of
+its cost; only they are read again, from the neighbouring block. A move of two pixels
+(N >= 6 / m) is not drawn.
 """
 
 from __future__ import annotations
@@ -52,7 +53,7 @@ class RedwoodDepthNoise:
 
     @functools.cached_property
     def jitter_odds(self) -> int:
-        """Of 2^16, how many draws move a pixel one row (or column) either way: |0.25 m N| >= 0.5
+        """Of 2^16, the odds that a pixel moves one row (or column) a given way: |0.25 m N| >= 0.5
         rounds to one pixel, P(N >= 2 / m) each side; two pixels (N >= 6 / m) are not drawn."""
         return round(QUANTILES * float(ndtr(-0.5 / (JITTER_SIGMA * self.multiplier))))
 
@@ -61,46 +62,44 @@ class RedwoodDepthNoise:
         """float32 disparity noise per normal quantile, in 1/8 disparity units."""
         return (normal_quantiles() * (DISPARITY_SIGMA * self.multiplier)).astype(np.float32) * np.float32(SUBPIXEL)
 
+    def crossings(self, rng: np.random.Generator, count: int) -> np.ndarray:
+        """Flat indices of the pixels, of ``count``, whose jitter along one axis crosses their
+        block's edge: each independently with probability jitter_odds / 2^16, drawn as a
+        binomial count of them and then that many distinct pixels, uniformly (the same law)."""
+        moved = rng.binomial(count, self.jitter_odds / QUANTILES)
+        return rng.choice(count, moved, replace=False, shuffle=False)
+
     def apply(self, depth: np.ndarray, max_depth: float, rng: np.random.Generator) -> np.ndarray:
         """A noisy copy of an (H, W) float32 depth image [m]."""
         h, w = depth.shape
-        draws = quantile_indices(rng, (3, h, w))
+        noise = look_up(self.disparity_noise, quantile_indices(rng, (h, w)))
+        moved_rows, moved_columns = self.crossings(rng, h * w), self.crossings(rng, h * w)
         # a no-return reading (>= 10 m) becomes a hole, and a hole's disparity is infinite
         blocks = cv2.threshold(np.ascontiguousarray(depth[::2, ::2]), BELOW_NO_RETURN, 0.0, cv2.THRESH_TOZERO_INV)[1]
         with np.errstate(divide="ignore"):
             units = np.divide(np.float32(FOCAL_BASELINE * SUBPIXEL), blocks)
         disparity = np.ascontiguousarray(cv2.resize(units, (2 * units.shape[1], 2 * units.shape[0]),
                                                     interpolation=cv2.INTER_NEAREST)[:h, :w])
-        rows, columns = block_crossings(h), block_crossings(w)
-        crossed_row = (draws[0] ^ rows.flip[:, None]) < self.jitter_odds  # N <= -2 / m, or N >= 2 / m on odd rows
-        crossed_column = (draws[1] ^ columns.flip) < self.jitter_odds
-        moved = np.flatnonzero(crossed_row | crossed_column)  # ~4.5 % of the pixels at multiplier 1
-        r, c = np.divmod(moved, w)
-        disparity.ravel()[moved] = units[(r >> 1) + rows.step[r] * crossed_row.ravel()[moved],
-                                         (c >> 1) + columns.step[c] * crossed_column.ravel()[moved]]
-        disparity += look_up(self.disparity_noise, draws[2])
+        row_steps, column_steps = crossing_steps(h), crossing_steps(w)
+        r, c = np.divmod(moved_rows, w)
+        disparity.ravel()[moved_rows] = units[(r >> 1) + row_steps[r], c >> 1]
+        crossed_row = np.zeros(h * w, bool)
+        crossed_row[moved_rows] = True
+        r, c = np.divmod(moved_columns, w)  # these read the diagonal block where their row crossed too
+        disparity.ravel()[moved_columns] = units[(r >> 1) + row_steps[r] * crossed_row[moved_columns],
+                                                 (c >> 1) + column_steps[c]]
+        disparity += noise
         np.rint(disparity, out=disparity)
         noisy = np.divide(np.float32(FOCAL_BASELINE * SUBPIXEL), disparity, out=disparity)  # disparity >= 28 below 10 m
         return np.clip(noisy, 0.0, max_depth, out=noisy)
 
 
-@dataclass(frozen=True)
-class BlockCrossings:
-    """Per row (or column) of an image: ``step``, how far the block it reads moves (-1, 0 or +1
-    block) when a one-pixel move crosses its 2:1 block's edge (0 where the image ends); ``flip``,
-    0xFFFF on odd ones, which turns a uniform draw's upper tail into its lower one so that one
-    comparison tests the crossing side of either."""
-
-    step: np.ndarray
-    flip: np.ndarray
-
-
 @functools.cache
-def block_crossings(n: int) -> BlockCrossings:
-    """Of n rows (or columns): an even one crosses its block's edge moving up (-1), an odd one moving down."""
+def crossing_steps(n: int) -> np.ndarray:
+    """Per row (or column) of n: how far, in blocks, the 2:1 block it reads moves when its jitter
+    crosses the block's edge: an even one's upwards (-1), an odd one's downwards (+1), 0 where
+    the image ends (read-only)."""
     i = np.arange(n)
-    odd = i % 2 == 1
-    step = (np.clip(i + np.where(odd, 1, -1), 0, n - 1) >> 1) - (i >> 1)
-    flip = np.where(odd, 0xFFFF, 0).astype(np.uint16)
-    step.flags.writeable = flip.flags.writeable = False
-    return BlockCrossings(step, flip)
+    steps = (np.clip(i + np.where(i % 2 == 1, 1, -1), 0, n - 1) >> 1) - (i >> 1)
+    steps.flags.writeable = False
+    return steps

@@ -77,16 +77,23 @@ def test_gaussian_rgb_noise_is_the_formula_on_its_draws():
     assert np.array_equal(noisy, np.floor(np.clip(image + 255.0 * x, 0, 255)))
 
 
-def redwood_by_the_formulas(depth: np.ndarray, max_depth: float, multiplier: float, draws: np.ndarray) -> np.ndarray:
-    """The module docstring's model written plainly on whole images, in float32: each pixel's
-    jitter drawn either way (the lowest and highest quantiles), read on the even rows and columns."""
+def redwood_by_the_formulas(depth: np.ndarray, max_depth: float, multiplier: float,
+                            rng: np.random.Generator) -> np.ndarray:
+    """The module docstring's model written plainly on whole images, in float32, from the model's
+    draws in its order: the disparity noise's quantiles, then the pixels whose row jitter and
+    whose column jitter cross their 2:1 block's edge (each moved one pixel to that side)."""
     h, w = depth.shape
-    odds = RedwoodDepthNoise(multiplier).jitter_odds
-    shift = (draws[:2] >= QUANTILES - odds).astype(int) - (draws[:2] < odds)
-    y = np.clip(np.arange(h)[:, None] + shift[0], 0, h - 1) & ~1
-    x = np.clip(np.arange(w)[None, :] + shift[1], 0, w - 1) & ~1
+    model = RedwoodDepthNoise(multiplier)
+    quantiles = quantile_indices(rng, (h, w))
+    r, c = np.indices((h, w))
+    shift = np.zeros((2, h * w), int)
+    for axis, index in enumerate((r, c)):
+        moved = model.crossings(rng, h * w)
+        shift[axis, moved] = np.where(index.ravel()[moved] % 2 == 1, 1, -1)
+    y = np.clip(r + shift[0].reshape(h, w), 0, h - 1) & ~1
+    x = np.clip(c + shift[1].reshape(h, w), 0, w - 1) & ~1
     d = depth[y, x]
-    noise = (normal_quantiles() * (DISPARITY_SIGMA * multiplier)).astype(np.float32)[draws[2]]
+    noise = (normal_quantiles() * (DISPARITY_SIGMA * multiplier)).astype(np.float32)[quantiles]
     with np.errstate(divide="ignore", invalid="ignore"):
         disparity = np.round((np.float32(FOCAL_BASELINE) / d + noise) * np.float32(SUBPIXEL))
         noisy = np.float32(FOCAL_BASELINE * SUBPIXEL) / disparity
@@ -102,8 +109,24 @@ def test_redwood_depth_noise_is_the_formulas_to_the_bit(shape, multiplier):
     depth[rng.random(shape) < 0.1] = 0.0  # holes
     depth[rng.random(shape) < 0.2] = 10.0  # no return
     noisy = RedwoodDepthNoise(multiplier).apply(depth, 10.0, np.random.default_rng(3))
-    want = redwood_by_the_formulas(depth, 10.0, multiplier, quantile_indices(np.random.default_rng(3), (3, *shape)))
+    want = redwood_by_the_formulas(depth, 10.0, multiplier, np.random.default_rng(3))
     assert noisy.dtype == np.float32 and noisy.tobytes() == want.tobytes()
+
+
+def test_jitter_crossings_are_independent_per_pixel_at_the_gaussian_rate():
+    model = RedwoodDepthNoise(1.0)
+    p = model.jitter_odds / QUANTILES
+    assert p == pytest.approx(norm.cdf(-0.5 / 0.25), abs=1 / QUANTILES)  # 0.25 N rounds to one pixel that way
+    rng = np.random.default_rng(0)
+    n, rounds = 4096, 400
+    draws = [model.crossings(rng, n) for _ in range(rounds)]
+    assert all(len(np.unique(d)) == len(d) and 0 <= d.min() and d.max() < n for d in draws)
+    counts = np.array([len(d) for d in draws])  # Binomial(n, p)
+    assert counts.mean() == pytest.approx(n * p, abs=4 * math.sqrt(n * p * (1 - p) / rounds))
+    assert counts.var() == pytest.approx(n * p * (1 - p), rel=0.2)
+    hits = np.bincount(np.concatenate(draws), minlength=n)  # each pixel alike and on its own: Binomial(rounds, p)
+    assert hits.mean() == pytest.approx(rounds * p, rel=0.05)
+    assert hits.var() == pytest.approx(rounds * p * (1 - p), rel=0.1)
 
 
 def test_redwood_depth_is_quantised_in_disparity_and_keeps_holes():
