@@ -2,9 +2,9 @@
 whatever the worker count or the order episodes run in, and each model's draws are the same
 whether the other models are on or off.
 
-The per-pixel streams (RGB, depth) draw some 50,000 raw 64-bit words a frame: they use numpy's
+The per-pixel streams draw tens of thousands of raw 64-bit words a frame (RGB 49,152): they use numpy's
 SFC64 (Chris Doty-Humphrey's Small Fast Chaotic generator), the fastest of numpy's bit
-generators at raw words, about a fifth faster than the default PCG64 (benchmarks/noise.py).
+generators at raw words, about a fifth faster than the default PCG64 on this machine.
 The actuation's few draws a step keep numpy's default generator, so its motions are unchanged.
 """
 
