@@ -35,15 +35,15 @@ def _leave(signum: int, frame: Any) -> None:
     raise SystemExit(0)  # unwinds through the worker's cleanup
 
 
-def _worker_main(spec: RunSpec, worker: int, conn: Connection) -> None:
-    """Local worker process number ``worker``: run (index, episode) messages until None or the
-    parent is gone."""
+def _worker_main(spec: RunSpec, worker: int, workers: int, conn: Connection) -> None:
+    """Local worker process number ``worker`` of ``workers``: run (index, episode) messages until
+    None or the parent is gone."""
     from sgolam_cli.sim.gl_backend import configure, place_worker
 
     ignore_stop_signals()
     signal.signal(STOP_SIGNAL, _leave)
     configure()  # inherits the parent's choice through the environment
-    place_worker(worker)  # its own GPU, where EGL has several
+    place_worker(worker, workers)  # its own GPU, where EGL has several; llvmpipe's threads
     runner = EpisodeRunner(spec)
     try:
         while True:
@@ -70,7 +70,7 @@ class ProcessPool:
 
     def _start(self, worker: int) -> None:
         parent, child = self._ctx.Pipe()
-        proc = self._ctx.Process(target=_worker_main, args=(self.spec, worker, child), daemon=True,
+        proc = self._ctx.Process(target=_worker_main, args=(self.spec, worker, self.size, child), daemon=True,
                                  name=f"sgolam-worker-{worker}")
         proc.start()
         child.close()  # the child holds the only other end: its death reads as EOF here

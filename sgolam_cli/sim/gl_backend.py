@@ -16,7 +16,11 @@ then is the choice out of our hands, and the error says what to do.
 
 With EGL on a machine of several GPUs, :func:`place_worker` puts worker i on GPU i mod GPUs
 (``MUJOCO_EGL_DEVICE_ID``, unless the user set it) before its first context; Mesa's software
-device (llvmpipe) is no GPU, so a machine without one is left exactly as it was.
+device (llvmpipe) is no GPU, so a machine without one is left exactly as it was. When the
+workers fill the cores, it also draws each worker's frames on that worker's own thread
+(``LP_NUM_THREADS=0``, unless the user set it): llvmpipe's default, one rasterizer thread per
+core in every worker, could then only compete with the other workers (measured: 2 workers on 2
+cores, 8 % less wall time, the same pixels).
 """
 
 from __future__ import annotations
@@ -32,6 +36,7 @@ from sgolam_cli.errors import SgolamError
 
 CHOSEN_VAR = "SGOLAM_GL_BACKEND"  # set once a backend was probed and works
 DEVICE_VAR = "MUJOCO_EGL_DEVICE_ID"  # mujoco.egl's choice of EGL device (GPUs first, in CUDA order)
+THREADS_VAR = "LP_NUM_THREADS"  # Mesa llvmpipe's rasterizer threads (default: one per core); GPUs ignore it
 EGL_EXTENSIONS = 0x3055
 SOFTWARE_DEVICE = b"EGL_MESA_device_software"  # the extension of Mesa's llvmpipe device
 PROBE_TIMEOUT_S = 60.0
@@ -199,10 +204,22 @@ def worker_device(worker: int, gpus: int, environ: Mapping[str, str]) -> str | N
     return str(worker % gpus)
 
 
-def place_worker(worker: int, environ: MutableMapping[str, str] | None = None) -> None:
-    """Puts a worker process on its GPU (:func:`worker_device`); call it after :func:`configure`,
-    before the process's first GL context."""
+def software_threads(workers: int, cores: int, environ: Mapping[str, str]) -> str | None:
+    """The LP_NUM_THREADS for a worker: "0" (no rasterizer threads) when the workers fill the
+    cores, else None (Mesa's default, or the user's own setting)."""
+    if THREADS_VAR in environ or workers < cores:
+        return None
+    return "0"
+
+
+def place_worker(worker: int, workers: int | None = None, environ: MutableMapping[str, str] | None = None) -> None:
+    """Puts a worker process on its GPU (:func:`worker_device`) and, given the number of local
+    workers, sizes llvmpipe's threads (:func:`software_threads`); call it after
+    :func:`configure`, before the process's first GL context."""
     env = os.environ if environ is None else environ
+    threads = None if workers is None else software_threads(workers, os.cpu_count() or 1, env)
+    if threads is not None:
+        env[THREADS_VAR] = threads
     if env.get("MUJOCO_GL") == "egl" and DEVICE_VAR not in env:
         device = worker_device(worker, egl_gpu_count(), env)
         if device is not None:

@@ -15,7 +15,7 @@ import pytest
 
 from sgolam_cli.embodiment import CameraSpec
 from sgolam_cli.sim import gl_context
-from sgolam_cli.sim.gl_backend import DEVICE_VAR, worker_device
+from sgolam_cli.sim.gl_backend import DEVICE_VAR, THREADS_VAR, place_worker, software_threads, worker_device
 from sgolam_cli.sim.renderer import SceneRenderer
 from sgolam_cli.task.scene import compile_scene
 
@@ -61,6 +61,17 @@ def test_workers_spread_over_gpus_only_where_there_are_several():
     assert worker_device(1, 0, egl) is None  # llvmpipe only: untouched
     assert worker_device(1, 4, {**egl, DEVICE_VAR: "2"}) is None  # the user's choice stands
     assert worker_device(1, 4, {"MUJOCO_GL": "osmesa"}) is None
+
+
+def test_workers_that_fill_the_cores_draw_without_rasterizer_threads():
+    assert software_threads(2, 2, {}) == "0" and software_threads(3, 2, {}) == "0"
+    assert software_threads(1, 2, {}) is None  # spare cores: Mesa's default
+    assert software_threads(2, 2, {THREADS_VAR: "4"}) is None  # the user's choice stands
+    env = {"MUJOCO_GL": "osmesa"}
+    place_worker(0, workers=10**6, environ=env)
+    assert env[THREADS_VAR] == "0"
+    place_worker(0, environ=(env := {}))  # a worker of unknown count (Ray's): untouched
+    assert THREADS_VAR not in env
 
 
 def _nvidia_gpu() -> bool:
