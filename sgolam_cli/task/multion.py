@@ -86,7 +86,9 @@ class MultiONTask:
             hfov_deg=cam.hfov_deg, camera_height=cam.height_m, max_depth=cam.max_depth,
             forward_step=cfg.forward_step, turn_angle_deg=cfg.turn_angle_deg,
             success_distance=cfg.success_distance, max_steps=cfg.max_steps,
-            agent_radius=self.scene.nav.agent_radius, seed=ep.seed,
+            agent_radius=self.scene.nav.agent_radius, seed=ep.seed, success_to=cfg.success_to,
+            rgb_noise_intensity=cfg.noise.rgb_intensity, depth_noise_multiplier=cfg.noise.depth_multiplier,
+            actuation_noise_multiplier=cfg.noise.actuation_multiplier,
         )
 
     def _episode(self) -> Episode:

@@ -123,9 +123,15 @@ class TaskInfo:
         forward_step: MOVE_FORWARD distance [m].
         turn_angle_deg: TURN_LEFT / TURN_RIGHT angle [deg].
         success_distance: FOUND succeeds within this geodesic distance of the goal [m].
+        success_to: what success_distance is measured to (SUCCESS_TO): "centre", the goal's
+            centre, or "view_points", the navigable points touching the goal (its radius plus
+            agent_radius from its centre), as the track sets it.
         max_steps: the step limit of an episode.
         agent_radius: body radius [m].
         seed: the episode's seed, for agents that draw random numbers.
+        rgb_noise_intensity, depth_noise_multiplier, actuation_noise_multiplier: the track's
+            published noise parameters (``NoiseSpec``; 0: that part is off), as a challenge
+            participant reads them in the challenge's config; no draw of the noise.
     """
 
     goals: tuple[int, ...]
@@ -139,6 +145,10 @@ class TaskInfo:
     max_steps: int = MULTION_RULES.max_steps
     agent_radius: float = AGENT_RADIUS
     seed: int = 0
+    success_to: str = MULTION_RULES.success_to
+    rgb_noise_intensity: float = MULTION_RULES.noise.rgb_intensity
+    depth_noise_multiplier: float = MULTION_RULES.noise.depth_multiplier
+    actuation_noise_multiplier: float = MULTION_RULES.noise.actuation_multiplier
 
 
 class GroundTruthView(Protocol):

@@ -4,13 +4,14 @@ Kim, Lee, Kim, Yoon, Park and Kim, "SGoLAM: Simultaneous Goal Localization and M
 Multi-Object Goal Navigation" (2021), with the details of the authors' CVPR 2021 challenge
 entry (spec/sgolam.md). Each step the depth is registered into the occupancy map, the colours
 into the goal map, and the planning grid is refreshed; then the first rule that applies acts:
-  1. FOUND when the current goal's estimate is within found_distance of the agent (optionally
+  1. FOUND when the current goal's estimate is within the FOUND distance of the agent
+     (found_distance, or found_margin inside the track's success distance; optionally
      only with a clear line of sight to it, or a short way round over open cells);
   2. the start-up sweep: startup_turns TURN_LEFT (the entry's full turn) to seed the maps;
   3. after a collision, the recovery actions (optionally, collision_memory instead: never
      forward again along a heading just blocked where the agent stands);
   4. the current goal is localized: plan (planner.planner) to every open planning cell from
-     which rule 1 would fire (within found_distance of the estimate, in sight of it when
+     which rule 1 would fire (within the FOUND distance of the estimate, in sight of it when
      required), so the path ends where the goal first comes in reach, and follow it (to the
      first path point past waypoint_lookahead, or with line_of_sight_waypoint to the farthest
      one in straight sight); where the path ends, steer straight at the estimate (with the
@@ -42,8 +43,8 @@ from sgolam_cli.agents.sgolam.frontier import FrontierChoice, choose_frontier, p
 from sgolam_cli.agents.sgolam.goals import GoalLocalizer
 from sgolam_cli.agents.sgolam.mapping import OccupancyMap
 from sgolam_cli.agents.sgolam.navigator import Navigator
-from sgolam_cli.agents.sgolam.policy import (choose_waypoint, collided, heading_number, recovery_actions, steer,
-                                             steer_around, visible_prefix)
+from sgolam_cli.agents.sgolam.policy import (choose_waypoint, collided, found_distance, heading_number,
+                                             recovery_actions, steer, steer_around, visible_prefix)
 from sgolam_cli.agents.sgolam.profiling import StepProfiler
 
 SECTIONS = ("mapping", "goals", "costmap", "frontier", "planner", "policy")
@@ -71,9 +72,11 @@ class SGoLAMAgent:
         """Starts an episode: empty maps, a fresh random side for recoveries."""
         config = self.config
         self._task = task_info
+        self._found_distance = found_distance(config.policy.found_distance, config.policy.found_margin, task_info)
         camera = PinholeCamera.from_task(task_info)
         self.occupancy = OccupancyMap(config.mapping, camera)
-        self.goals = GoalLocalizer(config.goals, camera, self.occupancy.frame, self.colours)
+        self.goals = GoalLocalizer(config.goals, camera, self.occupancy.frame, self.colours,
+                                   task_info.rgb_noise_intensity, task_info.depth_noise_multiplier)
         self.costmap = CostMap(config.planner, self.occupancy.frame)
         self.navigator = Navigator(config.planner, self.costmap)
         self._rng = np.random.default_rng(task_info.seed)
@@ -168,25 +171,24 @@ class SGoLAMAgent:
         return self._explore(pose)
 
     def _goal_is_found(self, pose: Pose, estimate: tuple[float, float]) -> bool:
-        """Within found_distance; optionally also in sight over the occupancy map, so that a goal
+        """Within the FOUND distance; optionally also in sight over the occupancy map, so that a goal
         just behind a wall (close, but far by path) is not called."""
-        policy = self.config.policy
         distance = pose.distance_to(*estimate)
-        if distance > policy.found_distance:
+        if distance > self._found_distance:
             return False
-        if not policy.found_requires_line_of_sight:
+        if not self.config.policy.found_requires_line_of_sight:
             return True
         if self.occupancy.in_sight(np.array([[pose.x, pose.y]]), estimate, _GOAL_SELF_CLEARANCE)[0]:
             return True
         # Out of straight sight (a furniture corner's cells may clip the line): a short way
         # round, through open planning cells, will do as well.
-        return self._path_to_goal(pose, estimate) <= policy.found_distance
+        return self._path_to_goal(pose, estimate) <= self._found_distance
 
     def _path_to_goal(self, pose: Pose, estimate: tuple[float, float]) -> float:
         """Returns the shortest path [m] from the agent over open planning cells near it to the
         goal estimate (the last _GOAL_SELF_CLEARANCE and a bit as the crow flies), inf if none
-        within found_distance."""
-        costmap, reach_m = self.costmap, self.config.policy.found_distance
+        within the FOUND distance."""
+        costmap, reach_m = self.costmap, self._found_distance
         row, col = costmap.to_cell(pose.x, pose.y)
         reach = int(math.ceil(reach_m / costmap.cell_size)) + 1
         r0, r1 = max(int(round(row)) - reach, 0), min(int(round(row)) + reach + 1, costmap.size)
@@ -251,13 +253,13 @@ class SGoLAMAgent:
 
     def _goal_targets(self, estimate: tuple[float, float]) -> tuple[tuple[int, int], tuple[tuple[int, int], ...]] | None:
         """Returns (representative, cells): the open planning cells from which FOUND would be
-        called (within found_distance of the estimate, less a cell's half diagonal, and in sight of
+        called (within the FOUND distance of the estimate, less a cell's half diagonal, and in sight of
         it when FOUND needs that), so the path ends where the goal first comes in reach; the
         representative is the one nearest the estimate. Without any, the open cell nearest the
         estimate; None if there is none."""
         costmap, policy = self.costmap, self.config.policy
         row, col = costmap.to_cell(*estimate)
-        radius = max(policy.found_distance - costmap.cell_size * math.sqrt(0.5), 0.0) / costmap.cell_size
+        radius = max(self._found_distance - costmap.cell_size * math.sqrt(0.5), 0.0) / costmap.cell_size
         reach = int(math.ceil(radius)) + 1
         r0, r1 = max(int(row) - reach, 0), min(int(row) + reach + 2, costmap.size)
         c0, c1 = max(int(col) - reach, 0), min(int(col) + reach + 2, costmap.size)
@@ -276,7 +278,7 @@ class SGoLAMAgent:
                 seen &= self.occupancy.in_sight(np.stack([x + dx, y + dy], axis=1), estimate, _GOAL_SELF_CLEARANCE)
             rows, cols, gaps = rows[seen], cols[seen], gaps[seen]
         if rows.size == 0:
-            reach = int(math.ceil(policy.found_distance / costmap.cell_size)) + 1
+            reach = int(math.ceil(self._found_distance / costmap.cell_size)) + 1
             cell = costmap.nearest_passable(row, col, reach)
             return None if cell is None else (cell, (cell,))
         cells = [cell for cell in zip(rows.tolist(), cols.tolist()) if cell not in self._failed_goal_cells]

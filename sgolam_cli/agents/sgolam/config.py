@@ -88,6 +88,16 @@ class GoalConfig:
         min_top_height: with shape_check, a region whose top is in the image (below its first
             row) must reach this high, or it is left out [m] (a goal's top is at 1 m).
         estimate: "mean" of a colour's cells (the paper) or of its largest "cluster" of cells.
+        rgb_denoise_kernel: on a track with RGB noise (TaskInfo.rgb_noise_intensity > 0), the
+            image is median filtered over this many pixels square before matching [px, odd];
+            without RGB noise the image is matched as it is (not in the entry).
+        rgb_noise_sigmas: on a track with RGB noise, a pixel matches within this many standard
+            deviations of the filtered noise (its per-channel sigma: 1.2533 x intensity /
+            rgb_denoise_kernel, the median's) of a colour, where that is wider than epsilon.
+        depth_outlier_margin: on a track with depth noise (TaskInfo.depth_noise_multiplier > 0),
+            a colour region's points farther than this from its median depth are dropped before
+            the height band and shape check [m] (the noise's pixel jitter and 2:1 down-sampling
+            give a region's edge pixels the depth of the surface behind).
     """
 
     epsilon: float = 0.001
@@ -102,6 +112,9 @@ class GoalConfig:
     min_width: float = 0.0
     min_top_height: float = 0.0
     estimate: str = "mean"
+    rgb_denoise_kernel: int = 5
+    rgb_noise_sigmas: float = 4.0
+    depth_outlier_margin: float = 0.5
 
 
 @dataclass(frozen=True)
@@ -142,7 +155,11 @@ class PolicyConfig:
     """Decisions: start-up sweep, exploration, waypoint following, FOUND, collisions.
 
     Args:
-        found_distance: call FOUND when the goal estimate is this close to the agent [m].
+        found_distance: call FOUND when the goal estimate is this close to the agent [m], or
+            found_margin inside the track's success distance (TaskInfo) where that is nearer.
+        found_margin: how far inside the track's success distance the FOUND distance stays [m]
+            (with success_to = "view_points", the success distance is a goal radius plus the
+            agent's radius farther from the goal's centre).
         found_requires_line_of_sight: and only if no occupied cell lies between them (not in
             the entry; a goal just behind a wall is near but far by path).
         waypoint_lookahead: steer to the first path point at least this far away [m].
@@ -170,6 +187,7 @@ class PolicyConfig:
     """
 
     found_distance: float = 0.7
+    found_margin: float = 0.2
     found_requires_line_of_sight: bool = False
     waypoint_lookahead: float = 0.3
     line_of_sight_waypoint: bool = False
@@ -223,6 +241,9 @@ _RANGES: dict[str, tuple[float | None, float | None, bool]] = {
     "goals.max_width": (0.0, None, False),
     "goals.min_width": (0.0, None, True),
     "goals.min_top_height": (0.0, None, True),
+    "goals.rgb_denoise_kernel": (1, 99, True),
+    "goals.rgb_noise_sigmas": (0.0, None, True),
+    "goals.depth_outlier_margin": (0.0, None, False),
     "planner.downsample": (1, 8, True),
     "planner.obstacle_inflation": (0.0, None, True),
     "planner.unknown_cost": (1.0, None, True),
@@ -231,6 +252,7 @@ _RANGES: dict[str, tuple[float | None, float | None, bool]] = {
     "planner.sight_clearance": (0.0, None, True),
     "planner.window_margin": (0.0, None, True),
     "policy.found_distance": (0.0, None, False),
+    "policy.found_margin": (0.0, None, True),
     "policy.waypoint_lookahead": (0.0, None, False),
     "policy.line_of_sight_horizon": (0.0, None, False),
     "policy.heading_tolerance_deg": (0.0, 180.0, False),
@@ -354,6 +376,9 @@ def _check_consistency(config: SGoLAMConfig, source: str) -> None:
     if config.goals.min_width >= config.goals.max_width:
         raise InputError(source, f"min_width {config.goals.min_width} is not below max_width {config.goals.max_width}",
                          field="goals.min_width", fix="make the goal width range non-empty")
+    if config.goals.rgb_denoise_kernel % 2 == 0:
+        raise InputError(source, f"rgb_denoise_kernel {config.goals.rgb_denoise_kernel} is even",
+                         field="goals.rgb_denoise_kernel", fix="give an odd size (a median filter has a centre pixel)")
     if mapping.map_size % config.planner.downsample:
         raise InputError(source, f"map_size {mapping.map_size} is not a multiple of "
                          f"downsample {config.planner.downsample}", field="mapping.map_size",

@@ -11,11 +11,21 @@ Speed: instead of n full-image distance computations, one cv2.LUT per channel ma
 the set of colours (a bit each) it is within epsilon of on that channel alone; the AND over the
 channels is a superset of the true matches (a box around each ball), and exact distances are
 computed only for those few candidate pixels.
+
+Sensor noise (not in the paper; only on a track whose TaskInfo reports it, so noiseless runs are
+unchanged): under Gaussian RGB noise no pixel keeps its exact colour, so the image is median
+filtered first and matched within a radius from the filtered noise's sigma, and each region
+found so must have the colour's noisy mean over its own raw pixels, a far tighter test for a
+large region (near-black shadows are not black goals); under depth noise
+a region's points whose depth is far from its median depth (edge pixels that read the surface
+behind) are dropped before its heights and extent are judged.
 """
 
 from __future__ import annotations
 
+import functools
 import math
+import statistics
 from collections.abc import Iterable, Sequence
 
 import cv2
@@ -115,6 +125,55 @@ class ColourMatcher:
             return []
         label = labels[rows - r0, cols - c0]
         return [(rows[label == k], cols[label == k]) for k in keep]
+
+
+def median_sigma(sigma: float, samples: int) -> float:
+    """Returns the standard deviation of the median of `samples` draws of noise of sigma (the
+    asymptotic sqrt(pi / 2) sigma / sqrt(samples))."""
+    return math.sqrt(math.pi / 2) * sigma / math.sqrt(samples)
+
+
+def noisy_match_radius(epsilon: float | Sequence[float], intensity: float, kernel: int, sigmas: float) -> np.ndarray:
+    """Returns the match radius per colour on [0, 1] RGB for an image median filtered over
+    kernel x kernel pixels whose channels had Gaussian noise of sigma intensity: sigmas times
+    the filtered noise's sigma, or epsilon where that is wider."""
+    return np.maximum(np.asarray(epsilon, np.float64), sigmas * median_sigma(intensity, kernel * kernel))
+
+
+def noisy_channel_moments(value: int, intensity: float) -> tuple[float, float]:
+    """Returns the mean and standard deviation of a channel of value (0..255) under Gaussian RGB
+    noise of sigma intensity on [0, 1], as the published model draws it (scaled by 255,
+    clipped, the fraction dropped), over a grid of normal quantiles."""
+    return _noisy_channel_moments(int(value), float(intensity))
+
+
+@functools.lru_cache(maxsize=64)
+def _noisy_channel_moments(value: int, intensity: float) -> tuple[float, float]:
+    normal = statistics.NormalDist()
+    quantiles = np.array([normal.inv_cdf((i + 0.5) / _QUANTILES) for i in range(_QUANTILES)])
+    levels = np.clip(value + np.floor(255.0 * intensity * quantiles), 0, 255)
+    return float(levels.mean()), float(levels.std())
+
+
+_QUANTILES = 4096
+
+
+def region_has_colour(pixels: np.ndarray, colour: Sequence[int], epsilon: float, intensity: float,
+                      sigmas: float) -> bool:
+    """Returns whether a region's noisy pixels (n, 3) on 0..255 are of colour: their mean is
+    within sigmas standard errors (Euclidean over the channels, in units of each channel's
+    standard error) of what the colour gives under the noise, or within epsilon [0, 1 RGB] of
+    it. Over a region the mean is far sharper than the filtered image: a near-black shadow
+    (a few levels above 0) passes the filtered image's radius, not this."""
+    moments = np.array([noisy_channel_moments(c, intensity) for c in colour])
+    offset = pixels.mean(axis=0) - moments[:, 0]
+    errors = moments[:, 1] / math.sqrt(len(pixels))
+    return bool(np.linalg.norm(offset / errors) <= sigmas or np.linalg.norm(offset) <= epsilon * 255.0)
+
+
+def depth_inliers(z: np.ndarray, margin: float) -> np.ndarray:
+    """Returns the mask of depths within margin [m] of their median."""
+    return np.abs(z - np.median(z)) <= margin
 
 
 def _box_mask(rows: np.ndarray, cols: np.ndarray) -> tuple[np.ndarray, int, int]:
@@ -232,14 +291,25 @@ class GoalLocalizer:
         camera: the RGB-D camera (RGB and depth share the pixel grid).
         frame: the map frame.
         colours: the category colours on 0..255, indexed by category id.
+        rgb_noise: the track's Gaussian RGB noise intensity (0: none): the image is median
+            filtered (goals.rgb_denoise_kernel) and matched within noisy_match_radius, and a
+            region counts only if region_has_colour.
+        depth_noise: the track's depth noise multiplier (0: none): regions keep only their
+            depth_inliers (goals.depth_outlier_margin).
     """
 
     def __init__(self, config: GoalConfig, camera: PinholeCamera, frame: MapFrame,
-                 colours: Sequence[Sequence[int]]):
+                 colours: Sequence[Sequence[int]], rgb_noise: float = 0.0, depth_noise: float = 0.0):
         self.config = config
         self.camera = camera
-        self.matcher = ColourMatcher(colours, config.colour_epsilon or config.epsilon,
-                                     config.colour_min_component or config.min_component)
+        epsilon = config.colour_epsilon or config.epsilon
+        self._colours = np.asarray(colours, np.float64).reshape(-1, 3)
+        self._epsilons = _per_colour(epsilon, len(self._colours), "epsilon")
+        self._rgb_noise = rgb_noise
+        if rgb_noise > 0:
+            epsilon = noisy_match_radius(self._epsilons, rgb_noise, config.rgb_denoise_kernel, config.rgb_noise_sigmas)
+        self._depth_margin = config.depth_outlier_margin if depth_noise > 0 else 0.0
+        self.matcher = ColourMatcher(colours, epsilon, config.colour_min_component or config.min_component)
         self.goal_map = GoalMap(frame, len(colours), config.estimate)
         self._right = camera.right_per_depth
         self._up = camera.up_per_depth
@@ -248,11 +318,18 @@ class GoalLocalizer:
         """Adds one RGB-D frame taken at pose; maps every colour, or only current_goal."""
         config = self.config
         only = None if config.cache_all_colours else (current_goal,)
-        for category, regions in self.matcher.detect_components(rgb, only).items():
+        noisy = self._rgb_noise > 0
+        filtered = cv2.medianBlur(np.ascontiguousarray(rgb), config.rgb_denoise_kernel) if noisy else rgb
+        for category, regions in self.matcher.detect_components(filtered, only).items():
             for rows, cols in regions:
+                if noisy and not region_has_colour(rgb[rows, cols], self._colours[category], self._epsilons[category],
+                                                   self._rgb_noise, config.rgb_noise_sigmas):
+                    continue
                 z = depth[rows, cols]
                 # No return or no depth: the pixel's colour is real but its place is not.
                 valid = self.camera.valid(z)
+                if self._depth_margin and valid.any():
+                    valid[valid] = depth_inliers(z[valid], self._depth_margin)
                 if not valid.any():
                     continue
                 rows, cols, z = rows[valid], cols[valid], z[valid].astype(np.float64)

@@ -19,8 +19,9 @@ from collections.abc import Iterable, Sequence
 
 import numpy as np
 
-from sgolam_cli.agents.base import MOVE_FORWARD, TURN_LEFT, TURN_RIGHT
+from sgolam_cli.agents.base import MOVE_FORWARD, TURN_LEFT, TURN_RIGHT, TaskInfo
 from sgolam_cli.agents.sgolam.camera import Pose
+from sgolam_cli.categories import CYLINDER_RADIUS
 
 Point = tuple[float, float]
 
@@ -66,6 +67,17 @@ def visible_prefix(origin: tuple[float, float], cells: Sequence[tuple[int, int]]
     hits[inside] = blocked[rows[inside], cols[inside]]
     clear = ~hits.any(axis=1)
     return len(cells) if clear.all() else int(np.argmin(clear))
+
+
+def found_distance(most: float, margin: float, task: TaskInfo) -> float:
+    """Returns the distance [m] from the goal's estimated centre within which to call FOUND:
+    most, or margin inside the track's success distance where that is nearer. A success
+    distance to the view points (success_to) reaches a goal radius plus the agent's radius
+    farther from the centre."""
+    reach = task.success_distance
+    if task.success_to == "view_points":
+        reach += CYLINDER_RADIUS + task.agent_radius
+    return min(most, reach - margin)
 
 
 def steer(pose: Pose, point: Point, tolerance: float) -> int:
