@@ -98,6 +98,9 @@ class GoalConfig:
             a colour region's points farther than this from its median depth are dropped before
             the height band and shape check [m] (the noise's pixel jitter and 2:1 down-sampling
             give a region's edge pixels the depth of the surface behind).
+        depth_noise_quantile: on a track with depth noise, the shape check judges the height
+            band and the extent on the q and 1 - q quantiles of a region's points, not on its
+            extreme points.
     """
 
     epsilon: float = 0.001
@@ -115,6 +118,7 @@ class GoalConfig:
     rgb_denoise_kernel: int = 5
     rgb_noise_sigmas: float = 4.0
     depth_outlier_margin: float = 0.5
+    depth_noise_quantile: float = 0.02
 
 
 @dataclass(frozen=True)
@@ -244,6 +248,7 @@ _RANGES: dict[str, tuple[float | None, float | None, bool]] = {
     "goals.rgb_denoise_kernel": (1, 99, True),
     "goals.rgb_noise_sigmas": (0.0, None, True),
     "goals.depth_outlier_margin": (0.0, None, False),
+    "goals.depth_noise_quantile": (0.0, 0.25, True),
     "planner.downsample": (1, 8, True),
     "planner.obstacle_inflation": (0.0, None, True),
     "planner.unknown_cost": (1.0, None, True),

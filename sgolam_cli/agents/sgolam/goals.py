@@ -18,7 +18,7 @@ filtered first and matched within a radius from the filtered noise's sigma, and 
 found so must have the colour's noisy mean over its own raw pixels, a far tighter test for a
 large region (near-black shadows are not black goals); under depth noise
 a region's points whose depth is far from its median depth (edge pixels that read the surface
-behind) are dropped before its heights and extent are judged.
+behind) are dropped, and its heights and extent are judged on quantiles, not extremes.
 """
 
 from __future__ import annotations
@@ -295,7 +295,8 @@ class GoalLocalizer:
             filtered (goals.rgb_denoise_kernel) and matched within noisy_match_radius, and a
             region counts only if region_has_colour.
         depth_noise: the track's depth noise multiplier (0: none): regions keep only their
-            depth_inliers (goals.depth_outlier_margin).
+            depth_inliers (goals.depth_outlier_margin), and the shape check judges quantiles
+            (goals.depth_noise_quantile).
     """
 
     def __init__(self, config: GoalConfig, camera: PinholeCamera, frame: MapFrame,
@@ -309,6 +310,7 @@ class GoalLocalizer:
         if rgb_noise > 0:
             epsilon = noisy_match_radius(self._epsilons, rgb_noise, config.rgb_denoise_kernel, config.rgb_noise_sigmas)
         self._depth_margin = config.depth_outlier_margin if depth_noise > 0 else 0.0
+        self._shape_quantile = config.depth_noise_quantile if depth_noise > 0 else 0.0
         self.matcher = ColourMatcher(colours, epsilon, config.colour_min_component or config.min_component)
         self.goal_map = GoalMap(frame, len(colours), config.estimate)
         self._right = camera.right_per_depth
@@ -337,16 +339,43 @@ class GoalLocalizer:
                 forward, left = z, -self._right[cols] * z
                 in_band = (height >= config.min_height) & (height <= config.max_height)
                 if config.shape_check:
-                    spread = _spread(forward, left)
-                    if not in_band.all() or spread > config.max_width:
+                    verdict = shape_verdict(config, height, forward, left, rows.min() > 0, self._shape_quantile)
+                    if verdict == "veto":
                         self.goal_map.veto(category, *pose.to_start_frame(forward, left))
+                    if verdict != "goal":
                         continue
-                    if spread < config.min_width:
-                        continue  # a leg or an edge, or a goal seen through a slit: no evidence either way
-                    if height.max() < config.min_top_height and rows.min() > 0:
-                        continue  # its top is in view and too low: a box (an occluded goal would be rare)
                 if in_band.any():
                     self.goal_map.add(category, *pose.to_start_frame(forward[in_band], left[in_band]))
+
+
+def shape_verdict(config: GoalConfig, height: np.ndarray, forward: np.ndarray, left: np.ndarray,
+                  top_in_view: bool, quantile: float = 0.0) -> str:
+    """Returns what a colour region's points say (goals.shape_check): "veto" (reaching outside
+    the height band, or wider than max_width: no goal), "none" (narrower than min_width, a leg or
+    an edge or a goal seen through a slit; or its top is in view and below min_top_height, a
+    box; no evidence either way) or "goal".
+
+    Args:
+        height, forward, left: the region's points [m above the floor, m ahead, m to the left].
+        top_in_view: the region does not touch the image's first row.
+        quantile: 0 judges the band and the extent on the extreme points; q > 0 on the q and
+            1 - q quantiles, so a few noisy depths cannot veto a goal.
+    """
+    if quantile > 0:
+        (low, high), forward_range, left_range = (np.quantile(v, (quantile, 1 - quantile))
+                                                  for v in (height, forward, left))
+        in_band = config.min_height <= low and high <= config.max_height
+        spread = math.hypot(forward_range[1] - forward_range[0], left_range[1] - left_range[0])
+    else:
+        in_band = bool(((height >= config.min_height) & (height <= config.max_height)).all())
+        spread = _spread(forward, left)
+    if not in_band or spread > config.max_width:
+        return "veto"
+    if spread < config.min_width:
+        return "none"
+    if height.max() < config.min_top_height and top_in_view:
+        return "none"  # an occluded goal would be rare
+    return "goal"
 
 
 def _spread(forward: np.ndarray, left: np.ndarray) -> float:
