@@ -72,6 +72,9 @@ def test_inconsistent_values_are_refused():
         config_from_dict({"mapping": {"obstacle_min_height": 0.9}})
     with pytest.raises(InputError, match="divisible by planner.downsample"):
         config_from_dict({"mapping": {"map_size": 551}})
+    with pytest.raises(InputError, match="odd size") as caught:
+        config_from_dict({"goals": {"rgb_denoise_kernel": 4}})
+    assert caught.value.field == "goals.rgb_denoise_kernel"
 
 
 def test_missing_and_broken_files(tmp_path):

@@ -3,7 +3,8 @@
 One shipped minival episode through the batch runner, as `sgolam eval` runs it, with a step cap
 that keeps the test short: the agent must find at least one goal and make no wrong FOUND, also
 under the noisy track's actuation noise (it maps with GPS and compass, which stay noiseless and
-report the true, noisy pose; the track's RGB noise defeats its colour detection, docs/benchmark.md).
+report the true, noisy pose) and under all of that track's noise (RGB and depth too: TaskInfo
+reports them, and the agent's noise-tolerant goal detection takes over, docs/benchmark.md).
 """
 
 from __future__ import annotations
@@ -23,11 +24,12 @@ SCENES = ROOT / "scenes"
 MAX_STEPS = 400  # the agent finds the first goal of minival-0003 within about 100 steps
 
 
-ACTUATION = NoiseSpec(actuation_multiplier=get_track("multion2021-noisy").rules.noise.actuation_multiplier)
+NOISY = get_track("multion2021-noisy").rules.noise
+ACTUATION = NoiseSpec(actuation_multiplier=NOISY.actuation_multiplier)
 
 
 @pytest.mark.skipif(not EPISODES.is_file(), reason="the shipped minival episodes are missing")
-@pytest.mark.parametrize("noise", [NoiseSpec(), ACTUATION], ids=["noiseless", "actuation-noise"])
+@pytest.mark.parametrize("noise", [NoiseSpec(), ACTUATION, NOISY], ids=["noiseless", "actuation-noise", "all-noise"])
 def test_agent_finds_a_goal_of_a_minival_episode(noise):
     episodes = load_episodes(EPISODES, SCENES).episodes
     index, episode = next((i, e) for i, e in enumerate(episodes) if e.episode_id == "minival-0003")

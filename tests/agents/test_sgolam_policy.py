@@ -11,8 +11,8 @@ import pytest
 from sgolam_cli.agents.base import FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT, Agent, TaskInfo
 from sgolam_cli.agents.sgolam import SGoLAMAgent, load_config
 from sgolam_cli.agents.sgolam.camera import PinholeCamera, Pose
-from sgolam_cli.agents.sgolam.policy import (choose_waypoint, collided, heading_number, recovery_actions, steer,
-                                             steer_around, visible_prefix)
+from sgolam_cli.agents.sgolam.policy import (choose_waypoint, collided, found_distance, heading_number,
+                                             recovery_actions, steer, steer_around, visible_prefix)
 
 TASK = TaskInfo(goals=(0, 2), seed=3)
 CAMERA = PinholeCamera.from_task(TASK)
@@ -95,6 +95,28 @@ def test_found_when_the_goal_estimate_is_within_the_threshold():
     agent = SGoLAMAgent("paper")
     agent.reset(TASK)
     assert agent.act(observation(blob_bearing_deg=0, blob_distance=0.6)) == FOUND
+
+
+@pytest.mark.parametrize("success_distance, success_to, expected", [
+    (1.5, "centre", 1.3),  # multion2021: the config's 1.3 m, as before tracks
+    (1.0, "centre", 0.8),  # multion2022: 0.2 m inside its 1.0 m
+    (1.0, "view_points", 1.05),  # multion2023-cylinders: 1.0 m from a ring 0.15 + 0.1 m round the centre
+])
+def test_the_found_distance_keeps_its_margin_inside_the_tracks_success_distance(success_distance, success_to,
+                                                                                  expected):
+    task = TaskInfo(goals=(0,), success_distance=success_distance, success_to=success_to)
+    assert found_distance(1.3, 0.2, task) == pytest.approx(expected)
+    assert found_distance(0.7, 0.2, task) == 0.7  # the paper's 0.7 m is inside all of them
+
+
+def test_on_a_1m_track_the_agent_calls_found_only_within_0_8m():
+    blob = observation(blob_bearing_deg=0, blob_distance=1.1)
+    agents = {}
+    for distance in (1.5, 1.0):
+        agent = SGoLAMAgent(load_config("default"))
+        agent.reset(dataclasses.replace(TASK, success_distance=distance))
+        agents[distance] = agent.act(blob)
+    assert agents == {1.5: FOUND, 1.0: TURN_LEFT}  # (the start-up sweep)
 
 
 def test_no_found_for_a_goal_too_far_or_another_colour():
