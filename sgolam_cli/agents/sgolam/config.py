@@ -91,9 +91,11 @@ class GoalConfig:
         rgb_denoise_kernel: on a track with RGB noise (TaskInfo.rgb_noise_intensity > 0), the
             image is median filtered over this many pixels square before matching [px, odd];
             without RGB noise the image is matched as it is (not in the entry).
-        rgb_noise_sigmas: on a track with RGB noise, a pixel matches within this many standard
-            deviations of the filtered noise (its per-channel sigma: 1.2533 x intensity /
-            rgb_denoise_kernel, the median's) of a colour, where that is wider than epsilon.
+        rgb_noise_sigmas: on a track with RGB noise, a filtered pixel matches within this many
+            standard deviations of the filtered noise (the median's per-channel sigma: 1.2533 x
+            intensity / rgb_denoise_kernel) of a colour, where that is wider than epsilon; and a
+            region so found counts only if its raw pixels' mean lies within this many standard
+            errors of the colour's mean under the noise.
         depth_outlier_margin: on a track with depth noise (TaskInfo.depth_noise_multiplier > 0),
             a colour region's points farther than this from its median depth are dropped before
             the height band and shape check [m] (the noise's pixel jitter and 2:1 down-sampling

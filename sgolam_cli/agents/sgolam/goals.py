@@ -14,11 +14,11 @@ computed only for those few candidate pixels.
 
 Sensor noise (not in the paper; only on a track whose TaskInfo reports it, so noiseless runs are
 unchanged): under Gaussian RGB noise no pixel keeps its exact colour, so the image is median
-filtered first and matched within a radius from the filtered noise's sigma, and each region
-found so must have the colour's noisy mean over its own raw pixels, a far tighter test for a
-large region (near-black shadows are not black goals); under depth noise
-a region's points whose depth is far from its median depth (edge pixels that read the surface
-behind) are dropped, and its heights and extent are judged on quantiles, not extremes.
+filtered first and matched within a radius from the filtered noise's sigma, and each region so
+found must show the colour's noisy mean over its own raw pixels, a far tighter test for a large
+region (near-black shadows are not black goals); under depth noise a region's points far from
+its median depth (edge pixels that read the surface behind) are dropped, and its heights and
+extent are judged on quantiles, not extremes.
 """
 
 from __future__ import annotations
@@ -34,6 +34,8 @@ import numpy as np
 from sgolam_cli.agents.sgolam.camera import PinholeCamera, Pose
 from sgolam_cli.agents.sgolam.config import GoalConfig
 from sgolam_cli.agents.sgolam.mapping import MapFrame
+
+_NORMAL_QUANTILES = 4096  # the grid that noisy_channel_moments averages the noise over
 
 
 class ColourMatcher:
@@ -140,22 +142,15 @@ def noisy_match_radius(epsilon: float | Sequence[float], intensity: float, kerne
     return np.maximum(np.asarray(epsilon, np.float64), sigmas * median_sigma(intensity, kernel * kernel))
 
 
+@functools.lru_cache(maxsize=64)
 def noisy_channel_moments(value: int, intensity: float) -> tuple[float, float]:
     """Returns the mean and standard deviation of a channel of value (0..255) under Gaussian RGB
     noise of sigma intensity on [0, 1], as the published model draws it (scaled by 255,
     clipped, the fraction dropped), over a grid of normal quantiles."""
-    return _noisy_channel_moments(int(value), float(intensity))
-
-
-@functools.lru_cache(maxsize=64)
-def _noisy_channel_moments(value: int, intensity: float) -> tuple[float, float]:
     normal = statistics.NormalDist()
-    quantiles = np.array([normal.inv_cdf((i + 0.5) / _QUANTILES) for i in range(_QUANTILES)])
+    quantiles = np.array([normal.inv_cdf((i + 0.5) / _NORMAL_QUANTILES) for i in range(_NORMAL_QUANTILES)])
     levels = np.clip(value + np.floor(255.0 * intensity * quantiles), 0, 255)
     return float(levels.mean()), float(levels.std())
-
-
-_QUANTILES = 4096
 
 
 def region_has_colour(pixels: np.ndarray, colour: Sequence[int], epsilon: float, intensity: float,
@@ -165,7 +160,7 @@ def region_has_colour(pixels: np.ndarray, colour: Sequence[int], epsilon: float,
     standard error) of what the colour gives under the noise, or within epsilon [0, 1 RGB] of
     it. Over a region the mean is far sharper than the filtered image: a near-black shadow
     (a few levels above 0) passes the filtered image's radius, not this."""
-    moments = np.array([noisy_channel_moments(c, intensity) for c in colour])
+    moments = np.array([noisy_channel_moments(int(c), float(intensity)) for c in colour])
     offset = pixels.mean(axis=0) - moments[:, 0]
     errors = moments[:, 1] / math.sqrt(len(pixels))
     return bool(np.linalg.norm(offset / errors) <= sigmas or np.linalg.norm(offset) <= epsilon * 255.0)
