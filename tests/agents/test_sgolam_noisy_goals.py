@@ -89,6 +89,9 @@ def test_the_quantile_shape_check_keeps_a_goal_with_a_few_noisy_points():
     assert shape_verdict(config, height, forward, left, True, quantile=0.02) == "goal"
     lamp = height + 1.0  # all of it above the band: still no goal
     assert shape_verdict(config, lamp, forward, left, True, quantile=0.02) == "veto"
+    appliance = height * 1.12  # a dark appliance, 1 % of it above the band's 1.1 m top: the top is not relaxed
+    assert np.mean(appliance > 1.1) < 0.02
+    assert shape_verdict(config, appliance, forward, left, True, quantile=0.02) == "veto"
     sofa = left * 5  # 1.5 m wide
     assert shape_verdict(config, height, forward, sofa, True, quantile=0.02) == "veto"
 

@@ -101,8 +101,8 @@ class GoalConfig:
             the height band and shape check [m] (the noise's pixel jitter and 2:1 down-sampling
             give a region's edge pixels the depth of the surface behind).
         depth_noise_quantile: on a track with depth noise, the shape check judges the height
-            band and the extent on the q and 1 - q quantiles of a region's points, not on its
-            extreme points.
+            band's floor on the q quantile of a region's heights and its extent on the q and
+            1 - q quantiles, not on its extreme points (the band's top stays the highest point).
     """
 
     epsilon: float = 0.001

@@ -353,13 +353,17 @@ def shape_verdict(config: GoalConfig, height: np.ndarray, forward: np.ndarray, l
     Args:
         height, forward, left: the region's points [m above the floor, m ahead, m to the left].
         top_in_view: the region does not touch the image's first row.
-        quantile: 0 judges the band and the extent on the extreme points; q > 0 on the q and
-            1 - q quantiles, so a few noisy depths cannot veto a goal.
+        quantile: 0 judges the band and the extent on the extreme points; q > 0 the band's
+            floor and the extent on the q and 1 - q quantiles, so a few noisy depths cannot veto
+            a goal. The band's top stays the highest point: a depth error moves a point's height
+            by its ray's slope times the error, large far below the camera, small at a goal's
+            top 0.12 m above it, so the top is judged as without noise (a taller dark appliance
+            reaches above it).
     """
     if quantile > 0:
-        (low, high), forward_range, left_range = (np.quantile(v, (quantile, 1 - quantile))
-                                                  for v in (height, forward, left))
-        in_band = config.min_height <= low and high <= config.max_height
+        low = np.quantile(height, quantile)
+        forward_range, left_range = (np.quantile(v, (quantile, 1 - quantile)) for v in (forward, left))
+        in_band = config.min_height <= low and height.max() <= config.max_height
         spread = math.hypot(forward_range[1] - forward_range[0], left_range[1] - left_range[0])
     else:
         in_band = bool(((height >= config.min_height) & (height <= config.max_height)).all())
