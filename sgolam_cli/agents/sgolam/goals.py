@@ -11,11 +11,21 @@ Speed: instead of n full-image distance computations, one cv2.LUT per channel ma
 the set of colours (a bit each) it is within epsilon of on that channel alone; the AND over the
 channels is a superset of the true matches (a box around each ball), and exact distances are
 computed only for those few candidate pixels.
+
+Sensor noise (not in the paper; only on a track whose TaskInfo reports it, so noiseless runs are
+unchanged): under Gaussian RGB noise no pixel keeps its exact colour, so the image is median
+filtered first and matched within a radius from the filtered noise's sigma, and each region so
+found must show the colour's noisy mean over its own raw pixels, a far tighter test for a large
+region (near-black shadows are not black goals); under depth noise a region's points far from
+its median depth (edge pixels that read the surface behind) are dropped, and its heights and
+extent are judged on quantiles, not extremes.
 """
 
 from __future__ import annotations
 
+import functools
 import math
+import statistics
 from collections.abc import Iterable, Sequence
 
 import cv2
@@ -24,6 +34,8 @@ import numpy as np
 from sgolam_cli.agents.sgolam.camera import PinholeCamera, Pose
 from sgolam_cli.agents.sgolam.config import GoalConfig
 from sgolam_cli.agents.sgolam.mapping import MapFrame
+
+_NORMAL_QUANTILES = 4096  # the grid that noisy_channel_moments averages the noise over
 
 
 class ColourMatcher:
@@ -115,6 +127,48 @@ class ColourMatcher:
             return []
         label = labels[rows - r0, cols - c0]
         return [(rows[label == k], cols[label == k]) for k in keep]
+
+
+def median_sigma(sigma: float, samples: int) -> float:
+    """Returns the standard deviation of the median of `samples` draws of noise of sigma (the
+    asymptotic sqrt(pi / 2) sigma / sqrt(samples))."""
+    return math.sqrt(math.pi / 2) * sigma / math.sqrt(samples)
+
+
+def noisy_match_radius(epsilon: float | Sequence[float], intensity: float, kernel: int, sigmas: float) -> np.ndarray:
+    """Returns the match radius per colour on [0, 1] RGB for an image median filtered over
+    kernel x kernel pixels whose channels had Gaussian noise of sigma intensity: sigmas times
+    the filtered noise's sigma, or epsilon where that is wider."""
+    return np.maximum(np.asarray(epsilon, np.float64), sigmas * median_sigma(intensity, kernel * kernel))
+
+
+@functools.lru_cache(maxsize=64)
+def noisy_channel_moments(value: int, intensity: float) -> tuple[float, float]:
+    """Returns the mean and standard deviation of a channel of value (0..255) under Gaussian RGB
+    noise of sigma intensity on [0, 1], as the published model draws it (scaled by 255,
+    clipped, the fraction dropped), over a grid of normal quantiles."""
+    normal = statistics.NormalDist()
+    quantiles = np.array([normal.inv_cdf((i + 0.5) / _NORMAL_QUANTILES) for i in range(_NORMAL_QUANTILES)])
+    levels = np.clip(value + np.floor(255.0 * intensity * quantiles), 0, 255)
+    return float(levels.mean()), float(levels.std())
+
+
+def region_has_colour(pixels: np.ndarray, colour: Sequence[int], epsilon: float, intensity: float,
+                      sigmas: float) -> bool:
+    """Returns whether a region's noisy pixels (n, 3) on 0..255 are of colour: their mean is
+    within sigmas standard errors (Euclidean over the channels, in units of each channel's
+    standard error) of what the colour gives under the noise, or within epsilon [0, 1 RGB] of
+    it. Over a region the mean is far sharper than the filtered image: a near-black shadow
+    (a few levels above 0) passes the filtered image's radius, not this."""
+    moments = np.array([noisy_channel_moments(int(c), float(intensity)) for c in colour])
+    offset = pixels.mean(axis=0) - moments[:, 0]
+    errors = moments[:, 1] / math.sqrt(len(pixels))
+    return bool(np.linalg.norm(offset / errors) <= sigmas or np.linalg.norm(offset) <= epsilon * 255.0)
+
+
+def depth_inliers(z: np.ndarray, margin: float) -> np.ndarray:
+    """Returns the mask of depths within margin [m] of their median."""
+    return np.abs(z - np.median(z)) <= margin
 
 
 def _box_mask(rows: np.ndarray, cols: np.ndarray) -> tuple[np.ndarray, int, int]:
@@ -232,14 +286,27 @@ class GoalLocalizer:
         camera: the RGB-D camera (RGB and depth share the pixel grid).
         frame: the map frame.
         colours: the category colours on 0..255, indexed by category id.
+        rgb_noise: the track's Gaussian RGB noise intensity (0: none): the image is median
+            filtered (goals.rgb_denoise_kernel) and matched within noisy_match_radius, and a
+            region counts only if region_has_colour.
+        depth_noise: the track's depth noise multiplier (0: none): regions keep only their
+            depth_inliers (goals.depth_outlier_margin), and the shape check judges quantiles
+            (goals.depth_noise_quantile).
     """
 
     def __init__(self, config: GoalConfig, camera: PinholeCamera, frame: MapFrame,
-                 colours: Sequence[Sequence[int]]):
+                 colours: Sequence[Sequence[int]], rgb_noise: float = 0.0, depth_noise: float = 0.0):
         self.config = config
         self.camera = camera
-        self.matcher = ColourMatcher(colours, config.colour_epsilon or config.epsilon,
-                                     config.colour_min_component or config.min_component)
+        epsilon = config.colour_epsilon or config.epsilon
+        self._colours = np.asarray(colours, np.float64).reshape(-1, 3)
+        self._epsilons = _per_colour(epsilon, len(self._colours), "epsilon")
+        self._rgb_noise = rgb_noise
+        if rgb_noise > 0:
+            epsilon = noisy_match_radius(self._epsilons, rgb_noise, config.rgb_denoise_kernel, config.rgb_noise_sigmas)
+        self._depth_margin = config.depth_outlier_margin if depth_noise > 0 else 0.0
+        self._shape_quantile = config.depth_noise_quantile if depth_noise > 0 else 0.0
+        self.matcher = ColourMatcher(colours, epsilon, config.colour_min_component or config.min_component)
         self.goal_map = GoalMap(frame, len(colours), config.estimate)
         self._right = camera.right_per_depth
         self._up = camera.up_per_depth
@@ -248,11 +315,18 @@ class GoalLocalizer:
         """Adds one RGB-D frame taken at pose; maps every colour, or only current_goal."""
         config = self.config
         only = None if config.cache_all_colours else (current_goal,)
-        for category, regions in self.matcher.detect_components(rgb, only).items():
+        noisy = self._rgb_noise > 0
+        filtered = cv2.medianBlur(np.ascontiguousarray(rgb), config.rgb_denoise_kernel) if noisy else rgb
+        for category, regions in self.matcher.detect_components(filtered, only).items():
             for rows, cols in regions:
+                if noisy and not region_has_colour(rgb[rows, cols], self._colours[category], self._epsilons[category],
+                                                   self._rgb_noise, config.rgb_noise_sigmas):
+                    continue
                 z = depth[rows, cols]
                 # No return or no depth: the pixel's colour is real but its place is not.
                 valid = self.camera.valid(z)
+                if self._depth_margin and valid.any():
+                    valid[valid] = depth_inliers(z[valid], self._depth_margin)
                 if not valid.any():
                     continue
                 rows, cols, z = rows[valid], cols[valid], z[valid].astype(np.float64)
@@ -260,16 +334,47 @@ class GoalLocalizer:
                 forward, left = z, -self._right[cols] * z
                 in_band = (height >= config.min_height) & (height <= config.max_height)
                 if config.shape_check:
-                    spread = _spread(forward, left)
-                    if not in_band.all() or spread > config.max_width:
+                    verdict = shape_verdict(config, height, forward, left, rows.min() > 0, self._shape_quantile)
+                    if verdict == "veto":
                         self.goal_map.veto(category, *pose.to_start_frame(forward, left))
+                    if verdict != "goal":
                         continue
-                    if spread < config.min_width:
-                        continue  # a leg or an edge, or a goal seen through a slit: no evidence either way
-                    if height.max() < config.min_top_height and rows.min() > 0:
-                        continue  # its top is in view and too low: a box (an occluded goal would be rare)
                 if in_band.any():
                     self.goal_map.add(category, *pose.to_start_frame(forward[in_band], left[in_band]))
+
+
+def shape_verdict(config: GoalConfig, height: np.ndarray, forward: np.ndarray, left: np.ndarray,
+                  top_in_view: bool, quantile: float = 0.0) -> str:
+    """Returns what a colour region's points say (goals.shape_check): "veto" (reaching outside
+    the height band, or wider than max_width: no goal), "none" (narrower than min_width, a leg or
+    an edge or a goal seen through a slit; or its top is in view and below min_top_height, a
+    box; no evidence either way) or "goal".
+
+    Args:
+        height, forward, left: the region's points [m above the floor, m ahead, m to the left].
+        top_in_view: the region does not touch the image's first row.
+        quantile: 0 judges the band and the extent on the extreme points; q > 0 the band's
+            floor and the extent on the q and 1 - q quantiles, so a few noisy depths cannot veto
+            a goal. The band's top stays the highest point: a depth error moves a point's height
+            by its ray's slope times the error, large far below the camera, small at a goal's
+            top 0.12 m above it, so the top is judged as without noise (a taller dark appliance
+            reaches above it).
+    """
+    if quantile > 0:
+        low = np.quantile(height, quantile)
+        forward_range, left_range = (np.quantile(v, (quantile, 1 - quantile)) for v in (forward, left))
+        in_band = config.min_height <= low and height.max() <= config.max_height
+        spread = math.hypot(forward_range[1] - forward_range[0], left_range[1] - left_range[0])
+    else:
+        in_band = bool(((height >= config.min_height) & (height <= config.max_height)).all())
+        spread = _spread(forward, left)
+    if not in_band or spread > config.max_width:
+        return "veto"
+    if spread < config.min_width:
+        return "none"
+    if height.max() < config.min_top_height and top_in_view:
+        return "none"  # an occluded goal would be rare
+    return "goal"
 
 
 def _spread(forward: np.ndarray, left: np.ndarray) -> float:
