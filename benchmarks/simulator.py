@@ -21,6 +21,7 @@ import numpy as np  # noqa: E402
 import shapely  # noqa: E402
 
 from sgolam_cli.embodiment import CameraSpec  # noqa: E402
+from sgolam_cli.eval.bench import mean_median_p95_ms  # noqa: E402
 from sgolam_cli.sim.body import layout_body  # noqa: E402
 from sgolam_cli.sim.renderer import SceneRenderer  # noqa: E402
 from sgolam_cli.world.layout import Layout  # noqa: E402
@@ -67,11 +68,7 @@ def bench_body(layout: Layout, moves: int = 2000, seed: int = 0) -> dict[str, fl
         t0 = time.perf_counter()
         body.move_forward((x, y), yaw)
         times.append(time.perf_counter() - t0)
-    return {"move_forward_us": _statistics(np.asarray(times) * 1e6)}
-
-
-def _statistics(values: np.ndarray) -> tuple[float, float, float]:
-    return float(np.mean(values)), float(np.median(values)), float(np.percentile(values, 95))
+    return {"move_forward_us": tuple(1e3 * v for v in mean_median_p95_ms(times))}
 
 
 def _timed_ms(step, poses: list[tuple[float, float, float]]) -> tuple[float, float, float]:
@@ -81,7 +78,7 @@ def _timed_ms(step, poses: list[tuple[float, float, float]]) -> tuple[float, flo
         t0 = time.perf_counter()
         step(pose)
         times.append(time.perf_counter() - t0)
-    return _statistics(np.asarray(times) * 1e3)
+    return mean_median_p95_ms(times)
 
 
 def _two_pass_ms(model: mujoco.MjModel, poses, width: int, height: int) -> tuple[float, float, float]:

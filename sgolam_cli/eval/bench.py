@@ -71,18 +71,17 @@ def bench_loop(episodes_path: Path, root: Path, steps: int = 1000, agent_spec: s
         scene.close()
     step, frame = np.array(step_times), np.array(frame_of_step)
     rendered = frame > 0
-    render_ms = float(np.median(frame[rendered])) * 1e3
-    render_mean_ms, render_p95_ms = float(np.mean(frame[rendered])) * 1e3, float(np.percentile(frame[rendered], 95)) * 1e3
+    render_mean_ms, render_ms, render_p95_ms = mean_median_p95_ms(frame[rendered])
+    step_mean_ms, step_ms, step_p95_ms = mean_median_p95_ms(step)
     task_ms = float(np.median(step[rendered] - frame[rendered])) * 1e3
     timings = getattr(agent, "timings", None)
     return {"steps": float(steps), "render_ms": render_ms, "render_mean_ms": render_mean_ms,
             "render_p95_ms": render_p95_ms, "load_ms": load_ms, "task_ms": task_ms,
-            "step_ms": float(np.median(step)) * 1e3, "step_mean_ms": float(np.mean(step)) * 1e3,
-            "step_p95_ms": float(np.percentile(step, 95)) * 1e3,
+            "step_ms": step_ms, "step_mean_ms": step_mean_ms, "step_p95_ms": step_p95_ms,
             "agent_ms": float(np.median(agent_times)) * 1e3,
             "agent_p95_ms": float(np.percentile(agent_times, 95)) * 1e3, "task_overhead": task_ms / render_ms,
             "steps_per_s": steps / total, "agent_sections": timings() if callable(timings) else {},
-            "noise": {name: _statistics_ms(times) for name, times in noise_times.items() if times}, "gl": gl}
+            "noise": {name: mean_median_p95_ms(times) for name, times in noise_times.items() if times}, "gl": gl}
 
 
 def timed(function, times: list[float]):
@@ -115,7 +114,8 @@ def time_noise_models(task: MultiONTask) -> dict[str, list[float]]:
     return times
 
 
-def _statistics_ms(seconds: list[float]) -> tuple[float, float, float]:
+def mean_median_p95_ms(seconds) -> tuple[float, float, float]:
+    """(mean, median, p95) of durations in seconds, in ms."""
     ms = np.asarray(seconds) * 1e3
     return float(np.mean(ms)), float(np.median(ms)), float(np.percentile(ms, 95))
 
