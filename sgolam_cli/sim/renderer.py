@@ -31,6 +31,7 @@ import numpy as np
 from sgolam_cli.embodiment import MULTION_CAMERA, CameraSpec
 from sgolam_cli.sim import gl_context
 from sgolam_cli.sim.gl_backend import GLBackendError, context_class
+from sgolam_cli.sim.hidden_geoms import HiddenGeoms
 from sgolam_cli.world.mjcf import AGENT_BODY, AGENT_CAMERA, CYLINDER_NAMES, DEPTH_HOLES_FLAG, PARK_Z, VISUAL_GROUP
 
 _SAME = 1e-6  # a camera value this close to the compiled one is left as compiled (bit-exact images)
@@ -45,13 +46,15 @@ class SceneRenderer:
             two renderers of different cameras a model each, as LoadedScene compiles one).
         camera: the sensor: image size [px] (at most the model's offscreen buffer), horizontal
             field of view, height above the floor and depth clip (within the far plane).
+        skip_hidden: leave out of each frame the geoms that cannot show a pixel of it
+            (``sim.hidden_geoms``): the same frame to the bit, drawn faster. Off only to measure it.
 
     The GL context is taken here (``gl_context.acquire``: one per live renderer); call
     :meth:`close` when done, which hands it on to the next renderer, or use the renderer as a
     context manager.
     """
 
-    def __init__(self, model: mujoco.MjModel, camera: CameraSpec = MULTION_CAMERA):
+    def __init__(self, model: mujoco.MjModel, camera: CameraSpec = MULTION_CAMERA, skip_hidden: bool = True):
         self._gl = None
         self._con = None
         self.gl_info: dict[str, str] = {}  # GL_VENDOR, GL_RENDERER, GL_VERSION of its context
@@ -74,6 +77,12 @@ class SceneRenderer:
         self._camera.fixedcamid = camera_id
         self._option = mujoco.MjvOption()
         self._option.geomgroup[VISUAL_GROUP] = 1
+        # Hidden geoms are moved, frame by frame, to a group the option does not draw.
+        undrawn = np.flatnonzero(np.asarray(self._option.geomgroup) == 0)
+        self._hidden = (HiddenGeoms(model, camera_id, width, height, np.asarray(self._option.geomgroup))
+                        if skip_hidden and undrawn.size else None)
+        self._skipped_group = int(undrawn[-1]) if undrawn.size else -1
+        self._groups = model.geom_group.copy()
         self._depth_holes = _has_depth_holes(model)
         self._scene = mujoco.MjvScene(model, maxgeom=model.ngeom + 16)
         for flag in (mujoco.mjtRndFlag.mjRND_SHADOW, mujoco.mjtRndFlag.mjRND_REFLECTION,
@@ -147,6 +156,10 @@ class SceneRenderer:
             depth[buffer == 0] = 0.0  # nothing drawn: the buffer kept its clear value (reversed Z)
         return self._rgb[::-1].copy(), depth
 
+    def drawn_geoms(self) -> int:
+        """How many geoms the last frame drew (the others could not show in it)."""
+        return int(self._scene.ngeom)
+
     def last_z_depth(self, rows: slice, cols: slice) -> np.ndarray:
         """The z-depth [m] of the last ``render()`` frame in a block of the image (row 0 at the
         top), unclipped: the far plane where nothing was drawn. The frame is not changed."""
@@ -173,6 +186,8 @@ class SceneRenderer:
         self.place_agent(position_xy, yaw)
         mujoco.mj_kinematics(self.model, self.data)
         mujoco.mj_camlight(self.model, self.data)
+        if self._hidden is not None:
+            self.model.geom_group[:] = np.where(self._hidden.find(self.data), self._skipped_group, self._groups)
         mujoco.mjv_updateScene(self.model, self.data, self._option, None, self._camera,
                                mujoco.mjtCatBit.mjCAT_ALL, self._scene)
         self._scene.flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = segmentation

@@ -1,0 +1,130 @@
+"""Skipping hidden geoms: only geoms that truly cannot show are skipped (brute-force geometry), and
+a frame drawn without them is the same to the bit, colour, depth and segmentation."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+import shapely
+
+from sgolam_cli.sim.hidden_geoms import behind_walls, outside_frustum
+from sgolam_cli.sim.renderer import SceneRenderer
+from sgolam_cli.task.scene import LoadedScene
+from sgolam_cli.world.episodes import load_episodes
+
+REPO = Path(__file__).resolve().parents[2]
+WALL = np.array([[2.0, -1.0, 2.0, 1.0, 0.05, 0.0, 2.5]])  # x = 2, y in [-1, 1], 0.1 m thick, 2.5 m tall
+CAMERA = np.array([0.0, 0.0, 0.88])
+
+
+def boxes(*rows):
+    """(centres, half sizes) of boxes given as (x, y, z, hx, hy, hz)."""
+    array = np.array(rows, float)
+    return array[:, :3], array[:, 3:]
+
+
+def test_a_box_right_behind_a_wall_is_hidden_and_one_past_its_end_or_top_is_not():
+    centres, half = boxes((3.0, 0.0, 0.4, 0.2, 0.2, 0.4),  # behind the middle: hidden
+                          (3.0, 1.3, 0.4, 0.2, 0.2, 0.4),  # past the wall's end, in its wedge's edge
+                          (3.0, 0.0, 3.0, 0.2, 0.2, 1.0),  # seen over the wall's top
+                          (3.0, 0.0, 2.4, 0.2, 0.2, 0.3),  # above the top, but seen from below it: hidden
+                          (1.0, 0.0, 0.4, 0.2, 0.2, 0.4),  # on the camera's side
+                          (2.3, 0.0, 0.0, 0.2, 0.2, 0.01))  # a flat rug right behind: rays cross at the foot
+    assert behind_walls(CAMERA, centres, half, WALL, 0.003).tolist() == [True, False, False, True, False, False]
+
+
+def test_a_camera_against_the_wall_hides_nothing():
+    centres, half = boxes((3.0, 0.0, 0.4, 0.2, 0.2, 0.4))
+    assert behind_walls(np.array([1.9, 0.0, 0.88]), centres, half, WALL, 0.003).tolist() == [False]
+    assert behind_walls(np.array([1.5, 0.0, 0.88]), centres, half, WALL, 0.003).tolist() == [True]
+
+
+def _segment_crosses_box(start: np.ndarray, end: np.ndarray, wall: np.ndarray) -> bool:
+    """Slab test: does the segment pass through the inside of the wall's box?"""
+    ax, ay, bx, by, half_t, z0, z1 = wall
+    along = np.array([bx - ax, by - ay]) / math.hypot(bx - ax, by - ay)
+    across = np.array([-along[1], along[0]])
+    centre = np.array([(ax + bx) / 2, (ay + by) / 2])
+    half_len = math.hypot(bx - ax, by - ay) / 2
+    low, high = 0.0, 1.0
+    for origin, direction, lo, hi in (
+            ((start[:2] - centre) @ along, (end[:2] - start[:2]) @ along, -half_len, half_len),
+            ((start[:2] - centre) @ across, (end[:2] - start[:2]) @ across, -half_t, half_t),
+            (start[2], end[2] - start[2], z0, z1)):
+        if abs(direction) < 1e-12:
+            if not lo < origin < hi:
+                return False
+            continue
+        t0, t1 = sorted(((lo - origin) / direction, (hi - origin) / direction))
+        low, high = max(low, t0), min(high, t1)
+    return low < high
+
+
+def test_every_box_it_hides_is_behind_the_wall_from_all_its_corners_and_edges():
+    rng = np.random.default_rng(7)
+    n = 3000
+    centres = np.column_stack([rng.uniform(-1, 6, n), rng.uniform(-3, 3, n), rng.uniform(0, 2.5, n)])
+    half = rng.uniform(0.02, 0.6, (n, 3))
+    hidden = behind_walls(CAMERA, centres, half, WALL, 0.003)
+    assert 50 < hidden.sum() < n - 50  # both answers occur
+    for centre, h in zip(centres[hidden], half[hidden]):
+        points = centre + h * rng.uniform(-1, 1, (40, 3))
+        corners = centre + h * np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+        for point in np.concatenate([points, corners]):
+            assert _segment_crosses_box(CAMERA, point, WALL[0]), (centre, h, point)
+
+
+def test_spheres_outside_the_frustum_project_nowhere_into_the_image():
+    rng = np.random.default_rng(2)
+    yaw = 0.7
+    axes = np.array([[math.sin(yaw), 0, -math.cos(yaw)], [-math.cos(yaw), 0, -math.sin(yaw)], [0, 1, 0]])
+    half_h = half_v = math.radians(40)
+    centres = rng.uniform(-6, 6, (2000, 3))
+    radii = rng.uniform(0.05, 1.0, 2000)
+    outside = outside_frustum(centres, radii, CAMERA, axes, half_h, half_v)
+    assert 200 < outside.sum() < 1800
+    for centre, radius in zip(centres[outside], radii[outside]):
+        directions = rng.normal(size=(200, 3))
+        points = centre + radius * directions / np.linalg.norm(directions, axis=1, keepdims=True)
+        local = (points - CAMERA) @ axes
+        ahead = local[:, 2] < 0
+        x, y = local[ahead, 0] / -local[ahead, 2], local[ahead, 1] / -local[ahead, 2]
+        assert not ((np.abs(x) <= math.tan(half_h)) & (np.abs(y) <= math.tan(half_v))).any()
+
+
+@pytest.fixture(scope="module")
+def realistic_scene():
+    episode = load_episodes(REPO / "episodes/minival.json", REPO / "scenes").episodes[0]
+    scene = LoadedScene.from_disk(REPO / "scenes", episode.scene_id)
+    scene.place_cylinders(episode.cylinders)
+    yield scene, episode
+    scene.close()
+
+
+def test_frames_without_the_hidden_geoms_are_the_same_to_the_bit(realistic_scene):
+    scene, episode = realistic_scene
+    full = SceneRenderer(mujoco.MjModel.from_xml_path(str(REPO / "scenes" / episode.scene_id / "scene.xml")),
+                         scene.renderer.camera, skip_hidden=False)
+    try:
+        full.place_cylinders({g.category_id: g.position[:2] for g in episode.cylinders})
+        rng = np.random.default_rng(11)
+        (x0, y0, x1, y1), frames, drawn = scene.nav.region.bounds, 0, []
+        while frames < 60:
+            position = rng.uniform((x0, y0), (x1, y1))
+            if not scene.nav.region.contains(shapely.Point(position)):
+                continue
+            yaw = rng.uniform(-math.pi, math.pi)
+            rgb, depth = scene.renderer.render(position, yaw)
+            drawn.append(scene.renderer.drawn_geoms())
+            want_rgb, want_depth = full.render(position, yaw)
+            assert np.array_equal(rgb, want_rgb) and np.array_equal(depth, want_depth), (position, yaw)
+            assert np.array_equal(scene.renderer.render_segmentation(position, yaw),
+                                  full.render_segmentation(position, yaw)), (position, yaw)
+            frames += 1
+    finally:
+        full.close()
+    assert np.mean(drawn) < 0.5 * scene.renderer.model.ngeom  # most geoms were left out
