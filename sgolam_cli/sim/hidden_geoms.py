@@ -75,7 +75,8 @@ class HiddenGeoms:
         if useful.any() and candidates.size:
             centres, half = world_aabbs(data, self.model, candidates)
             pixel_angle = 2 * math.tan(half_v) / self.height
-            hidden[candidates] = behind_walls(position, centres, half, self._walls[useful], _PIXELS * pixel_angle)
+            with np.errstate(divide="ignore", invalid="ignore"):  # a camera at a wall's end: NaN, never hidden
+                hidden[candidates] = behind_walls(position, centres, half, self._walls[useful], _PIXELS * pixel_angle)
         return hidden
 
 
@@ -149,25 +150,33 @@ def behind_walls(camera: np.ndarray, centres: np.ndarray, half: np.ndarray, wall
         return hidden
     p = np.asarray(camera, float)
     a, b = walls[:, 0:2] - p[:2], walls[:, 2:4] - p[:2]  # (w, 2) wall ends seen from the camera
-    normal = np.stack([b[:, 1] - a[:, 1], a[:, 0] - b[:, 0]], axis=1)
-    normal /= np.hypot(normal[:, 0], normal[:, 1])[:, None]
-    d_camera = -(a * normal).sum(axis=1)  # the camera's signed distance from each line
-    normal *= -np.sign(d_camera)[:, None]  # now pointing away from the camera
-    d_camera = np.abs(d_camera)
-    # Orient the ends so that cross(first, second) > 0; the wedge is left of first, right of second.
-    turn = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
-    first, second = np.where((turn >= 0)[:, None], a, b), np.where((turn >= 0)[:, None], b, a)
-    left_of_first = np.stack([-first[:, 1], first[:, 0]], axis=1) / np.hypot(first[:, 0], first[:, 1])[:, None]
-    right_of_second = np.stack([second[:, 1], -second[:, 0]], axis=1) / np.hypot(second[:, 0], second[:, 1])[:, None]
-    usable = (d_camera - walls[:, 4] >= _NEAR_CLEARANCE) & (np.abs(turn) > 0)
+    ax, ay, bx, by = a[:, 0], a[:, 1], b[:, 0], b[:, 1]
+    length = np.hypot(bx - ax, by - ay)
+    turn = ax * by - ay * bx  # cross(a, b): the camera's signed distance from the line times length
+    d_camera = np.abs(turn) / length
+    # Three half-planes per wall, as unit normals n with offsets o (inside where n . c - o >= margin):
+    # beyond the line (away from the camera), left of the first ray, right of the second, the
+    # ends ordered so that cross(first, second) > 0.
+    flip = np.where(turn >= 0, -1.0, 1.0)  # (ay - by, bx - ax) points to the camera's side when turn > 0
+    la, lb = np.hypot(ax, ay), np.hypot(bx, by)
+    normals = np.empty((2, 3 * len(walls)))
+    w = len(walls)
+    normals[0, :w], normals[1, :w] = flip * (ay - by) / length, flip * (bx - ax) / length
+    first_x, first_y, first_len = np.where(turn >= 0, ax, bx), np.where(turn >= 0, ay, by), np.where(turn >= 0, la, lb)
+    second_x, second_y, second_len = np.where(turn >= 0, bx, ax), np.where(turn >= 0, by, ay), np.where(turn >= 0, lb, la)
+    normals[0, w:2 * w], normals[1, w:2 * w] = -first_y / first_len, first_x / first_len
+    normals[0, 2 * w:], normals[1, 2 * w:] = second_y / second_len, -second_x / second_len
+    offsets = np.zeros(3 * w)
+    offsets[:w] = normals[0, :w] * ax + normals[1, :w] * ay
+    usable = (d_camera - walls[:, 4] >= _NEAR_CLEARANCE) & (turn != 0)
 
     c = centres[:, :2] - p[:2]  # (n, 2)
     rho = np.hypot(half[:, 0], half[:, 1]) + _MARGIN
     reach = np.hypot(c[:, 0], c[:, 1]) + rho  # the farthest any point of it lies
     margin = (rho + angle_margin * reach)[:, None]
-    beyond = c @ normal.T - (a * normal).sum(axis=1)  # (n, w): distance past each line
-    shadow = (beyond >= margin) & (c @ left_of_first.T >= margin) & (c @ right_of_second.T >= margin)
-    shadow &= usable
+    inside = c @ normals - offsets  # (n, 3w)
+    shadow = (inside >= margin).reshape(-1, 3, w).all(axis=1) & usable
+    beyond = inside[:, :w]  # distance past each line
     target, wall = np.nonzero(shadow)
     if target.size == 0:
         return hidden
