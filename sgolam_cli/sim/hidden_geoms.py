@@ -4,8 +4,8 @@ On llvmpipe a frame's cost grows with the geoms drawn, seen or not: a house draw
 view sees about 15. A geom is skipped only when it is certain to leave no trace in colour, depth
 or segmentation, so the frame is the same to the bit (tested over many poses):
 
-1. **View frustum.** Its bounding sphere lies wholly outside one of the four side planes, or
-   wholly behind the camera: the rasteriser would clip all of it.
+1. **View frustum.** Its box (``geom_aabb`` at its pose) lies wholly outside one of the four side
+   planes, or wholly behind the camera: the rasteriser would clip all of it.
 2. **Behind a wall.** An opaque box standing upright (an interior wall piece, floor to ceiling)
    hides whatever lies wholly in its shadow. In the top view, the shadow of the box's centre line
    AB seen from the camera P is the part of the wedge between the rays PA and PB that lies beyond
@@ -65,30 +65,42 @@ class HiddenGeoms:
         axes = data.cam_xmat[self.camera_id].reshape(3, 3)  # columns: right, up, backwards
         half_v = math.radians(self.model.cam_fovy[self.camera_id]) / 2
         half_h = math.atan(math.tan(half_v) * self.aspect)
-        hidden = outside_frustum(data.geom_xpos, self.model.geom_rbound, position, axes, half_h, half_v)
+        normals = frustum_normals(axes, half_h, half_v)
+        # Bounding spheres first, a quick pass; then the boxes of the geoms left.
+        hidden = ((data.geom_xpos - position) @ normals.T > self.model.geom_rbound[:, None] + _MARGIN).any(axis=1)
         hidden &= ~self.always
         candidates = np.flatnonzero(~hidden & ~self.always)
+        centres, half_axes = oriented_boxes(data, self.model, candidates)
+        hidden[candidates] = outside_frustum(centres, half_axes, position, normals)
+        in_view = ~hidden[candidates]
+        candidates, centres, half_axes = candidates[in_view], centres[in_view], half_axes[in_view]
         if self._walls is None:
             self._walls, self._wall_ids = upright_boxes(data, self.model, self._occluder_ids)
         # Only walls in view and spanning the camera's height can hide anything in view.
         useful = (~hidden[self._wall_ids] & (self._walls[:, 5] < position[2]) & (self._walls[:, 6] > position[2]))
         if useful.any() and candidates.size:
-            centres, half = world_aabbs(data, self.model, candidates)
+            half = np.abs(half_axes).sum(axis=2)  # their world-aligned boxes' half sizes
             pixel_angle = 2 * math.tan(half_v) / self.height
             with np.errstate(divide="ignore", invalid="ignore"):  # a camera at a wall's end: NaN, never hidden
                 hidden[candidates] = behind_walls(position, centres, half, self._walls[useful], _PIXELS * pixel_angle)
         return hidden
 
 
-def outside_frustum(centres: np.ndarray, radii: np.ndarray, camera: np.ndarray, axes: np.ndarray,
-                    half_h: float, half_v: float) -> np.ndarray:
-    """Where spheres (centres (n, 3), radii (n,)) lie wholly outside a camera's view: beyond a side
-    plane or behind the camera. axes: the camera's right, up and backward axes as columns (it looks
-    along -z, as MuJoCo's cameras do); half_h, half_v: half the fields of view [rad]."""
-    local = (np.asarray(centres) - camera) @ axes
+def frustum_normals(axes: np.ndarray, half_h: float, half_v: float) -> np.ndarray:
+    """The outward unit normals (5, 3) in the world of a camera's four side planes and of the plane
+    behind it, all through the camera. axes: its right, up and backward axes as columns (it looks
+    along -z, as MuJoCo's cameras do); half_h, half_v: half its horizontal and vertical fields
+    of view [rad]."""
     ch, sh, cv, sv = math.cos(half_h), math.sin(half_h), math.cos(half_v), math.sin(half_v)
-    normals = np.array([[ch, 0, sh], [-ch, 0, sh], [0, cv, sv], [0, -cv, sv], [0, 0, 1]])
-    return ((local @ normals.T) > (np.asarray(radii) + _MARGIN)[:, None]).any(axis=1)
+    return np.array([[ch, 0, sh], [-ch, 0, sh], [0, cv, sv], [0, -cv, sv], [0, 0, 1]]) @ axes.T
+
+
+def outside_frustum(centres: np.ndarray, half_axes: np.ndarray, camera: np.ndarray,
+                    normals: np.ndarray) -> np.ndarray:
+    """Where boxes (centres (n, 3); half_axes (n, 3, 3): their axes as columns, each scaled to the
+    half size along it) lie wholly beyond one of the planes through camera of ``frustum_normals``."""
+    reach = np.abs(np.swapaxes(half_axes, 1, 2) @ normals.T).sum(axis=1)  # (n, 5): a box's reach along each normal
+    return ((np.asarray(centres) - camera) @ normals.T > reach + _MARGIN).any(axis=1)
 
 
 def _occluder_candidates(model: mujoco.MjModel, drawn_groups: np.ndarray) -> np.ndarray:
@@ -125,14 +137,12 @@ def upright_boxes(data: mujoco.MjData, model: mujoco.MjModel, ids: np.ndarray) -
     return np.array(rows, float).reshape(-1, 7), np.array(kept, np.intp)
 
 
-def world_aabbs(data: mujoco.MjData, model: mujoco.MjModel, ids: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """World-frame axis-aligned boxes (centres (n, 3), half sizes (n, 3)) of geoms, from their
-    compiled local boxes (geom_aabb) and current poses."""
+def oriented_boxes(data: mujoco.MjData, model: mujoco.MjModel, ids: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Geoms' boxes in the world at their current poses, from their compiled local boxes (geom_aabb):
+    centres (n, 3) and half axes (n, 3, 3), each box's axes as columns scaled to its half sizes."""
     rotations = data.geom_xmat[ids].reshape(-1, 3, 3)
-    local_centre, local_half = model.geom_aabb[ids, :3], model.geom_aabb[ids, 3:]
-    centres = data.geom_xpos[ids] + np.einsum("nij,nj->ni", rotations, local_centre)
-    half = np.einsum("nij,nj->ni", np.abs(rotations), local_half)
-    return centres, half
+    centres = data.geom_xpos[ids] + np.einsum("nij,nj->ni", rotations, model.geom_aabb[ids, :3])
+    return centres, rotations * model.geom_aabb[ids, None, 3:]
 
 
 def behind_walls(camera: np.ndarray, centres: np.ndarray, half: np.ndarray, walls: np.ndarray,

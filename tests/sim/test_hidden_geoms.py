@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 import shapely
 
-from sgolam_cli.sim.hidden_geoms import behind_walls, outside_frustum
+from sgolam_cli.sim.hidden_geoms import behind_walls, frustum_normals, outside_frustum
 from sgolam_cli.sim.renderer import SceneRenderer
 from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.world.episodes import load_episodes
@@ -78,18 +78,20 @@ def test_every_box_it_hides_is_behind_the_wall_from_all_its_corners_and_edges():
             assert _segment_crosses_box(CAMERA, point, WALL[0]), (centre, h, point)
 
 
-def test_spheres_outside_the_frustum_project_nowhere_into_the_image():
+def test_boxes_outside_the_frustum_project_nowhere_into_the_image():
     rng = np.random.default_rng(2)
     yaw = 0.7
     axes = np.array([[math.sin(yaw), 0, -math.cos(yaw)], [-math.cos(yaw), 0, -math.sin(yaw)], [0, 1, 0]])
     half_h = half_v = math.radians(40)
-    centres = rng.uniform(-6, 6, (2000, 3))
-    radii = rng.uniform(0.05, 1.0, 2000)
-    outside = outside_frustum(centres, radii, CAMERA, axes, half_h, half_v)
-    assert 200 < outside.sum() < 1800
-    for centre, radius in zip(centres[outside], radii[outside]):
-        directions = rng.normal(size=(200, 3))
-        points = centre + radius * directions / np.linalg.norm(directions, axis=1, keepdims=True)
+    n = 2000
+    centres = rng.uniform(-6, 6, (n, 3))
+    rotations = np.linalg.qr(rng.normal(size=(n, 3, 3)))[0]
+    half_axes = rotations * rng.uniform(0.02, 1.5, (n, 1, 3))
+    outside = outside_frustum(centres, half_axes, CAMERA, frustum_normals(axes, half_h, half_v))
+    assert 200 < outside.sum() < n - 200
+    for centre, box in zip(centres[outside], half_axes[outside]):
+        corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+        points = centre + np.concatenate([rng.uniform(-1, 1, (200, 3)), corners]) @ box.T
         local = (points - CAMERA) @ axes
         ahead = local[:, 2] < 0
         x, y = local[ahead, 0] / -local[ahead, 2], local[ahead, 1] / -local[ahead, 2]
