@@ -92,6 +92,7 @@ class SceneRenderer:
         self._rect = mujoco.MjrRect(0, 0, self.width, self.height)
         self._rgb = np.empty((self.height, self.width, 3), np.uint8)
         self._depth = np.empty((self.height, self.width), np.float32)
+        self._depth_work = np.empty((self.height, self.width), np.float64)
         self._depth_coefs = _depth_coefficients(model)
         self._open_context()
         self.park_cylinders()
@@ -149,9 +150,12 @@ class SceneRenderer:
         self._draw(position_xy, yaw, segmentation=False)
         mujoco.mjr_readPixels(self._rgb, self._depth, self._rect, self._con)
         near_term, offset = self._depth_coefs
-        buffer = self._depth[::-1]
-        depth = near_term / (buffer.astype(np.float64) + offset)
-        depth = np.clip(depth, 0.0, self.camera.max_depth).astype(np.float32)
+        buffer, work = self._depth[::-1], self._depth_work
+        # In float64 like mujoco.Renderer, in place: the same values as (d / (b + c)).clip(...).
+        np.add(buffer, offset, out=work, dtype=np.float64)
+        np.divide(near_term, work, out=work)
+        np.clip(work, 0.0, self.camera.max_depth, out=work)
+        depth = work.astype(np.float32)
         if self._depth_holes:
             depth[buffer == 0] = 0.0  # nothing drawn: the buffer kept its clear value (reversed Z)
         return self._rgb[::-1].copy(), depth
