@@ -60,7 +60,8 @@ def bench_command(
     out.print(f"gl            {r['gl']['vendor']} / {r['gl']['renderer']} / {r['gl']['version']}",
               markup=False, highlight=False)
     out.print(f"render        {r['render_ms']:.2f} ms per RGB-D frame (median; mean {r['render_mean_ms']:.2f}, "
-              f"p95 {r['render_p95_ms']:.2f})")
+              f"p95 {r['render_p95_ms']:.2f}), {r['geoms_drawn']:.0f} of {r['geoms']:.0f} geoms drawn (mean; "
+              "the rest cannot show)")
     out.print(f"scene start   {r['load_ms']:.0f} ms (layout, navigation, compiled model, renderer)")
     out.print(f"task          {r['task_ms']:.3f} ms per step besides rendering (median), "
               f"{100 * r['task_overhead']:.0f} % of a frame (target < 25 %)")

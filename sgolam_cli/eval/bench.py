@@ -36,7 +36,8 @@ def bench_loop(episodes_path: Path, root: Path, steps: int = 1000, agent_spec: s
     ({section: {median_ms, p95_ms, mean_ms, max_ms}}) when it has a ``timings()`` method. ``noise``
     is each noise model's own cost under ``rules`` ({"rgb" | "depth" | "actuation": (mean, median,
     p95) ms per call}, only the models switched on; inside ``task_ms``). ``gl``
-    is what drew the frames: GL vendor, renderer and version (a GPU's, or llvmpipe).
+    is what drew the frames: GL vendor, renderer and version (a GPU's, or llvmpipe); ``geoms_drawn``
+    the mean number of the scene's ``geoms`` a frame drew (the others could not show in it).
     """
     episodes = load_episodes(episodes_path, root).episodes
     load_start = time.perf_counter()
@@ -47,7 +48,7 @@ def bench_loop(episodes_path: Path, root: Path, steps: int = 1000, agent_spec: s
     scene.render = timed(scene.render, render_times)
     task, agent = MultiONTask(scene, rules), load_agent(agent_spec)
     noise_times = time_noise_models(task)
-    step_times, agent_times, frame_of_step = [], [], []
+    step_times, agent_times, frame_of_step, drawn = [], [], [], []
     same_scene = [e for e in episodes if e.scene_id == episodes[0].scene_id]
     start = time.perf_counter()
     try:
@@ -66,7 +67,10 @@ def bench_loop(episodes_path: Path, root: Path, steps: int = 1000, agent_spec: s
                 step_times.append(time.perf_counter() - t1)
                 agent_times.append(t1 - t0)
                 frame_of_step.append(render_times[n] if len(render_times) > n else 0.0)
+                if len(render_times) > n:
+                    drawn.append(scene.renderer.drawn_geoms())
         total = time.perf_counter() - start
+        geoms = scene.renderer.model.ngeom
     finally:
         scene.close()
     step, frame = np.array(step_times), np.array(frame_of_step)
@@ -81,7 +85,8 @@ def bench_loop(episodes_path: Path, root: Path, steps: int = 1000, agent_spec: s
             "agent_ms": float(np.median(agent_times)) * 1e3,
             "agent_p95_ms": float(np.percentile(agent_times, 95)) * 1e3, "task_overhead": task_ms / render_ms,
             "steps_per_s": steps / total, "agent_sections": timings() if callable(timings) else {},
-            "noise": {name: mean_median_p95_ms(times) for name, times in noise_times.items() if times}, "gl": gl}
+            "noise": {name: mean_median_p95_ms(times) for name, times in noise_times.items() if times}, "gl": gl,
+            "geoms_drawn": float(np.mean(drawn)) if drawn else 0.0, "geoms": float(geoms)}
 
 
 def timed(function, times: list[float]):

@@ -15,6 +15,7 @@ def test_the_loop_times_rendering_the_task_and_each_module_of_sgolam():
     r = bench_loop(REPO / "episodes" / "minival.json", REPO / "scenes", steps=40, agent_spec="sgolam")
     assert r["steps"] == 40 and r["steps_per_s"] > 0
     assert r["render_ms"] > 0 and r["task_ms"] > 0 and r["agent_ms"] > 0
+    assert 0 < r["geoms_drawn"] < r["geoms"]  # a frame leaves out what cannot show in it
     sections = r["agent_sections"]
     assert {"mapping", "goals", "planner", "policy", "total"} <= set(sections)
     assert sections["mapping"]["median_ms"] > 0  # every step back-projects a depth image
