@@ -194,6 +194,7 @@ class SceneRenderer:
             self.model.geom_group[:] = np.where(self._hidden.find(self.data), self._skipped_group, self._groups)
         mujoco.mjv_updateScene(self.model, self.data, self._option, None, self._camera,
                                mujoco.mjtCatBit.mjCAT_ALL, self._scene)
+        self.model.geom_group[:] = self._groups  # the scene is built: the model is left as compiled
         self._scene.flags[mujoco.mjtRndFlag.mjRND_SEGMENT] = segmentation
         self._scene.flags[mujoco.mjtRndFlag.mjRND_IDCOLOR] = segmentation
         self._gl.make_current()

@@ -130,3 +130,16 @@ def test_frames_without_the_hidden_geoms_are_the_same_to_the_bit(realistic_scene
     finally:
         full.close()
     assert np.mean(drawn) < 0.5 * scene.renderer.model.ngeom  # most geoms were left out
+
+
+def test_the_model_keeps_its_groups_so_a_later_renderer_of_it_draws_the_same(realistic_scene):
+    scene, episode = realistic_scene
+    model = mujoco.MjModel.from_xml_path(str(REPO / "scenes" / episode.scene_id / "scene.xml"))
+    groups = model.geom_group.copy()
+    position, yaw = scene.nav.region.representative_point().coords[0], 0.3
+    with SceneRenderer(model, scene.renderer.camera) as first:
+        want = first.render(position, yaw)
+    assert np.array_equal(model.geom_group, groups)
+    with SceneRenderer(model, scene.renderer.camera) as second:
+        got = second.render(position, yaw)
+    assert np.array_equal(got[0], want[0]) and np.array_equal(got[1], want[1])
