@@ -2,7 +2,9 @@
 
 usage: python benchmarks/simulator.py [SCENE_XML=scenes/val/house_0000/scene.xml] [FRAMES=200]
 
-Prints the mean, median and p95 of each; a user waits for the mean.
+Prints the mean, median and p95 of each; a user waits for the mean. The renderer skips the geoms
+that cannot show in a frame; ``rgbd_all_geoms`` draws them all, in turn with it, and the frames
+are compared.
 """
 
 from __future__ import annotations
@@ -37,9 +39,12 @@ def bench_render(scene_xml: str | Path, frames: int = 200, width: int = 256, hei
 
     Returns:
         {"rgbd_one_pass": SceneRenderer.render (RGB + depth from one render),
+         "rgbd_all_geoms": the same with every geom drawn (skip_hidden off), in turn with
+         rgbd_one_pass 25 poses at a time,
          "rgbd_two_pass": mujoco.Renderer rendering RGB, then depth,
-         "segmentation": SceneRenderer.render_segmentation} as (mean, median, p95) [ms], and
-        "renderer_init_ms": creating a SceneRenderer (GL context included)
+         "segmentation": SceneRenderer.render_segmentation} as (mean, median, p95) [ms],
+        "renderer_init_ms": creating a SceneRenderer (GL context included), and
+        "frames_differing": how many of the two renderers' frames were not the same to the bit
     """
     scene_xml = Path(scene_xml)
     model = mujoco.MjModel.from_xml_path(str(scene_xml))
@@ -47,14 +52,17 @@ def bench_render(scene_xml: str | Path, frames: int = 200, width: int = 256, hei
     start = time.perf_counter()
     renderer = SceneRenderer(model, CameraSpec(width, height))
     init_ms = (time.perf_counter() - start) * 1e3
+    every_geom = SceneRenderer(mujoco.MjModel.from_xml_path(str(scene_xml)), CameraSpec(width, height),
+                               skip_hidden=False)
     try:
-        one_pass = _timed_ms(lambda p: renderer.render(p[:2], p[2]), poses)
+        (one_pass, all_geoms), differing = _in_turn_ms(renderer, every_geom, poses)
         segmentation = _timed_ms(lambda p: renderer.render_segmentation(p[:2], p[2]), poses)
     finally:
         renderer.close()
+        every_geom.close()
     two_pass = _two_pass_ms(model, poses, width, height)
-    return {"rgbd_one_pass": one_pass, "rgbd_two_pass": two_pass, "segmentation": segmentation,
-            "renderer_init_ms": init_ms}
+    return {"rgbd_one_pass": one_pass, "rgbd_all_geoms": all_geoms, "rgbd_two_pass": two_pass,
+            "segmentation": segmentation, "renderer_init_ms": init_ms, "frames_differing": differing}
 
 
 def bench_body(layout: Layout, moves: int = 2000, seed: int = 0) -> dict[str, float]:
@@ -79,6 +87,30 @@ def _timed_ms(step, poses: list[tuple[float, float, float]]) -> tuple[float, flo
         step(pose)
         times.append(time.perf_counter() - t0)
     return mean_median_p95_ms(times)
+
+
+def _in_turn_ms(first: SceneRenderer, second: SceneRenderer, poses, block: int = 25) -> tuple[tuple, int]:
+    """Both renderers' (mean, median, p95) ms per frame, taking turns a block of poses at a time
+    (switching GL contexts every frame would cost both), and the number of poses whose frames
+    differ."""
+    times: tuple[list[float], list[float]] = ([], [])
+    differing = 0
+    for start in range(0, len(poses), block):
+        frames = []
+        for renderer, spent in zip((first, second), times):
+            renderer.render(*_xy_yaw(poses[start]))  # warm-up: the context's first frame uploads textures
+            for pose in poses[start:start + block]:
+                t0 = time.perf_counter()
+                frames.append(renderer.render(*_xy_yaw(pose)))
+                spent.append(time.perf_counter() - t0)
+        half = len(frames) // 2
+        differing += sum(not (np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1]))
+                         for a, b in zip(frames[:half], frames[half:]))
+    return (mean_median_p95_ms(times[0]), mean_median_p95_ms(times[1])), differing
+
+
+def _xy_yaw(pose: tuple[float, float, float]) -> tuple[tuple[float, float], float]:
+    return pose[:2], pose[2]
 
 
 def _two_pass_ms(model: mujoco.MjModel, poses, width: int, height: int) -> tuple[float, float, float]:
@@ -134,7 +166,8 @@ def _free_points(layout: Layout, count: int, rng: np.random.Generator,
 
 def main(scene_xml: str = "scenes/val/house_0000/scene.xml", frames: str = "200") -> None:
     render = bench_render(scene_xml, int(frames))
-    print(f"{scene_xml}, {frames} frames of 256 x 256; renderer start {render.pop('renderer_init_ms'):.1f} ms")
+    print(f"{scene_xml}, {frames} frames of 256 x 256; renderer start {render.pop('renderer_init_ms'):.1f} ms; "
+          f"frames differing with every geom drawn: {render.pop('frames_differing')}")
     for name, (mean, median, p95) in render.items():
         print(f"  {name:<15} mean {mean:6.2f}  median {median:6.2f}  p95 {p95:6.2f} ms")
     mean, median, p95 = bench_body(Layout.load(Path(scene_xml).parent / "layout.json"))["move_forward_us"]
