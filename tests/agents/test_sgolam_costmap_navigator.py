@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import cv2
 import numpy as np
 import pytest
 
@@ -11,7 +12,7 @@ from sgolam_cli.agents.base import TaskInfo
 from sgolam_cli.agents.sgolam.camera import PinholeCamera
 from sgolam_cli.agents.sgolam import config
 from sgolam_cli.agents.sgolam.config import MappingConfig, PlannerConfig
-from sgolam_cli.agents.sgolam.costmap import CostMap
+from sgolam_cli.agents.sgolam.costmap import CostMap, _block_any, _phases, kernel_shares, sampled_dilate
 from sgolam_cli.agents.sgolam.mapping import OccupancyMap
 from sgolam_cli.agents.sgolam.navigator import PLANNERS, Navigator
 
@@ -80,6 +81,27 @@ def test_unknown_cells_cost_unknown_cost_and_changes_are_reported_once():
     # Map cell (30, 30): the planning cells whose centres are within 0.1 m of its square.
     assert set(zip(rows.tolist(), cols.tolist())) == {(14, 15), (15, 14), (15, 15)}
     assert costmap.refresh(occupancy, *occupancy.take_dirty())[0].size == 0
+
+
+@pytest.mark.parametrize("step", [1, 2, 3])
+def test_the_sampled_dilation_is_cv2s_dilation_at_the_sampled_cells(step):
+    generator = np.random.default_rng(step)
+    for _ in range(40):
+        image = (generator.random(generator.integers(1, 40, 2)) < 0.1).astype(np.uint8)
+        kernel = (generator.random(generator.integers(1, 12, 2)) < 0.5).astype(np.uint8)
+        kernel[tuple(generator.integers(0, kernel.shape))] = 1  # cv2 reads an empty kernel as 3 x 3
+        anchor = int(generator.integers(0, min(kernel.shape)))
+        start = tuple(int(generator.integers(0, max(side - step + 1, 1))) for side in image.shape)
+        shape = tuple(max((side - first) // step, 0) for side, first in zip(image.shape, start))
+        full = cv2.dilate(image, kernel, anchor=(anchor, anchor))
+        expected = full[start[0]::step, start[1]::step][:shape[0], :shape[1]]
+        got = sampled_dilate(_phases(image, step), kernel_shares(kernel, anchor, start, step), shape)
+        assert np.array_equal(got, expected)
+
+
+def test_block_any_is_the_max_over_each_block():
+    cells = np.random.default_rng(0).random((12, 18)) < 0.05
+    assert np.array_equal(_block_any(cells, 3), cells.reshape(4, 3, 6, 3).max(axis=(1, 3)))
 
 
 def test_nearest_passable_and_map_cells():

@@ -64,8 +64,9 @@ class CostMap:
         distance = np.hypot(gaps[:, None], gaps[None, :]) * frame.cell_size
         self._kernels = [(distance <= radius + 1e-6).astype(np.uint8) for radius in radii]
         # The sight mask reuses a level's dilation when its radius is one of them.
-        self._sight_level = next((k for k, radius in enumerate(radii) if abs(radius - sight) < 1e-6), None)
-        self._sight_kernel = None if self._sight_level is not None else (distance <= sight + 1e-6).astype(np.uint8)
+        self._sight_level = next((k for k, radius in enumerate(radii) if abs(radius - sight) < 1e-6), len(radii))
+        self._sight_kernels = [] if self._sight_level < len(radii) else [(distance <= sight + 1e-6).astype(np.uint8)]
+        self._kernel_shares: dict[tuple[int, tuple[int, int]], list] = {}  # by (kernel, sample start)
         # Extra cost of a cell first reached at level k (k = 1 is just outside the hard radius).
         self._extra = [config.inflation_cost * (1.0 - (k - 1) / levels) for k in range(1, len(radii))]
 
@@ -118,11 +119,11 @@ class CostMap:
         er0, er1 = max(fr0 - reach, 0), min(fr1 + reach, size)
         ec0, ec1 = max(fc0 - reach, 0), min(fc1 + reach, size)
         occupied = (occupancy.evidence[er0:er1, ec0:ec1] > 0).astype(np.uint8)
-        sample = (slice(fr0 - er0, fr1 - er0, factor), slice(fc0 - ec0, fc1 - ec0, factor))
-        near = [cv2.dilate(occupied, kernel, anchor=(reach, reach))[sample] for kernel in self._kernels]
+        phases = _phases(occupied, factor)
+        start, shape = (fr0 - er0, fc0 - ec0), (r1 - r0, c1 - c0)
+        near = [sampled_dilate(phases, self._shares(level, start), shape) for level in range(len(self._kernels))]
         blocked = near[0].astype(bool)
-        shape = (r1 - r0, factor, c1 - c0, factor)
-        known = occupancy.seen[fr0:fr1, fc0:fc1].reshape(shape).max(axis=(1, 3))
+        known = _block_any(occupancy.seen[fr0:fr1, fc0:fc1], factor)
         cost = np.where(known, 1.0, self.config.unknown_cost)
         if len(near) > 1:
             extra = np.zeros(cost.shape)
@@ -134,12 +135,21 @@ class CostMap:
         changed_rows, changed_cols = np.nonzero(cost != self.cost[window])
         self.blocked[window] = blocked
         self.known[window] = known
-        if self._sight_kernel is None:
+        if self._sight_level < len(near):
             self.tight[window] = near[self._sight_level].astype(bool)
         else:
-            self.tight[window] = cv2.dilate(occupied, self._sight_kernel, anchor=(reach, reach))[sample].astype(bool)
+            self.tight[window] = sampled_dilate(phases, self._shares(self._sight_level, start), shape).astype(bool)
         self.cost[window] = cost
         return changed_rows + r0, changed_cols + c0
+
+    def _shares(self, kernel: int, start: tuple[int, int]) -> list:
+        """Returns kernel_shares of a level's kernel (the sight kernel after them), kept: the
+        sample start is the same except at the map's edge."""
+        key = (kernel, start)
+        if key not in self._kernel_shares:
+            kernels = self._kernels + self._sight_kernels
+            self._kernel_shares[key] = kernel_shares(kernels[kernel], self._reach, start, self.factor)
+        return self._kernel_shares[key]
 
     def passable(self, row: int, col: int) -> bool:
         """Returns whether a planning cell is inside the grid and not blocked."""
@@ -162,3 +172,61 @@ class CostMap:
             return None
         best = int(np.argmin((open_rows + r0 - row) ** 2 + (open_cols + c0 - col) ** 2))
         return int(open_rows[best] + r0), int(open_cols[best] + c0)
+
+
+def _phases(image: np.ndarray, step: int) -> dict[tuple[int, int], np.ndarray]:
+    """Returns the step x step polyphase parts of an image: {(p, q): image[p::step, q::step]}."""
+    return {(p, q): np.ascontiguousarray(image[p::step, q::step]) for p in range(step) for q in range(step)}
+
+
+def kernel_shares(kernel: np.ndarray, anchor: int, start: tuple[int, int],
+                  step: int) -> list[tuple[tuple[int, int], np.ndarray, tuple[int, int]]]:
+    """Returns how cv2.dilate(image, kernel, anchor=(anchor, anchor)) sampled at rows start[0] +
+    step * a and cols start[1] + step * b splits over the image's _phases: [((p, q), the
+    kernel's share for that phase, its cv2 anchor)], phases with no share left out.
+
+    Each kernel cell reads one phase of the image at a whole offset from the sample, so the
+    sampled dilation is the max over the phases of a dilation of each by its share of the
+    kernel: a step^2-th of the work of dilating every cell.
+    """
+    shares = []
+    for p in range(step):
+        for q in range(step):
+            # Cell (i, j) reads image row start + step * a + i - anchor: phase p when that is
+            # p mod step, at the phase's row a + (start + i - anchor - p) / step.
+            rows = np.arange(kernel.shape[0]) + start[0] - anchor - p
+            cols = np.arange(kernel.shape[1]) + start[1] - anchor - q
+            share = kernel[np.ix_(rows % step == 0, cols % step == 0)]
+            if not share.any():
+                continue
+            row_offsets, col_offsets = rows[rows % step == 0] // step, cols[cols % step == 0] // step
+            # cv2 needs its anchor inside the kernel: pad the share to hold offset 0.
+            low_row, low_col = min(row_offsets[0], 0), min(col_offsets[0], 0)
+            padded = np.zeros((max(row_offsets[-1], 0) - low_row + 1, max(col_offsets[-1], 0) - low_col + 1), np.uint8)
+            padded[row_offsets[0] - low_row:row_offsets[-1] - low_row + 1,
+                   col_offsets[0] - low_col:col_offsets[-1] - low_col + 1] = share
+            shares.append(((p, q), padded, (-int(low_col), -int(low_row))))
+    return shares
+
+
+def sampled_dilate(phases: dict[tuple[int, int], np.ndarray],
+                   shares: list[tuple[tuple[int, int], np.ndarray, tuple[int, int]]],
+                   shape: tuple[int, int]) -> np.ndarray:
+    """Returns the sampled dilation (shape of samples) of an image given by its _phases, the
+    kernel given by its kernel_shares. Cells beyond the image are ignored, as by cv2.dilate."""
+    out = np.zeros(shape, np.uint8)
+    for phase, share, anchor in shares:
+        part = phases[phase]
+        if part.size:
+            np.maximum(out, cv2.dilate(part, share, anchor=anchor)[:shape[0], :shape[1]], out=out)
+    return out
+
+
+def _block_any(cells: np.ndarray, factor: int) -> np.ndarray:
+    """Returns, per factor x factor block of a bool array (sides multiples of factor), whether any
+    of its cells is set."""
+    blocks = np.zeros((cells.shape[0] // factor, cells.shape[1] // factor), bool)
+    for p in range(factor):
+        for q in range(factor):
+            blocks |= cells[p::factor, q::factor]
+    return blocks
