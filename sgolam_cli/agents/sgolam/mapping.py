@@ -94,6 +94,7 @@ class OccupancyMap:
         self._dirty: tuple[int, int, int, int] | None = None  # cells changed since take_dirty()
         self._right = camera.right_per_depth[::config.column_stride].astype(np.float32)
         up = camera.up_per_depth[::config.row_stride]
+        self._pixel_columns = np.tile(np.arange(len(self._right), dtype=np.intp), len(up))  # of flat pixels
         ground_per_depth = np.sqrt(1 + self._right.astype(np.float64) ** 2)  # ground metres per z metre
         z_limit = config.max_range / ground_per_depth
         self._z_limit = z_limit.astype(np.float32)
@@ -110,6 +111,13 @@ class OccupancyMap:
         self._floor_low = np.maximum(floor_low, np.finfo(np.float32).tiny).astype(np.float32)[:, None]
         self._floor_high = np.minimum(np.minimum(floor_high, last_return).astype(np.float32)[:, None],
                                       self._z_limit[None, :])
+        # Only rows whose depth interval of either band is not empty can mark anything (below the
+        # horizon for a level camera): the per-pixel tests run on those rows alone.
+        marking = np.flatnonzero((self._band_low[:, 0] <= self._band_high[:, 0])
+                                 | (self._floor_low[:, 0] <= self._floor_high.max(axis=1)))
+        self._marking_rows = slice(marking[0], marking[-1] + 1) if marking.size else slice(0, 0)
+        for name in ("_band_low", "_band_high", "_obstacle_high", "_floor_low", "_floor_high"):
+            setattr(self, name, getattr(self, name)[self._marking_rows])
         self._reach_cells = int(math.ceil(config.max_range / config.cell_size)) + 2
 
     def states(self, rows: slice = slice(None), cols: slice = slice(None)) -> np.ndarray:
@@ -173,13 +181,14 @@ class OccupancyMap:
         """
         config, camera = self.config, self.camera
         depth = np.asarray(depth, np.float32)[::config.row_stride, ::config.column_stride]
-        past_band_start = depth >= self._band_low
-        in_band = past_band_start & (depth <= self._band_high)
-        obstacle = past_band_start & (depth <= self._obstacle_high)
         if config.carve_no_return:
             reach = depth.max(axis=0)  # depth is clipped to max_depth: a no-return ray reaches it
         else:
             reach = np.where(depth < camera.max_depth, depth, 0).max(axis=0)
+        depth = depth[self._marking_rows]
+        past_band_start = depth >= self._band_low
+        in_band = past_band_start & (depth <= self._band_high)
+        obstacle = past_band_start & (depth <= self._obstacle_high)
         nearest_obstacle = np.min(depth, axis=0, where=in_band, initial=np.inf)
         z_free = np.minimum(np.minimum(reach, nearest_obstacle), self._z_limit) - self._z_margin
         np.maximum(z_free, 0, out=z_free)
@@ -187,9 +196,14 @@ class OccupancyMap:
 
         rows, cols = self.window_around(pose.x, pose.y, self._reach_cells)
         shape = (rows.stop - rows.start, cols.stop - cols.start)
-        hit = self._rasterise_points(depth, obstacle, pose, rows, cols, shape)
+        # Both kinds of points in one pass: a pixel's cell depends on its depth and column only,
+        # so of a run of obstacle pixels at one depth down a column (a wall) the first will do.
+        pixels = np.flatnonzero(_run_starts(obstacle, depth) | floor_beyond)
+        pixels, cells = self._window_cells(depth, pixels, pose, rows, cols, shape)
+        hit = np.zeros(shape, bool)
+        hit.ravel()[cells[np.take(obstacle, pixels)]] = True
         free = self._fan(z_free, pose, rows, cols, shape)
-        free |= self._rasterise_points(depth, floor_beyond, pose, rows, cols, shape)
+        free.ravel()[cells[np.take(floor_beyond, pixels)]] = True
         free &= ~hit
         self._apply(rows, cols, hit, free)
 
@@ -228,28 +242,29 @@ class OccupancyMap:
         self.seen[row, col] = True
         self._grow_bbox(slice(row, row + 1), slice(col, col + 1), np.ones((1, 1), bool))
 
-    def _rasterise_points(self, depth: np.ndarray, mask: np.ndarray, pose: Pose,
-                          rows: slice, cols: slice, shape: tuple[int, int]) -> np.ndarray:
-        out = np.zeros(shape, bool)
-        pixels = np.flatnonzero(mask)
-        if pixels.size == 0:
-            return out
-        columns = pixels % depth.shape[1]
-        forward = depth.ravel()[pixels]
+    def _window_cells(self, depth: np.ndarray, pixels: np.ndarray, pose: Pose, rows: slice, cols: slice,
+                      shape: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+        """Returns (pixels, cells): the flat pixels of a depth image (full rows) whose points fall
+        in the window, and their window cells as flat indices into a shape array."""
+        columns = np.take(self._pixel_columns, pixels)
+        forward = np.take(depth, pixels)
         # The agent-frame point (f, -right * f) lands on an affine function of f per image
         # column: x = x0 + f (cos + sin right), y = y0 + f (sin - cos right).
         cos, sin, per_cell = math.cos(pose.yaw), math.sin(pose.yaw), 1.0 / self.frame.cell_size
         col_per_depth = ((cos + sin * self._right) * per_cell).astype(np.float32)
         row_per_depth = ((cos * self._right - sin) * per_cell).astype(np.float32)
         origin = self.frame.origin
-        c = np.rint(forward * col_per_depth[columns] + np.float32(origin + pose.x * per_cell - cols.start))
-        r = np.rint(forward * row_per_depth[columns] + np.float32(origin - pose.y * per_cell - rows.start))
-        c, r = c.astype(np.intp), r.astype(np.intp)
+        c = forward * np.take(col_per_depth, columns)
+        c += np.float32(origin + pose.x * per_cell - cols.start)
+        r = forward * np.take(row_per_depth, columns)
+        r += np.float32(origin - pose.y * per_cell - rows.start)
+        c, r = np.rint(c, out=c).astype(np.intp), np.rint(r, out=r).astype(np.intp)
         if shape != (2 * self._reach_cells + 1,) * 2:  # the window was clipped at the map's edge
             keep = (r >= 0) & (r < shape[0]) & (c >= 0) & (c < shape[1])
-            r, c = r[keep], c[keep]
-        out[r, c] = True
-        return out
+            pixels, r, c = pixels[keep], r[keep], c[keep]
+        r *= shape[1]
+        r += c
+        return pixels, r
 
     def _fan(self, z_free: np.ndarray, pose: Pose, rows: slice, cols: slice,
              shape: tuple[int, int]) -> np.ndarray:
@@ -284,6 +299,13 @@ class OccupancyMap:
         box = (rows.start + row, rows.start + row + height, cols.start + col, cols.start + col + width)
         self.bbox = _union(self.bbox, box)
         self._dirty = box if self._dirty is None else _union(self._dirty, box)
+
+
+def _run_starts(mask: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """Returns the mask less each pixel whose upper neighbour is in the mask with an equal value."""
+    starts = mask.copy()
+    starts[1:] &= ~(mask[:-1] & (values[1:] == values[:-1]))
+    return starts
 
 
 def _union(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> tuple[int, int, int, int]:
