@@ -10,7 +10,7 @@ import pytest
 from sgolam_cli.agents.base import TaskInfo
 from sgolam_cli.agents.sgolam.camera import PinholeCamera, Pose
 from sgolam_cli.agents.sgolam.config import MappingConfig
-from sgolam_cli.agents.sgolam.mapping import FREE, OCCUPIED, UNKNOWN, MapFrame, OccupancyMap
+from sgolam_cli.agents.sgolam.mapping import FREE, OCCUPIED, UNKNOWN, MapFrame, OccupancyMap, _run_starts
 
 CAMERA = PinholeCamera.from_task(TaskInfo(goals=(0,)))  # 256 x 256, 79 deg, 0.88 m, 10 m
 O = 550 // 2  # the start cell's row and column
@@ -115,6 +115,27 @@ def test_strides_keep_the_wall_where_it_is():
     occupied = np.argwhere(occupancy.states() == OCCUPIED)
     assert set(occupied[:, 1]) == {O + 30}
     assert len(occupied) >= 50  # still every cell across the view (the last column is skipped)
+
+
+@pytest.mark.parametrize("x", [0.0, -25.0])  # -25 m: the window is clipped at the map's edge
+def test_the_first_pixel_of_each_equal_depth_run_gives_every_cell_of_the_run(x):
+    generator = np.random.default_rng(7)
+    occupancy = OccupancyMap(MappingConfig(), CAMERA)
+    for _ in range(5):
+        # Walls: one depth per column over random row runs, some rounded to share depths.
+        depth = np.repeat(generator.uniform(0.3, 6.0, (1, CAMERA.width)), CAMERA.height, axis=0)
+        noisy = generator.random(depth.shape) < 0.3
+        depth[noisy] = np.round(generator.uniform(0.3, 6.0, noisy.sum()), 1)
+        depth = depth.astype(np.float32)
+        mask = generator.random(depth.shape) < 0.6
+        pose = Pose(x, generator.uniform(-1, 1), generator.uniform(-math.pi, math.pi))
+        rows, cols = occupancy.window_around(pose.x, pose.y, occupancy._reach_cells)
+        shape = (rows.stop - rows.start, cols.stop - cols.start)
+        _, all_cells = occupancy._window_cells(depth, np.flatnonzero(mask), pose, rows, cols, shape)
+        starts = np.flatnonzero(_run_starts(mask, depth))
+        assert starts.size < mask.sum()
+        _, start_cells = occupancy._window_cells(depth, starts, pose, rows, cols, shape)
+        assert np.array_equal(np.unique(start_cells), np.unique(all_cells))
 
 
 def test_clear_disc_frees_the_agents_cell_and_dirty_window_covers_changes():
