@@ -57,10 +57,11 @@ class ColourMatcher:
         self.min_components = _per_colour(min_component, count, "min_component").astype(np.int64)
         self._radius_sq = (_per_colour(epsilon, count, "epsilon") * 255.0) ** 2  # the same test on 0..255
         values = np.arange(256)[:, None]
-        table = np.zeros((256, 1, 3), np.uint8)
+        table = np.zeros((256, 3), np.uint8)
         for k, colour in enumerate(self.colours):
-            table[:, 0, :] |= (np.abs(values - colour) ** 2 < self._radius_sq[k]).astype(np.uint8) << k
-        self._channel_table = table
+            table |= (np.abs(values - colour) ** 2 < self._radius_sq[k]).astype(np.uint8) << k
+        # One table per channel: cv2.LUT on a split plane is faster than on the 3-channel image.
+        self._channel_tables = tuple(np.ascontiguousarray(table[:, c]) for c in range(3))
         # Values are integers: under one level of radius, matching every channel is matching
         # exactly, so the table alone decides (the paper's epsilon = 0.001 is 0.255 levels).
         self._exact_per_channel = bool(np.all(self._radius_sq < 1.0))
@@ -78,7 +79,8 @@ class ColourMatcher:
     def detect_components(self, rgb: np.ndarray,
                           categories: Iterable[int] | None = None) -> dict[int, list[tuple[np.ndarray, np.ndarray]]]:
         """Returns {category: [(pixel rows, pixel cols) of each kept 8-connected region]}."""
-        red, green, blue = cv2.split(cv2.LUT(np.ascontiguousarray(rgb), self._channel_table))
+        red, green, blue = (cv2.LUT(plane, table)
+                            for plane, table in zip(cv2.split(np.ascontiguousarray(rgb)), self._channel_tables))
         bits = cv2.bitwise_and(cv2.bitwise_and(red, green), blue)
         if categories is not None:
             bits = cv2.bitwise_and(bits, int(sum(1 << k for k in categories)))
