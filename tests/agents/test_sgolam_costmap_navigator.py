@@ -95,7 +95,7 @@ def test_the_sampled_dilation_is_cv2s_dilation_at_the_sampled_cells(step):
         shape = tuple(max((side - first) // step, 0) for side, first in zip(image.shape, start))
         full = cv2.dilate(image, kernel, anchor=(anchor, anchor))
         expected = full[start[0]::step, start[1]::step][:shape[0], :shape[1]]
-        got = sampled_dilate(_phases(image, step), kernel_shares(kernel, anchor, start, step), shape)
+        got = sampled_dilate(_phases(image, step), kernel_shares(kernel, anchor, start, step), np.zeros(shape, np.uint8))
         assert np.array_equal(got, expected)
 
 

@@ -62,11 +62,14 @@ class CostMap:
         offsets = np.arange(-self._reach, self.factor + self._reach) - (self.factor - 1) / 2
         gaps = np.maximum(np.abs(offsets) - 0.5, 0.0)
         distance = np.hypot(gaps[:, None], gaps[None, :]) * frame.cell_size
-        self._kernels = [(distance <= radius + 1e-6).astype(np.uint8) for radius in radii]
+        kernels = [(distance <= radius + 1e-6).astype(np.uint8) for radius in radii]
+        # The radii grow, so the kernels nest: a level's dilation is the one inside it and that of
+        # its ring alone, which has far fewer cells than its disc.
+        self._rings = kernels[:1] + [outer & ~inner for inner, outer in zip(kernels, kernels[1:])]
         # The sight mask reuses a level's dilation when its radius is one of them.
         self._sight_level = next((k for k, radius in enumerate(radii) if abs(radius - sight) < 1e-6), len(radii))
         self._sight_kernels = [] if self._sight_level < len(radii) else [(distance <= sight + 1e-6).astype(np.uint8)]
-        self._kernel_shares: dict[tuple[int, tuple[int, int]], list] = {}  # by (kernel, sample start)
+        self._kernel_shares: dict[tuple[int, tuple[int, int]], list] = {}  # by (ring, sample start)
         # Extra cost of a cell first reached at level k (k = 1 is just outside the hard radius).
         self._extra = [config.inflation_cost * (1.0 - (k - 1) / levels) for k in range(1, len(radii))]
 
@@ -121,7 +124,9 @@ class CostMap:
         occupied = (occupancy.evidence[er0:er1, ec0:ec1] > 0).astype(np.uint8)
         phases = _phases(occupied, factor)
         start, shape = (fr0 - er0, fc0 - ec0), (r1 - r0, c1 - c0)
-        near = [sampled_dilate(phases, self._shares(level, start), shape) for level in range(len(self._kernels))]
+        near = [sampled_dilate(phases, self._shares(0, start), np.zeros(shape, np.uint8))]
+        for ring in range(1, len(self._rings)):
+            near.append(sampled_dilate(phases, self._shares(ring, start), near[-1].copy()))
         blocked = near[0].astype(bool)
         known = _block_any(occupancy.seen[fr0:fr1, fc0:fc1], factor)
         cost = np.where(known, 1.0, self.config.unknown_cost)
@@ -138,16 +143,17 @@ class CostMap:
         if self._sight_level < len(near):
             self.tight[window] = near[self._sight_level].astype(bool)
         else:
-            self.tight[window] = sampled_dilate(phases, self._shares(self._sight_level, start), shape).astype(bool)
+            sight = sampled_dilate(phases, self._shares(self._sight_level, start), np.zeros(shape, np.uint8))
+            self.tight[window] = sight.astype(bool)
         self.cost[window] = cost
         return changed_rows + r0, changed_cols + c0
 
     def _shares(self, kernel: int, start: tuple[int, int]) -> list:
-        """Returns kernel_shares of a level's kernel (the sight kernel after them), kept: the
+        """Returns kernel_shares of a level's ring (the sight kernel after them), kept: the
         sample start is the same except at the map's edge."""
         key = (kernel, start)
         if key not in self._kernel_shares:
-            kernels = self._kernels + self._sight_kernels
+            kernels = self._rings + self._sight_kernels
             self._kernel_shares[key] = kernel_shares(kernels[kernel], self._reach, start, self.factor)
         return self._kernel_shares[key]
 
@@ -211,10 +217,11 @@ def kernel_shares(kernel: np.ndarray, anchor: int, start: tuple[int, int],
 
 def sampled_dilate(phases: dict[tuple[int, int], np.ndarray],
                    shares: list[tuple[tuple[int, int], np.ndarray, tuple[int, int]]],
-                   shape: tuple[int, int]) -> np.ndarray:
-    """Returns the sampled dilation (shape of samples) of an image given by its _phases, the
-    kernel given by its kernel_shares. Cells beyond the image are ignored, as by cv2.dilate."""
-    out = np.zeros(shape, np.uint8)
+                   out: np.ndarray) -> np.ndarray:
+    """Returns out (uint8, the shape of the samples) raised to the sampled dilation of an image
+    given by its _phases, the kernel given by its kernel_shares. Cells beyond the image are
+    ignored, as by cv2.dilate."""
+    shape = out.shape
     for phase, share, anchor in shares:
         part = phases[phase]
         if part.size:
