@@ -12,7 +12,7 @@ from sgolam_cli.agents.base import TaskInfo
 from sgolam_cli.agents.sgolam.camera import PinholeCamera
 from sgolam_cli.agents.sgolam import config
 from sgolam_cli.agents.sgolam.config import MappingConfig, PlannerConfig
-from sgolam_cli.agents.sgolam.costmap import CostMap, _block_any, _phases, kernel_shares, sampled_dilate
+from sgolam_cli.agents.sgolam.costmap import CostMap, _block_any, _occupied_phases, kernel_shares, sampled_dilate
 from sgolam_cli.agents.sgolam.mapping import OccupancyMap
 from sgolam_cli.agents.sgolam.navigator import PLANNERS, Navigator
 
@@ -95,7 +95,8 @@ def test_the_sampled_dilation_is_cv2s_dilation_at_the_sampled_cells(step):
         shape = tuple(max((side - first) // step, 0) for side, first in zip(image.shape, start))
         full = cv2.dilate(image, kernel, anchor=(anchor, anchor))
         expected = full[start[0]::step, start[1]::step][:shape[0], :shape[1]]
-        got = sampled_dilate(_phases(image, step), kernel_shares(kernel, anchor, start, step), np.zeros(shape, np.uint8))
+        shares = kernel_shares(kernel, anchor, start, step)
+        got = sampled_dilate(_occupied_phases(image, step), shares, np.zeros(shape, np.uint8))
         assert np.array_equal(got, expected)
 
 

@@ -121,8 +121,7 @@ class CostMap:
         # Dilation needs the occupied cells up to reach beyond those blocks.
         er0, er1 = max(fr0 - reach, 0), min(fr1 + reach, size)
         ec0, ec1 = max(fc0 - reach, 0), min(fc1 + reach, size)
-        occupied = (occupancy.evidence[er0:er1, ec0:ec1] > 0).astype(np.uint8)
-        phases = _phases(occupied, factor)
+        phases = _occupied_phases(occupancy.evidence[er0:er1, ec0:ec1], factor)
         start, shape = (fr0 - er0, fc0 - ec0), (r1 - r0, c1 - c0)
         near = [sampled_dilate(phases, self._shares(0, start), np.zeros(shape, np.uint8))]
         for ring in range(1, len(self._rings)):
@@ -180,15 +179,16 @@ class CostMap:
         return int(open_rows[best] + r0), int(open_cols[best] + c0)
 
 
-def _phases(image: np.ndarray, step: int) -> dict[tuple[int, int], np.ndarray]:
-    """Returns the step x step polyphase parts of an image: {(p, q): image[p::step, q::step]}."""
-    return {(p, q): np.ascontiguousarray(image[p::step, q::step]) for p in range(step) for q in range(step)}
+def _occupied_phases(evidence: np.ndarray, step: int) -> dict[tuple[int, int], np.ndarray]:
+    """Returns the step x step polyphase parts of where evidence is positive, as uint8 0 / 1:
+    {(p, q): evidence[p::step, q::step] > 0}."""
+    return {(p, q): (evidence[p::step, q::step] > 0).view(np.uint8) for p in range(step) for q in range(step)}
 
 
 def kernel_shares(kernel: np.ndarray, anchor: int, start: tuple[int, int],
                   step: int) -> list[tuple[tuple[int, int], np.ndarray, tuple[int, int]]]:
     """Returns how cv2.dilate(image, kernel, anchor=(anchor, anchor)) sampled at rows start[0] +
-    step * a and cols start[1] + step * b splits over the image's _phases: [((p, q), the
+    step * a and cols start[1] + step * b splits over the image's _occupied_phases: [((p, q), the
     kernel's share for that phase, its cv2 anchor)], phases with no share left out.
 
     Each kernel cell reads one phase of the image at a whole offset from the sample, so the
@@ -219,7 +219,7 @@ def sampled_dilate(phases: dict[tuple[int, int], np.ndarray],
                    shares: list[tuple[tuple[int, int], np.ndarray, tuple[int, int]]],
                    out: np.ndarray) -> np.ndarray:
     """Returns out (uint8, the shape of the samples) raised to the sampled dilation of an image
-    given by its _phases, the kernel given by its kernel_shares. Cells beyond the image are
+    given by its _occupied_phases, the kernel given by its kernel_shares. Cells beyond the image are
     ignored, as by cv2.dilate."""
     shape = out.shape
     for phase, share, anchor in shares:
