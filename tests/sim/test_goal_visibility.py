@@ -4,26 +4,11 @@ that second pass only where the frame's depth leaves a goal possible."""
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import numpy as np
-import pytest
 import shapely
 
 from sgolam_cli.sim.goal_visibility import Cylinder, GoalVisibility
-from sgolam_cli.task.scene import LoadedScene
-from sgolam_cli.world.episodes import load_episodes
-
-REPO = Path(__file__).resolve().parents[2]
-
-
-@pytest.fixture(scope="module")
-def realistic_scene():
-    episode = load_episodes(REPO / "episodes/minival.json", REPO / "scenes").episodes[0]
-    scene = LoadedScene.from_disk(REPO / "scenes", episode.scene_id)
-    scene.place_cylinders(episode.cylinders)
-    yield scene, episode
-    scene.close()
 
 
 def test_it_says_what_the_segmentation_shows_at_poses_around_the_goals(realistic_scene):

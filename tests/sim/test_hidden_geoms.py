@@ -8,13 +8,10 @@ from pathlib import Path
 
 import mujoco
 import numpy as np
-import pytest
 import shapely
 
 from sgolam_cli.sim.hidden_geoms import behind_walls, frustum_normals, outside_frustum
 from sgolam_cli.sim.renderer import SceneRenderer
-from sgolam_cli.task.scene import LoadedScene
-from sgolam_cli.world.episodes import load_episodes
 
 REPO = Path(__file__).resolve().parents[2]
 WALL = np.array([[2.0, -1.0, 2.0, 1.0, 0.05, 0.0, 2.5]])  # x = 2, y in [-1, 1], 0.1 m thick, 2.5 m tall
@@ -96,15 +93,6 @@ def test_boxes_outside_the_frustum_project_nowhere_into_the_image():
         ahead = local[:, 2] < 0
         x, y = local[ahead, 0] / -local[ahead, 2], local[ahead, 1] / -local[ahead, 2]
         assert not ((np.abs(x) <= math.tan(half_h)) & (np.abs(y) <= math.tan(half_v))).any()
-
-
-@pytest.fixture(scope="module")
-def realistic_scene():
-    episode = load_episodes(REPO / "episodes/minival.json", REPO / "scenes").episodes[0]
-    scene = LoadedScene.from_disk(REPO / "scenes", episode.scene_id)
-    scene.place_cylinders(episode.cylinders)
-    yield scene, episode
-    scene.close()
 
 
 def test_frames_without_the_hidden_geoms_are_the_same_to_the_bit(realistic_scene):
