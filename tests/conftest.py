@@ -8,6 +8,7 @@ import math
 import os
 import shutil
 import tempfile
+from pathlib import Path
 
 import pytest
 
@@ -22,6 +23,8 @@ os.environ[DIR_VAR] = tempfile.mkdtemp(prefix="sgolam-test-cache-")
 os.environ.pop(OFF_VAR, None)
 atexit.register(shutil.rmtree, os.environ[DIR_VAR], True)
 
+from sgolam_cli.task.scene import LoadedScene  # noqa: E402
+from sgolam_cli.world.episodes import load_episodes  # noqa: E402
 from sgolam_cli.world.layout import Door, Furniture, Layout, Wall, rectangle  # noqa: E402
 
 
@@ -75,3 +78,15 @@ def two_room_layout() -> Layout:
     from tests.layouts import wide_two_rooms
 
     return wide_two_rooms()
+
+
+@pytest.fixture(scope="module")
+def realistic_scene():
+    """The first minival episode's scene (the realistic style) with its cylinders placed, and the
+    episode; one per test module."""
+    repo = Path(__file__).resolve().parents[1]
+    episode = load_episodes(repo / "episodes/minival.json", repo / "scenes").episodes[0]
+    scene = LoadedScene.from_disk(repo / "scenes", episode.scene_id)
+    scene.place_cylinders(episode.cylinders)
+    yield scene, episode
+    scene.close()
