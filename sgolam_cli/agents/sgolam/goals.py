@@ -62,6 +62,9 @@ class ColourMatcher:
             table |= (np.abs(values - colour) ** 2 < self._radius_sq[k]).astype(np.uint8) << k
         # One table per channel: cv2.LUT on a split plane is faster than on the 3-channel image.
         self._channel_tables = tuple(np.ascontiguousarray(table[:, c]) for c in range(3))
+        # (v - c)^2 per channel, colour and value: the exact distances become three gathers.
+        self._square_tables = tuple(((values[:, 0] - self.colours[:, c:c + 1]) ** 2).astype(np.float64)
+                                    for c in range(3))
         # Values are integers: under one level of radius, matching every channel is matching
         # exactly, so the table alone decides (the paper's epsilon = 0.001 is 0.255 levels).
         self._exact_per_channel = bool(np.all(self._radius_sq < 1.0))
@@ -79,8 +82,8 @@ class ColourMatcher:
     def detect_components(self, rgb: np.ndarray,
                           categories: Iterable[int] | None = None) -> dict[int, list[tuple[np.ndarray, np.ndarray]]]:
         """Returns {category: [(pixel rows, pixel cols) of each kept 8-connected region]}."""
-        red, green, blue = (cv2.LUT(plane, table)
-                            for plane, table in zip(cv2.split(np.ascontiguousarray(rgb)), self._channel_tables))
+        planes = cv2.split(np.ascontiguousarray(rgb))
+        red, green, blue = (cv2.LUT(plane, table) for plane, table in zip(planes, self._channel_tables))
         bits = cv2.bitwise_and(cv2.bitwise_and(red, green), blue)
         if categories is not None:
             bits = cv2.bitwise_and(bits, int(sum(1 << k for k in categories)))
@@ -88,11 +91,12 @@ class ColourMatcher:
             return {}
         points = cv2.findNonZero(bits).reshape(-1, 2)
         candidate_rows, candidate_cols = points[:, 1], points[:, 0]
-        candidate_bits = bits[candidate_rows, candidate_cols]
+        flat = candidate_rows * bits.shape[1] + candidate_cols  # flat gathers are cheaper than (row, col) ones
+        candidate_bits = bits.reshape(-1).take(flat)
         if self._exact_per_channel:
             best = np.log2(candidate_bits).astype(np.int8)  # one bit each: boxes of side < 1 level are disjoint
         else:
-            best = self._nearest_within(rgb[candidate_rows, candidate_cols].astype(np.int32), candidate_bits)
+            best = self._nearest_within([plane.reshape(-1).take(flat) for plane in planes], candidate_bits)
         found = {}
         for k in np.unique(best[best >= 0]):
             pick = best == k
@@ -101,19 +105,24 @@ class ColourMatcher:
                 found[int(k)] = kept
         return found
 
-    def _nearest_within(self, values: np.ndarray, candidate_bits: np.ndarray) -> np.ndarray:
-        """Returns each candidate's nearest colour index within epsilon, or -1."""
-        best = np.full(len(values), -1, np.int8)
-        best_distance = np.full(len(values), np.inf)
+    def _nearest_within(self, channels: Sequence[np.ndarray], candidate_bits: np.ndarray) -> np.ndarray:
+        """Returns each candidate's nearest colour index within epsilon, or -1; of equally near
+        colours the first.
+
+        Args:
+            channels: the candidates' red, green and blue values (uint8 each).
+            candidate_bits: the candidates' table bits: the colours whose box holds them.
+        """
+        best = np.full(len(candidate_bits), -1, np.int8)
+        best_distance = np.full(len(candidate_bits), np.inf)
         for k in range(len(self.colours)):
-            maybe = (candidate_bits & (1 << k)) != 0
-            if not maybe.any():
+            maybe = np.flatnonzero(candidate_bits & np.uint8(1 << k))
+            if not maybe.size:
                 continue
-            distance = np.full(len(values), np.inf)
-            distance[maybe] = ((values[maybe] - self.colours[k]) ** 2).sum(axis=1)
-            better = (distance < self._radius_sq[k]) & (distance < best_distance)
-            best[better] = k
-            best_distance[better] = distance[better]
+            distance = sum(table[k].take(values.take(maybe)) for table, values in zip(self._square_tables, channels))
+            better = (distance < self._radius_sq[k]) & (distance < best_distance.take(maybe))
+            best[maybe[better]] = k
+            best_distance[maybe[better]] = distance[better]
         return best
 
     @staticmethod
