@@ -131,12 +131,14 @@ class ColourMatcher:
             return []
         # Label only the bounding box of this colour's pixels: components cannot leave it.
         mask, r0, c0 = _box_mask(rows, cols)
-        _, labels, stats, _ = cv2.connectedComponentsWithStats(mask, connectivity=8)
-        keep = np.flatnonzero(stats[:, cv2.CC_STAT_AREA] >= min_component)
+        # The same labels as connectedComponentsWithStats, at a fraction of its cost; the areas
+        # are counts of the pixels' labels.
+        count, labels = cv2.connectedComponents(mask, connectivity=8)
+        label = labels[rows - r0, cols - c0]
+        keep = np.flatnonzero(np.bincount(label, minlength=count) >= min_component)
         keep = keep[keep > 0]  # label 0 is the background
         if keep.size == 0:
             return []
-        label = labels[rows - r0, cols - c0]
         return [(rows[label == k], cols[label == k]) for k in keep]
 
 
