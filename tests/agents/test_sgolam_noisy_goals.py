@@ -9,8 +9,8 @@ import pytest
 
 from sgolam_cli.agents.base import CATEGORY_RGB
 from sgolam_cli.agents.sgolam.config import GoalConfig
-from sgolam_cli.agents.sgolam.goals import (GoalLocalizer, depth_inliers, noisy_channel_moments, noisy_match_radius,
-                                            region_has_colour, shape_verdict)
+from sgolam_cli.agents.sgolam.goals import (GoalLocalizer, colour_noise_moments, depth_inliers, noisy_channel_moments,
+                                            noisy_match_radius, region_has_colour, shape_verdict)
 from sgolam_cli.agents.sgolam.camera import Pose
 from sgolam_cli.task.noise_depth import RedwoodDepthNoise
 from sgolam_cli.task.noise_rgb import GaussianRGBNoise
@@ -57,9 +57,10 @@ def test_a_region_has_a_colour_when_its_noisy_mean_is_the_colours():
     noise = GaussianRGBNoise(NOISE.rgb_intensity)
     black = noise.apply(np.zeros((1, 400, 3), np.uint8), rng).reshape(-1, 3)
     shadow = noise.apply(np.full((1, 400, 3), 6, np.uint8), rng).reshape(-1, 3)
-    assert region_has_colour(black, (0, 0, 0), 0.001, NOISE.rgb_intensity, 4.0)
-    assert not region_has_colour(shadow, (0, 0, 0), 0.001, NOISE.rgb_intensity, 4.0)
-    assert region_has_colour(shadow, (0, 0, 0), 0.1, NOISE.rgb_intensity, 4.0)  # a wide epsilon still admits it
+    moments = colour_noise_moments((0, 0, 0), NOISE.rgb_intensity)
+    assert region_has_colour(black, moments, 0.001, 4.0)
+    assert not region_has_colour(shadow, moments, 0.001, 4.0)
+    assert region_has_colour(shadow, moments, 0.1, 4.0)  # a wide epsilon still admits it
     mean, sd = noisy_channel_moments(0, NOISE.rgb_intensity)
     assert mean == pytest.approx(black.mean(), abs=3 * sd / np.sqrt(black.size))
 

@@ -166,15 +166,21 @@ def noisy_channel_moments(value: int, intensity: float) -> tuple[float, float]:
     return float(levels.mean()), float(levels.std())
 
 
-def region_has_colour(pixels: np.ndarray, colour: Sequence[int], epsilon: float, intensity: float,
-                      sigmas: float) -> bool:
-    """Returns whether a region's noisy pixels (n, 3) on 0..255 are of colour: their mean is
-    within sigmas standard errors (Euclidean over the channels, in units of each channel's
-    standard error) of what the colour gives under the noise, or within epsilon [0, 1 RGB] of
-    it. Over a region the mean is far sharper than the filtered image: a near-black shadow
-    (a few levels above 0) passes the filtered image's radius, not this."""
-    moments = np.array([noisy_channel_moments(int(c), float(intensity)) for c in colour])
-    offset = pixels.mean(axis=0) - moments[:, 0]
+def colour_noise_moments(colour: Sequence[int], intensity: float) -> np.ndarray:
+    """Returns the (3, 2) mean and standard deviation of each channel of colour (0..255) under
+    Gaussian RGB noise of sigma intensity (noisy_channel_moments)."""
+    return np.array([noisy_channel_moments(int(c), float(intensity)) for c in colour])
+
+
+def region_has_colour(pixels: np.ndarray, moments: np.ndarray, epsilon: float, sigmas: float) -> bool:
+    """Returns whether a region's noisy pixels (n, 3, uint8) are of the colour whose
+    colour_noise_moments are moments: their mean is within sigmas standard errors (Euclidean
+    over the channels, in units of each channel's standard error) of what the colour gives
+    under the noise, or within epsilon [0, 1 RGB] of it. Over a region the mean is far sharper
+    than the filtered image: a near-black shadow (a few levels above 0) passes the filtered
+    image's radius, not this."""
+    # The integer sum is exact, so this is the float mean to the bit, without a float copy.
+    offset = pixels.sum(axis=0) / len(pixels) - moments[:, 0]
     errors = moments[:, 1] / math.sqrt(len(pixels))
     return bool(np.linalg.norm(offset / errors) <= sigmas or np.linalg.norm(offset) <= epsilon * 255.0)
 
@@ -317,6 +323,7 @@ class GoalLocalizer:
         self._rgb_noise = rgb_noise
         if rgb_noise > 0:
             epsilon = noisy_match_radius(self._epsilons, rgb_noise, config.rgb_denoise_kernel, config.rgb_noise_sigmas)
+            self._noise_moments = [colour_noise_moments(colour, rgb_noise) for colour in self._colours]
         self._depth_margin = config.depth_outlier_margin if depth_noise > 0 else 0.0
         self._shape_quantile = config.depth_noise_quantile if depth_noise > 0 else 0.0
         self.matcher = ColourMatcher(colours, epsilon, config.colour_min_component or config.min_component)
@@ -332,8 +339,9 @@ class GoalLocalizer:
         filtered = cv2.medianBlur(np.ascontiguousarray(rgb), config.rgb_denoise_kernel) if noisy else rgb
         for category, regions in self.matcher.detect_components(filtered, only).items():
             for rows, cols in regions:
-                if noisy and not region_has_colour(rgb[rows, cols], self._colours[category], self._epsilons[category],
-                                                   self._rgb_noise, config.rgb_noise_sigmas):
+                if noisy and not region_has_colour(rgb.reshape(-1, 3).take(rows * rgb.shape[1] + cols, axis=0),
+                                                   self._noise_moments[category], self._epsilons[category],
+                                                   config.rgb_noise_sigmas):
                     continue
                 z = depth[rows, cols]
                 # No return or no depth: the pixel's colour is real but its place is not.
@@ -374,10 +382,11 @@ def shape_verdict(config: GoalConfig, height: np.ndarray, forward: np.ndarray, l
             reaches above it).
     """
     if quantile > 0:
-        low = np.quantile(height, quantile)
-        forward_range, left_range = (np.quantile(v, (quantile, 1 - quantile)) for v in (forward, left))
+        # One call for all three (the same numbers as one each): (low, high) x (height, forward, left).
+        (low, low_forward, low_left), (_, high_forward, high_left) = np.quantile(
+            np.stack((height, forward, left)), (quantile, 1 - quantile), axis=1)
         in_band = config.min_height <= low and height.max() <= config.max_height
-        spread = math.hypot(forward_range[1] - forward_range[0], left_range[1] - left_range[0])
+        spread = math.hypot(high_forward - low_forward, high_left - low_left)
     else:
         in_band = bool(((height >= config.min_height) & (height <= config.max_height)).all())
         spread = _spread(forward, left)
