@@ -98,7 +98,8 @@ class ColourMatcher:
         else:
             best = self._nearest_within([plane.reshape(-1).take(flat) for plane in planes], candidate_bits)
         found = {}
-        for k in np.unique(best[best >= 0]):
+        counts = np.bincount(best + 1, minlength=len(self.colours) + 1)[1:]  # -1 (no colour) first
+        for k in np.flatnonzero(counts >= self.min_components):  # too few pixels make no region
             pick = best == k
             kept = self._large_components(candidate_rows[pick], candidate_cols[pick], self.min_components[k])
             if kept:
@@ -115,10 +116,9 @@ class ColourMatcher:
         """
         best = np.full(len(candidate_bits), -1, np.int8)
         best_distance = np.full(len(candidate_bits), np.inf)
-        for k in range(len(self.colours)):
+        present = int(np.bitwise_or.reduce(candidate_bits))
+        for k in (k for k in range(len(self.colours)) if present >> k & 1):
             maybe = np.flatnonzero(candidate_bits & np.uint8(1 << k))
-            if not maybe.size:
-                continue
             distance = sum(table[k].take(values.take(maybe)) for table, values in zip(self._square_tables, channels))
             better = (distance < self._radius_sq[k]) & (distance < best_distance.take(maybe))
             best[maybe[better]] = k
@@ -127,19 +127,16 @@ class ColourMatcher:
 
     @staticmethod
     def _large_components(rows: np.ndarray, cols: np.ndarray, min_component: int) -> list[tuple[np.ndarray, np.ndarray]]:
-        if rows.size < min_component:
-            return []
         # Label only the bounding box of this colour's pixels: components cannot leave it.
         mask, r0, c0 = _box_mask(rows, cols)
         # The same labels as connectedComponentsWithStats, at a fraction of its cost; the areas
         # are counts of the pixels' labels.
         count, labels = cv2.connectedComponents(mask, connectivity=8)
-        label = labels[rows - r0, cols - c0]
+        label = labels.reshape(-1).take((rows - r0) * mask.shape[1] + (cols - c0))
         keep = np.flatnonzero(np.bincount(label, minlength=count) >= min_component)
         keep = keep[keep > 0]  # label 0 is the background
-        if keep.size == 0:
-            return []
-        return [(rows[label == k], cols[label == k]) for k in keep]
+        picks = (label == k for k in keep)
+        return [(rows[pick], cols[pick]) for pick in picks]
 
 
 def median_sigma(sigma: float, samples: int) -> float:
@@ -194,7 +191,7 @@ def _box_mask(rows: np.ndarray, cols: np.ndarray) -> tuple[np.ndarray, int, int]
     """Returns (mask, r0, c0): a uint8 mask of the cells' bounding box, 1 at each cell."""
     r0, c0 = rows.min(), cols.min()
     mask = np.zeros((rows.max() - r0 + 1, cols.max() - c0 + 1), np.uint8)
-    mask[rows - r0, cols - c0] = 1
+    mask.reshape(-1)[(rows - r0) * mask.shape[1] + (cols - c0)] = 1
     return mask, r0, c0
 
 
