@@ -68,6 +68,12 @@ class ColourMatcher:
         # Values are integers: under one level of radius, matching every channel is matching
         # exactly, so the table alone decides (the paper's epsilon = 0.001 is 0.255 levels).
         self._exact_per_channel = bool(np.all(self._radius_sq < 1.0))
+        # Two colours' boxes meet where each channel has a value within both radii; where no two
+        # meet (the eight corner colours under any radius short of 127.5 levels), a candidate's
+        # one bit names its only possible colour.
+        members = ((table[:, :, None] >> np.arange(count)) & 1).astype(np.int64)  # (value, channel, colour)
+        meet = (np.einsum("vcj,vck->cjk", members, members) > 0).all(axis=0)
+        self._disjoint_boxes = not np.any(meet & ~np.eye(count, dtype=bool))
 
     def detect(self, rgb: np.ndarray, categories: Iterable[int] | None = None) -> dict[int, tuple[np.ndarray, np.ndarray]]:
         """Returns {category: (pixel rows, pixel cols)} of kept matches.
@@ -114,6 +120,10 @@ class ColourMatcher:
             channels: the candidates' red, green and blue values (uint8 each).
             candidate_bits: the candidates' table bits: the colours whose box holds them.
         """
+        if self._disjoint_boxes:
+            colour = np.log2(candidate_bits).astype(np.intp)
+            distance = sum(table.reshape(-1).take(colour * 256 + values) for table, values in zip(self._square_tables, channels))
+            return np.where(distance < self._radius_sq.take(colour), colour, -1).astype(np.int8)
         best = np.full(len(candidate_bits), -1, np.int8)
         best_distance = np.full(len(candidate_bits), np.inf)
         present = int(np.bitwise_or.reduce(candidate_bits))
