@@ -36,6 +36,8 @@ from sgolam_cli.agents.sgolam.config import GoalConfig
 from sgolam_cli.agents.sgolam.mapping import MapFrame
 
 _NORMAL_QUANTILES = 4096  # the grid that noisy_channel_moments averages the noise over
+_BIT_INDEX = np.zeros(256, np.int8)  # k at 2^k: the colour of a one-bit table entry
+_BIT_INDEX[1 << np.arange(8)] = np.arange(8)
 
 
 class ColourMatcher:
@@ -100,7 +102,7 @@ class ColourMatcher:
         flat = candidate_rows * bits.shape[1] + candidate_cols  # flat gathers are cheaper than (row, col) ones
         candidate_bits = bits.reshape(-1).take(flat)
         if self._exact_per_channel:
-            best = np.log2(candidate_bits).astype(np.int8)  # one bit each: boxes of side < 1 level are disjoint
+            best = _BIT_INDEX.take(candidate_bits)  # one bit each: boxes of side < 1 level are disjoint
         else:
             best = self._nearest_within([plane.reshape(-1).take(flat) for plane in planes], candidate_bits)
         found = {}
@@ -121,9 +123,10 @@ class ColourMatcher:
             candidate_bits: the candidates' table bits: the colours whose box holds them.
         """
         if self._disjoint_boxes:
-            colour = np.log2(candidate_bits).astype(np.intp)
-            distance = sum(table.reshape(-1).take(colour * 256 + values) for table, values in zip(self._square_tables, channels))
-            return np.where(distance < self._radius_sq.take(colour), colour, -1).astype(np.int8)
+            colour = _BIT_INDEX.take(candidate_bits)
+            row = colour.astype(np.intp) * 256  # the colour's row of each flattened table
+            distance = sum(table.reshape(-1).take(row + values) for table, values in zip(self._square_tables, channels))
+            return np.where(distance < self._radius_sq.take(colour), colour, np.int8(-1))
         best = np.full(len(candidate_bits), -1, np.int8)
         best_distance = np.full(len(candidate_bits), np.inf)
         present = int(np.bitwise_or.reduce(candidate_bits))
