@@ -10,7 +10,7 @@ estimate is the mean location of its channel's non-zero cells.
 Speed: instead of n full-image distance computations, one cv2.LUT per channel maps each value to
 the set of colours (a bit each) it is within epsilon of on that channel alone; the AND over the
 channels is a superset of the true matches (a box around each ball), and exact distances are
-computed only for those few candidate pixels.
+computed only for those few candidate pixels, from tables of (v - c)^2 per channel and colour.
 
 Sensor noise (not in the paper; only on a track whose TaskInfo reports it, so noiseless runs are
 unchanged): under Gaussian RGB noise no pixel keeps its exact colour, so the image is median
