@@ -10,6 +10,7 @@ import mujoco
 import numpy as np
 import shapely
 
+from sgolam_cli.embodiment import MULTION_CAMERA, CameraSpec
 from sgolam_cli.sim.hidden_geoms import behind_walls, frustum_normals, outside_frustum
 from sgolam_cli.sim.renderer import SceneRenderer
 
@@ -95,29 +96,45 @@ def test_boxes_outside_the_frustum_project_nowhere_into_the_image():
         assert not ((np.abs(x) <= math.tan(half_h)) & (np.abs(y) <= math.tan(half_v))).any()
 
 
-def test_frames_without_the_hidden_geoms_are_the_same_to_the_bit(realistic_scene):
-    scene, episode = realistic_scene
-    full = SceneRenderer(mujoco.MjModel.from_xml_path(str(REPO / "scenes" / episode.scene_id / "scene.xml")),
-                         scene.renderer.camera, skip_hidden=False)
+def _frames_with_and_without_skipping(scene, episode, camera: CameraSpec, count: int) -> list[int]:
+    """Renders count random free poses with and without skipping hidden geoms, asserting the
+    same colour, depth and segmentation; returns the geoms drawn per frame when skipping."""
+    xml = str(REPO / "scenes" / episode.scene_id / "scene.xml")
+    skipping = SceneRenderer(mujoco.MjModel.from_xml_path(xml), camera)
+    every = SceneRenderer(mujoco.MjModel.from_xml_path(xml), camera, skip_hidden=False)
+    drawn = []
     try:
-        full.place_cylinders({g.category_id: g.position[:2] for g in episode.cylinders})
+        for renderer in (skipping, every):
+            renderer.place_cylinders({g.category_id: g.position[:2] for g in episode.cylinders})
         rng = np.random.default_rng(11)
-        (x0, y0, x1, y1), frames, drawn = scene.nav.region.bounds, 0, []
-        while frames < 60:
+        (x0, y0, x1, y1) = scene.nav.region.bounds
+        while len(drawn) < count:
             position = rng.uniform((x0, y0), (x1, y1))
             if not scene.nav.region.contains(shapely.Point(position)):
                 continue
             yaw = rng.uniform(-math.pi, math.pi)
-            rgb, depth = scene.renderer.render(position, yaw)
-            drawn.append(scene.renderer.drawn_geoms())
-            want_rgb, want_depth = full.render(position, yaw)
+            rgb, depth = skipping.render(position, yaw)
+            drawn.append(skipping.drawn_geoms())
+            want_rgb, want_depth = every.render(position, yaw)
             assert np.array_equal(rgb, want_rgb) and np.array_equal(depth, want_depth), (position, yaw)
-            assert np.array_equal(scene.renderer.render_segmentation(position, yaw),
-                                  full.render_segmentation(position, yaw)), (position, yaw)
-            frames += 1
+            assert np.array_equal(skipping.render_segmentation(position, yaw),
+                                  every.render_segmentation(position, yaw)), (position, yaw)
     finally:
-        full.close()
+        skipping.close()
+        every.close()
+    return drawn
+
+
+def test_frames_without_the_hidden_geoms_are_the_same_to_the_bit(realistic_scene):
+    scene, episode = realistic_scene
+    drawn = _frames_with_and_without_skipping(scene, episode, MULTION_CAMERA, 60)
     assert np.mean(drawn) < 0.5 * scene.renderer.model.ngeom  # most geoms were left out
+
+
+def test_a_wide_low_image_from_higher_up_is_the_same_to_the_bit_too(realistic_scene):
+    scene, episode = realistic_scene  # the horizontal field of view follows from the aspect
+    drawn = _frames_with_and_without_skipping(scene, episode, CameraSpec(160, 96, hfov_deg=100.0, height_m=1.3), 30)
+    assert np.mean(drawn) < 0.6 * scene.renderer.model.ngeom
 
 
 def test_the_model_keeps_its_groups_so_a_later_renderer_of_it_draws_the_same(realistic_scene):
