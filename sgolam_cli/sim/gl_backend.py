@@ -12,7 +12,11 @@ moment: a user who imported mujoco before anything chose a backend has the GLFW 
 a display. So :func:`context_class` takes the chosen backend's own class (``mujoco.egl`` or
 ``mujoco.osmesa``), which works whenever PyOpenGL was not yet loaded for another platform.
 PyOpenGL fixes its platform (``PYOPENGL_PLATFORM``) when ``OpenGL`` is first imported; only
-then is the choice out of our hands, and the error says what to do.
+then is the choice out of our hands, and the error says what to do. Which platform it took is
+read from its plugin registry (the entry marked ``loaded``), and it conflicts only where that
+entry loads another class than the chosen backend's entry would: PyOpenGL 3.1 has one class
+per platform (``egl``, ``glx``...), PyOpenGL 4 serves ``linux``, ``glx`` and ``egl`` with one
+class that finds the current context's API at run time.
 
 With EGL on a machine of several GPUs, :func:`place_worker` puts worker i on GPU i mod GPUs
 (``MUJOCO_EGL_DEVICE_ID``, unless the user set it) before its first context; Mesa's software
@@ -181,9 +185,10 @@ def context_class(environ: MutableMapping[str, str] | None = None) -> type:
     """
     env = os.environ if environ is None else environ
     name = env.get(CHOSEN_VAR) or configure(environ)
-    loaded = _loaded_pyopengl_platform()
-    if name in BACKENDS and loaded not in ("", name):
-        raise GLBackendError(_platform_conflict(name, loaded))
+    if name in BACKENDS:
+        conflict = platform_conflict(name, loaded_platform_plugin(), platform_plugins())
+        if conflict:
+            raise GLBackendError(_platform_conflict(name, conflict))
     try:
         if name == "egl":
             from mujoco.egl import GLContext
@@ -241,11 +246,42 @@ def egl_gpu_count() -> int:
     return sum(SOFTWARE_DEVICE not in (query(d, EGL_EXTENSIONS) or b"") for d in devices)
 
 
-def _loaded_pyopengl_platform() -> str:
-    """The platform PyOpenGL loaded ('egl', 'osmesa', 'glx'...), or '' while it has loaded none."""
-    module = sys.modules.get("OpenGL.platform")
-    platform = getattr(module, "PLATFORM", None)
-    return type(platform).__name__.removesuffix("Platform").lower() if platform is not None else ""
+@dataclass(frozen=True)
+class PlatformPlugin:
+    """One entry of PyOpenGL's platform registry: a platform name and the class it loads."""
+
+    name: str
+    import_path: str
+
+
+def platform_plugins() -> tuple[PlatformPlugin, ...]:
+    """PyOpenGL's platform registry (empty while OpenGL is not imported: nothing to conflict with)."""
+    return tuple(PlatformPlugin(p.name, p.import_path) for p in _registry())
+
+
+def loaded_platform_plugin() -> PlatformPlugin | None:
+    """The registry entry PyOpenGL loaded its platform from, or None while it loaded none."""
+    loaded = [p for p in _registry() if getattr(p, "loaded", False)]
+    return PlatformPlugin(loaded[0].name, loaded[0].import_path) if loaded else None
+
+
+def _registry() -> list:
+    plugins = sys.modules.get("OpenGL.plugins")
+    registry = getattr(plugins, "PlatformPlugin", None)
+    return registry.all() if registry is not None else []
+
+
+def platform_conflict(name: str, loaded: PlatformPlugin | None,
+                      registry: Sequence[PlatformPlugin]) -> str:
+    """The platform PyOpenGL loaded when it is not the one backend ``name`` needs, else ''.
+
+    The same class under another name is no conflict (PyOpenGL 4 loads its one Linux class
+    for ``linux``, ``glx`` and ``egl``); a name the registry lacks is taken at its word.
+    """
+    if loaded is None or loaded.name == name:
+        return ""
+    wanted = next((p.import_path for p in registry if p.name == name), None)
+    return "" if wanted == loaded.import_path else loaded.name
 
 
 def _platform_conflict(name: str, platform: str) -> str:

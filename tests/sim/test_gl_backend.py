@@ -75,3 +75,50 @@ def test_a_fresh_process_can_render_after_configure():
                           text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip() == "egl"
+
+
+# PyOpenGL's platform registries as its releases declare them (OpenGL/__init__.py): 3.1 has a
+# class per platform, 4.0 one Linux class for GLX and EGL alike.
+REGISTRY_3_1 = {"linux": "OpenGL.platform.glx.GLXPlatform", "glx": "OpenGL.platform.glx.GLXPlatform",
+                "osmesa": "OpenGL.platform.osmesa.OSMesaPlatform", "egl": "OpenGL.platform.egl.EGLPlatform",
+                "wayland": "OpenGL.platform.egl.EGLPlatform"}
+REGISTRY_4_0 = {"linux": "OpenGL.platform.linux.LinuxPlatform", "glx": "OpenGL.platform.linux.LinuxPlatform",
+                "osmesa": "OpenGL.platform.osmesa.OSMesaPlatform", "egl": "OpenGL.platform.linux.LinuxPlatform",
+                "wayland": "OpenGL.platform.linux.LinuxPlatform"}
+
+
+def conflict(registry: dict[str, str], chosen: str, loaded: str | None) -> str:
+    plugins = [gl_backend.PlatformPlugin(n, path) for n, path in registry.items()]
+    entry = None if loaded is None else gl_backend.PlatformPlugin(loaded, registry[loaded])
+    return gl_backend.platform_conflict(chosen, entry, plugins)
+
+
+@pytest.mark.parametrize("registry", [REGISTRY_3_1, REGISTRY_4_0], ids=["pyopengl-3.1", "pyopengl-4.0"])
+def test_nothing_loaded_or_the_same_platform_is_no_conflict(registry):
+    assert conflict(registry, "egl", None) == ""
+    assert conflict(registry, "egl", "egl") == ""
+    assert conflict(registry, "osmesa", "osmesa") == ""
+
+
+@pytest.mark.parametrize("registry", [REGISTRY_3_1, REGISTRY_4_0], ids=["pyopengl-3.1", "pyopengl-4.0"])
+def test_osmesa_against_egl_conflicts_under_both_namings(registry):
+    assert conflict(registry, "egl", "osmesa") == "osmesa"
+    assert conflict(registry, "osmesa", "linux") == "linux"
+
+
+def test_glx_loaded_conflicts_with_egl_only_where_it_is_another_class():
+    assert conflict(REGISTRY_3_1, "egl", "linux") == "linux"
+    assert conflict(REGISTRY_3_1, "egl", "wayland") == ""  # 3.1 serves wayland with its EGL class
+    assert conflict(REGISTRY_4_0, "egl", "linux") == ""  # the false conflict PyOpenGL 4 once met
+
+
+def test_the_installed_pyopengl_reports_the_platform_it_loaded():
+    code = ("import os; os.environ['PYOPENGL_PLATFORM'] = 'egl'\n"
+            "from sgolam_cli.sim import gl_backend\n"
+            "assert gl_backend.loaded_platform_plugin() is None\n"
+            "import OpenGL.GL\n"
+            "p = gl_backend.loaded_platform_plugin()\n"
+            "print(p.name, gl_backend.platform_conflict('egl', p, gl_backend.platform_plugins()) or '-')\n")
+    done = subprocess.run([sys.executable, "-c", code], env=clean_env(), capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert done.stdout.split() == ["egl", "-"]
