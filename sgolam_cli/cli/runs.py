@@ -57,8 +57,7 @@ def eval_command(
     from sgolam_cli.sim.gl_backend import configure
 
     configure()
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
-
+    from sgolam_cli.cli.eval_progress import EvalProgress
     from sgolam_cli.eval.agent_proxy import Isolation
     from sgolam_cli.eval.evaluate import EvalRequest, execute, prepare
     from sgolam_cli.eval.selection import Selection
@@ -72,38 +71,30 @@ def eval_command(
                               isolation=isolation, track=track))
     for warning in run.warnings:
         err.print(f"warning: {warning}", markup=False, highlight=False, soft_wrap=True)
-    totals = {m: 0.0 for m in METRICS}
-    done = 0
-    with Progress(TextColumn("[bold]eval"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.description}"),
-                  TimeElapsedColumn(), TextColumn("eta"), TimeRemainingColumn(), console=err,
-                  transient=False) as bar:
-        job = bar.add_task("", total=run.total, completed=run.finished)
-
-        def on_done(row: dict) -> None:
-            nonlocal done
-            done += 1
-            for m in METRICS:
-                totals[m] += row[m]
-            means = "  ".join(f"{m.upper()} {totals[m] / done:.2f}" for m in METRICS)
-            bar.update(job, advance=1, description=means)
-
-        summary = execute(run, on_done)
-    _print_summary(summary, out_dir)
+    with EvalProgress(err, run.total, run.finished) as show_progress:
+        summary = execute(run, show_progress)
     errors = int(summary["ended_error"].sum())
+    _print_summary(summary, out_dir)
     if errors:
-        err.print(f"{errors} episode(s) ended in an error; tracebacks in {out_dir / 'errors.log'}")
+        err.print(f"{errors} episode(s) ended in an error and have no score; tracebacks in {out_dir / 'errors.log'}",
+                  markup=False, highlight=False, soft_wrap=True)
         raise typer.Exit(EPISODES_ERRORED)
 
 
 def _print_summary(summary, out_dir: Path) -> None:
+    """The means per k, each over the episodes that ended without an error (``scored``); no
+    table at all when none did, since there is no score to show."""
     from rich.table import Table
 
+    summary = summary[summary["scored"] > 0]
+    if summary.empty:
+        return
     table = Table(title=f"summary ({out_dir})")
-    for col in ("k", "episodes", *(METRIC_NAMES[m] for m in METRICS)):
+    for col in ("k", "episodes", "scored", *(METRIC_NAMES[m] for m in METRICS)):
         table.add_column(col, justify="right", no_wrap=True)
     for row in summary.itertuples(index=False):
         cells = [f"{getattr(row, m):.3f}±{getattr(row, m + '_ci'):.3f}" for m in METRICS]
-        table.add_row(f"{row.num_goals}-ON", str(row.episodes), *cells)
+        table.add_row(f"{row.num_goals}-ON", str(row.episodes), str(row.scored), *cells)
     out.print(table)
 
 

@@ -49,15 +49,22 @@ def leaderboard_table(run_dirs: list[Path], sort: str = "ppl", failures: bool = 
     agents = df["agent"].where(~df["privileged"], df["agent"] + " (privileged)")
     table = pd.DataFrame({"Run": df["run"], "Track": df["track"], "Agent": agents,
                           "k": df["num_goals"].map(lambda k: f"{k}-ON"),
-                          "Episodes": df["episodes"]})
+                          "Episodes": _episodes_cells(df)})
     for m in CHALLENGE_ORDER:
-        table[METRIC_NAMES[m]] = [f"{100 * v:.1f} ± {100 * c:.1f}" for v, c in zip(df[m], df[ci_column(m)])]
+        table[METRIC_NAMES[m]] = ["-" if pd.isna(v) else f"{100 * v:.1f} ± {100 * c:.1f}"
+                                  for v, c in zip(df[m], df[ci_column(m)])]
     if failures:
         for reason in FAILURE_REASONS:
             counts = df.get(failure_column(reason), pd.Series(float("nan"), index=df.index))
             table[reason] = ["?" if pd.isna(n) else str(int(n)) for n in counts]
     table["Verified"] = df["verified"].map({True: "yes", False: "no"})
     return table.reset_index(drop=True), bool(df["privileged"].any())
+
+
+def _episodes_cells(df: pd.DataFrame) -> list[str]:
+    """A run's episodes, as "scored/all" where some ended in an error (the means leave them out)."""
+    scored = df["scored"] if "scored" in df else df["episodes"]  # an older sgolam's run: all of them
+    return [str(int(n)) if s == n else f"{int(s)}/{int(n)}" for s, n in zip(scored, df["episodes"])]
 
 
 def leaderboard(run_dirs: list[Path], sort: str = "ppl", fmt: str = "text", failures: bool = False) -> str:

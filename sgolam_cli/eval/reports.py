@@ -72,12 +72,14 @@ def mean_ci(values: np.ndarray) -> tuple[float, float]:
 
 
 def summarize(episodes: pd.DataFrame) -> pd.DataFrame:
-    """Means with 95 % confidence intervals per number of goals."""
+    """Means with 95 % confidence intervals per number of goals, over the episodes that did not
+    end in an error (``scored``; none scored: no means)."""
     rows = []
     for k, group in episodes.groupby("num_goals", sort=True):
-        row: dict[str, Any] = {"num_goals": int(k), "episodes": len(group)}
+        scored = group[group["end_reason"] != "error"]
+        row: dict[str, Any] = {"num_goals": int(k), "episodes": len(group), "scored": len(scored)}
         for m in METRICS:
-            row[m], row[ci_column(m)] = mean_ci(group[m].to_numpy(float))
+            row[m], row[ci_column(m)] = mean_ci(scored[m].to_numpy(float))
         for reason in END_REASONS:
             row[f"ended_{reason}"] = int((group["end_reason"] == reason).sum())
         for reason in FAILURE_REASONS:

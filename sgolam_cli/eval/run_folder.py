@@ -71,8 +71,11 @@ def failure_column(reason: str) -> str:
     return f"failure_{reason}"
 
 
+# A k's means are taken over its ``scored`` episodes, those that did not end in an error (an
+# error is no score of the agent's); ``episodes`` counts them all.
 SUMMARY_MEANS = ("num_goals", "episodes", *METRICS, *map(ci_column, METRICS))
-SUMMARY_COLUMNS = (*SUMMARY_MEANS, *(f"ended_{r}" for r in END_REASONS), *map(failure_column, FAILURE_REASONS))
+SUMMARY_COLUMNS = ("num_goals", "episodes", "scored", *SUMMARY_MEANS[2:], *(f"ended_{r}" for r in END_REASONS),
+                   *map(failure_column, FAILURE_REASONS))
 EPISODE_KEY_COLUMNS = ("episode_id", "num_goals", *METRICS)  # what a comparison of runs needs
 RERUN = "re-run `sgolam eval` with this version"
 
@@ -455,11 +458,14 @@ def _read_table(run_dir: Path, name: str, needed: tuple[str, ...]) -> pd.DataFra
     missing = [c for c in needed if c not in df.columns]
     if missing:
         raise InputError(path, f"missing columns {', '.join(missing)} (written by an older sgolam?)", fix=RERUN)
+    unscored = pd.to_numeric(df["scored"], errors="coerce") == 0 if "scored" in df else pd.Series(False, df.index)
     for col in needed:
         if col in ("episode_id", "scene_id", "agent"):
             continue
         values = pd.to_numeric(df[col], errors="coerce")
         bad = values.isna() | (~values.between(0, 1) if col in METRICS else False)  # metrics are fractions
+        if col not in ("num_goals", "episodes", "scored"):
+            bad &= ~(unscored & values.isna())  # a k whose every episode errored has no means
         if bad.any():
             row = int(bad.to_numpy().nonzero()[0][0])
             what = "not a number" if pd.isna(values.iloc[row]) else "outside [0, 1]"
