@@ -39,6 +39,7 @@ from sgolam_cli.eval.run_folder import (ResultsLog, RunLock, WriteFailed, check_
 from sgolam_cli.eval.runner import EpisodeOutcome, RunSpec
 from sgolam_cli.eval.scheduler import RunStopped
 from sgolam_cli.eval.selection import Selection
+from sgolam_cli.sim.gl_backend import GLBackendError
 from sgolam_cli.task.tracks import DEFAULT_TRACK, check_track_episodes, get_track
 from sgolam_cli.world.episode_checks import scene_problems
 from sgolam_cli.world.episodes import Episode, EpisodeSet, load_episodes
@@ -116,6 +117,10 @@ def run_metadata(req: EvalRequest, episode_set: EpisodeSet, selected: list[tuple
         "machine": {"platform": platform.platform(), "cpus": os.cpu_count(), "python": sys.version.split()[0]},
         "command": sys.argv,
     }
+
+
+class RendererFault(RunStopped):
+    """A worker's renderer could not start: the run stops at once, as a fault of the machine."""
 
 
 def check_workers(workers: int | None, backend: str) -> None:
@@ -217,6 +222,8 @@ def execute(run: PreparedRun, on_done: Callable[[dict[str, Any]], None] = lambda
     gl_seen: list[dict[str, str]] = []
 
     def finished(outcome: EpisodeOutcome) -> None:
+        if outcome.renderer_fault:  # not logged: it is no episode's result, and --resume reruns it
+            raise RendererFault(outcome.renderer_fault)
         if outcome.invalid_action:  # no new episode starts; those running finish and are logged
             raise RunStopped(outcome.invalid_action)
         if outcome.gl and outcome.gl not in gl_seen:  # a worker's first scene: what GL drew it
@@ -235,6 +242,10 @@ def execute(run: PreparedRun, on_done: Callable[[dict[str, Any]], None] = lambda
         run_all(spec, run.todo, req.workers, finished, req.backend, req.address)
         episodes, timing, summary = run_tables(log.rows(selected))
         write_tables(req.out_dir, episodes, timing, summary)
+    except RendererFault as e:
+        raise GLBackendError(f"{e} (the run stopped at its first episode without a renderer; "
+                             f"{len(log.rows(selected))} episode(s) finished are kept: rerun with --resume "
+                             "once rendering works)") from None
     except RunStopped as e:
         raise InputError(f"--agent {req.agent}", str(e),
                          fix="return 0 FOUND, 1 MOVE_FORWARD, 2 TURN_LEFT or 3 TURN_RIGHT from act(), then rerun "

@@ -6,7 +6,8 @@ agent: a built-in one in this process, a plug-in in a process of its own behind 
 ``backends`` and ``scheduler``'s business. An agent that raises (or, as a plug-in, exits, dies
 or passes a timeout) turns its episode into an ``error`` row with the traceback or what
 happened, and the run goes on with a fresh agent. An agent that returns something other than an action is broken
-for every episode: its outcome says so (``invalid_action``) and the caller stops the run.
+for every episode: its outcome says so (``invalid_action``) and the caller stops the run. So does a
+renderer that cannot start (``renderer_fault``: no GL, a platform conflict, a missing library).
 
 Besides its record, an episode brings back the actions it took (a digit string, for replay) and,
 when asked, its pictures as file contents (``topdown/<id>.png``, ``videos/<id>.mp4``): they are
@@ -26,6 +27,7 @@ from typing import Any
 from sgolam_cli.agents.base import is_action, is_privileged
 from sgolam_cli.errors import InvalidAction
 from sgolam_cli.eval.agent_proxy import AgentFailed, Isolation, close_agent, open_agent
+from sgolam_cli.sim.gl_backend import GLBackendError
 from sgolam_cli.task.goal_tracking import GoalTracker
 from sgolam_cli.task.multion import EpisodeRecord, MultiONTask, TaskConfig
 from sgolam_cli.task.scene import LoadedScene
@@ -50,6 +52,7 @@ class EpisodeOutcome:
     files: dict[str, bytes] = field(default_factory=dict)
     cpu_time_s: float = 0.0  # of the worker process, all its threads (llvmpipe renders on several)
     invalid_action: str = ""  # what the agent returned instead of an action: the run must stop
+    renderer_fault: str = ""  # why no renderer could start: the same for every episode, the run must stop
     gl: dict[str, str] = field(default_factory=dict)  # the worker's GL vendor, renderer, version: once
 
 
@@ -163,6 +166,8 @@ class EpisodeRunner:
                 video = EpisodeVideo(self._scene_pictures(), episode, task, agent, self.spec.agent)
                 on_act = video.add
             record, error = run_episode(task, agent, episode, actions, on_act, stored_seen), ""
+        except GLBackendError as e:  # no GL here: every episode would end the same way
+            return EpisodeOutcome(index, EpisodeRecord.empty(episode), time.perf_counter() - t, renderer_fault=str(e))
         except InvalidAction as e:  # a fault of the agent's code, not of this episode
             self._drop_agent()
             if video is not None:
