@@ -296,6 +296,29 @@ def test_compare_says_when_either_run_is_privileged(tmp_path):
     assert "privileged" not in render_text(neither) and "privileged" not in render_markdown(neither)
 
 
+def with_drawing(folder: Path, mujoco: str, renderer: str) -> Path:
+    meta = json.loads((folder / "run.json").read_text())
+    meta["versions"] = {"mujoco": mujoco, "PyOpenGL": "4.0.0"}
+    meta["gl"] = [{"vendor": "Mesa", "renderer": renderer, "version": "4.5"}]
+    (folder / "run.json").write_text(json.dumps(meta))
+    return folder
+
+
+def test_compare_says_in_one_line_when_the_frames_were_drawn_differently(tmp_path):
+    eps = base_episodes(10)
+    base = with_drawing(write_run(tmp_path / "base", eps), "3.17.0", "llvmpipe (LLVM 15.0.6, 256 bits)")
+    new = with_drawing(write_run(tmp_path / "new", eps), "4.2.0", "NVIDIA H100/PCIe/SSE2")
+    same = with_drawing(write_run(tmp_path / "same", eps), "3.17.0", "llvmpipe (LLVM 15.0.6, 256 bits)")
+    older = write_run(tmp_path / "older", eps)  # records neither: nothing to say
+    line = ("note: the runs' frames were drawn differently (mujoco 3.17.0 -> 4.2.0; GL renderer llvmpipe "
+            "(LLVM 15.0.6, 256 bits) -> NVIDIA H100/PCIe/SSE2): a difference may be the renderer's, not the agent's")
+    c = compare_runs(base, new, resamples=200)
+    assert [ln for ln in render_text(c).splitlines() if "drawn differently" in ln] == [line]
+    assert [ln for ln in render_markdown(c).splitlines() if "drawn differently" in ln] == [f"- {line}"]
+    for quiet in (compare_runs(base, same, resamples=200), compare_runs(base, older, resamples=200)):
+        assert "drawn differently" not in render_text(quiet) + render_markdown(quiet)
+
+
 # ---- the command line -------------------------------------------------------------------------
 
 def sgolam_concurrently(*commands: list[str]) -> list[subprocess.CompletedProcess]:

@@ -81,6 +81,7 @@ class Comparison:
     new_privileged: bool = False
     new_episodes_file: str = ""  # with same_seeds: the new run's other file of the same episodes
     track_change: tuple[str, ...] = ()  # the rules that differ between the runs' tracks ('rule: base -> new')
+    renderer_change: tuple[str, ...] = ()  # what drew the frames differently ('mujoco 3.17.0 -> 4.2.0')
 
     @property
     def regressions(self) -> tuple[MetricDiff, ...]:
@@ -254,7 +255,25 @@ def compare_runs(base_dir: Path, new_dir: Path, metrics: Iterable[str] | None = 
         tuple(map(str, ids[(success_base < 1) & (success_new >= 1)])),
         tuple(map(str, ids[(success_base >= 1) & (success_new < 1)])),
         max_drop, resamples, seed, is_privileged_run(base_meta), is_privileged_run(new_meta),
-        str(new_meta.get("episodes_file", "")) if other_file else "", track_change)
+        str(new_meta.get("episodes_file", "")) if other_file else "", track_change,
+        renderer_differences(base_meta, new_meta))
+
+
+def drawn_by(meta: dict) -> dict[str, str]:
+    """What drew a run's frames, as run.json records it: the mujoco and PyOpenGL versions and the
+    GL renderers ('' where the run does not say, as older runs do not)."""
+    versions = meta.get("versions") if isinstance(meta.get("versions"), dict) else {}
+    gl = meta.get("gl") if isinstance(meta.get("gl"), list) else []
+    renderers = sorted({str(g.get("renderer", "")) for g in gl if isinstance(g, dict)} - {""})
+    return {"mujoco": str(versions.get("mujoco", "")), "PyOpenGL": str(versions.get("PyOpenGL", "")),
+            "GL renderer": " + ".join(renderers)}
+
+
+def renderer_differences(base_meta: dict, new_meta: dict) -> tuple[str, ...]:
+    """'what: base -> new' for each part of the drawing stack both runs record and that differs."""
+    base, new = drawn_by(base_meta), drawn_by(new_meta)
+    return tuple(f"{part} {base[part]} -> {new[part]}" for part in base
+                 if base[part] and new[part] and base[part] != new[part])
 
 
 # ---- rendering ---------------------------------------------------------------------------------
@@ -310,9 +329,13 @@ def _agent(name: str, privileged: bool) -> str:
 
 
 def _notes(c: Comparison) -> list[str]:
-    """A note when the runs' tracks differ, when either run is privileged, and when the new
-    run's episodes are in another file."""
+    """A note when the runs' tracks differ, when their frames were drawn by other mujoco or
+    PyOpenGL versions or GL renderers, when either run is privileged, and when the new run's
+    episodes are in another file."""
     notes = [f"note: the tracks differ: {'; '.join(c.track_change)}"] if c.track_change else []
+    if c.renderer_change:
+        notes.append(f"note: the runs' frames were drawn differently ({'; '.join(c.renderer_change)}): "
+                     "a difference may be the renderer's, not the agent's")
     runs = [run for run, privileged in (("base", c.base_privileged), ("new", c.new_privileged)) if privileged]
     if runs:
         notes.append(f"note: the {' and the '.join(runs)} run{'s are' if len(runs) > 1 else ' is'} privileged: "

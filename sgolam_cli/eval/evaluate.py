@@ -67,14 +67,23 @@ class EvalRequest:
     track: str = DEFAULT_TRACK  # the challenge's rules (task/tracks.py)
 
 
+# The distributions whose versions a run records, under the name run.json gives them. The two
+# first draw the pixels (MuJoCo's bindings ship as mujoco-core since 4.0, as mujoco before).
+RECORDED_VERSIONS = {"sgolam": ("sgolam",), "mujoco": ("mujoco-core", "mujoco"), "PyOpenGL": ("PyOpenGL",),
+                     "numpy": ("numpy",), "shapely": ("shapely",), "scipy": ("scipy",),
+                     "opencv-python-headless": ("opencv-python-headless",), "pandas": ("pandas",),
+                     "trimesh": ("trimesh",)}
+
+
 def _versions() -> dict[str, str]:
-    names = ("sgolam", "mujoco", "numpy", "shapely", "scipy", "opencv-python-headless", "pandas", "trimesh")
     found = {}
-    for name in names:
-        try:
-            found[name] = metadata.version(name)
-        except metadata.PackageNotFoundError:
-            continue
+    for name, distributions in RECORDED_VERSIONS.items():
+        for distribution in distributions:
+            try:
+                found[name] = metadata.version(distribution)
+                break
+            except metadata.PackageNotFoundError:
+                continue
     found["python"] = platform.python_version()
     return found
 

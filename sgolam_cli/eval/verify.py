@@ -20,6 +20,8 @@ actions itself) is in the README's "Trust" section.
 
 from __future__ import annotations
 
+import math
+
 import json
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -177,7 +179,8 @@ def _cell_differences(stored: pd.Series, replayed: dict[str, Any], columns: tupl
         if isinstance(want, str) or isinstance(have, str):
             same = str(have) == str(want)
         else:
-            same = have is not None and abs(float(have) - float(want)) <= TABLE_TOLERANCE
+            same = have is not None and (abs(float(have) - float(want)) <= TABLE_TOLERANCE
+                                         or math.isnan(float(have)) and math.isnan(float(want)))  # no means: none scored
         if not same:
             found.append(f"{column}: {have!r:.40} stored, {want!r:.40} replayed")
     return found

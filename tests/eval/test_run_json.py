@@ -101,6 +101,17 @@ def test_run_json_records_the_seeds_of_the_selected_episodes(tmp_path):
     assert meta["seeds"] == [seeds["minival-0001"], seeds["minival-0003"]] and meta["episodes_selected"] == 2
 
 
+def test_run_json_records_the_versions_that_draw_the_pixels(tmp_path):
+    import mujoco
+    import OpenGL
+
+    repo = Path(__file__).resolve().parents[2]
+    req = EvalRequest(repo / "episodes" / "minival.json", "random", tmp_path / "run", repo / "scenes")
+    prepare(req)
+    versions = json.loads((req.out_dir / "run.json").read_text())["versions"]
+    assert (versions["mujoco"], versions["PyOpenGL"]) == (mujoco.__version__, OpenGL.__version__)
+
+
 def test_run_json_records_the_gl_the_workers_drew_with(world, tmp_path):
     req = request(world, tmp_path / "run", "oracle")
     execute(prepare(req))
