@@ -13,18 +13,47 @@ system-packages:
 	  else echo "missing Debian packages: $$missing (run: sudo apt-get install $$missing)"; exit 1; fi; \
 	fi
 
+# The exact versions the suite passed with (requirements.lock, with hashes), installed by uv: the
+# same set on every machine and every day, whatever was released since. pyproject.toml keeps the
+# ranges for those who install sgolam into an environment of their own.
+LOCK := requirements.lock
+UV_VERSION := 0.13.15
+UV := $(PYTHON) -m uv
+SGOLAM := $(PYTHON) -m sgolam_cli.cli  # the `sgolam` command of $(PYTHON)'s environment, on the PATH or not
+
 setup: system-packages
-	$(PYTHON) -m pip install -q --disable-pip-version-check -e ".[test]"
+	$(PYTHON) -m pip install -q --disable-pip-version-check "uv==$(UV_VERSION)"
+	$(UV) pip install -q --python $(PYTHON) --require-hashes -r $(LOCK)
+	$(UV) pip install -q --python $(PYTHON) --no-deps -e .
 
 eval: setup
-	sgolam eval episodes/val.json
+	$(SGOLAM) eval episodes/val.json
 
 test: PACKAGES = $(GL_PACKAGES) $(TEST_PACKAGES)
 test: setup
 	$(PYTHON) -m pytest -q
 
+# Writes requirements.lock anew from pyproject.toml's ranges: the newest releases they allow.
+# Commit it only once `make test` passes with it.
+.PHONY: lock test-latest
+lock:
+	$(PYTHON) -m pip install -q --disable-pip-version-check "uv==$(UV_VERSION)"
+	$(UV) pip compile pyproject.toml --extra test --python-version 3.11 \
+	  --python-platform x86_64-manylinux_2_28 --generate-hashes --no-header -q -o $(LOCK)
+
+# The canary: the suite in a fresh virtual environment with the newest releases pyproject.toml
+# allows (no lock), so a release that breaks sgolam shows here before a lock refresh takes it.
+LATEST_VENV ?= /tmp/sgolam-latest
+test-latest: PACKAGES = $(GL_PACKAGES) $(TEST_PACKAGES)
+test-latest: system-packages
+	rm -rf $(LATEST_VENV) && $(PYTHON) -m venv $(LATEST_VENV)
+	$(LATEST_VENV)/bin/python -m pip install -q --disable-pip-version-check "uv==$(UV_VERSION)"
+	$(LATEST_VENV)/bin/python -m uv pip install -q --python $(LATEST_VENV)/bin/python --upgrade -e ".[test]"
+	$(LATEST_VENV)/bin/python -m uv pip list --python $(LATEST_VENV)/bin/python | grep -iE "^(mujoco|pyopengl|numpy|pandas|opencv|scipy) "
+	$(LATEST_VENV)/bin/python -m pytest -q
+
 bench: setup
-	sgolam bench
+	$(SGOLAM) bench
 
 # The shipped scenes and episodes, regenerated from fixed seeds (train/test likewise, not committed).
 # Two worlds: the realistic style (scenes/, episodes/: the main job) and the clean style of the
