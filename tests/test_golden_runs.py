@@ -7,10 +7,15 @@ depend on the number of workers; and `sgolam show` must draw an episode's pictur
 byte from the stored actions (for sgolam, with the agent's map rebuilt alongside). A change that moves any number fails with the episodes and
 columns that moved. When a change of behaviour is intended, rewrite the files with
 ``SGOLAM_UPDATE_GOLDEN=1 pytest tests/test_golden_runs.py`` and commit them with the reason.
+
+``tests/golden/drawn_with.json`` names what drew the frames when the files were last written or
+checked (the mujoco and PyOpenGL versions and the GL renderer, from run.json): the agents' actions
+follow from the pixels, so a failure says whether this run drew with something else.
 """
 
 from __future__ import annotations
 
+import json
 import os
 import shutil
 import subprocess
@@ -23,6 +28,7 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 GOLDEN = REPO / "tests" / "golden"
+DRAWN_WITH = GOLDEN / "drawn_with.json"
 WORLDS = {  # world: (episode file, scenes folder)
     "realistic": ("episodes/minival.json", "scenes"),
     "clean": ("episodes/clean/minival.json", "scenes/clean"),
@@ -58,14 +64,27 @@ def test_minival_metrics_equal_the_golden_values(tmp_path, world, agent, workers
     if update:
         golden.parent.mkdir(exist_ok=True)
         shutil.copyfile(out / "episodes.csv", golden)
+        DRAWN_WITH.write_text(json.dumps(drawn_with(out), indent=1) + "\n")
         pytest.skip(f"rewrote {golden}")
     moved = differences(*(pd.read_csv(f, keep_default_na=False) for f in (out / "episodes.csv", golden)))  # a success's failure is ""
-    assert not moved, f"{agent} on minival moved from {golden.name}:\n" + "\n".join(moved)
+    assert not moved, (f"{agent} on minival moved from {golden.name} (written with {json.loads(DRAWN_WITH.read_text())}; "
+                       f"this run drew with {drawn_with(out)}):\n" + "\n".join(moved))
     # `sgolam show` replays an episode to the same picture, the agent's map beside the house included
     shown = sgolam("show", str(out), "minival-0002", "--out", str(tmp_path / "shown"))
     assert shown.returncode == 0, shown.stderr + shown.stdout
     picture = "topdown/minival-0002.png"
     assert (tmp_path / "shown" / picture).read_bytes() == (out / picture).read_bytes()
+
+
+def drawn_with(run: Path) -> dict[str, str]:
+    """The mujoco and PyOpenGL versions and GL renderer(s) a run's run.json records."""
+    meta = json.loads((run / "run.json").read_text())
+    return {"mujoco": meta["versions"]["mujoco"], "PyOpenGL": meta["versions"]["PyOpenGL"],
+            "gl_renderer": " + ".join(sorted({g["renderer"] for g in meta["gl"]}))}
+
+
+def test_the_golden_files_name_what_drew_them():
+    assert set(json.loads(DRAWN_WITH.read_text())) == {"mujoco", "PyOpenGL", "gl_renderer"}
 
 
 def sgolam(*args: str) -> subprocess.CompletedProcess:
