@@ -25,6 +25,7 @@ setup: system-packages
 	$(PYTHON) -m pip install -q --disable-pip-version-check "uv==$(UV_VERSION)"
 	$(UV) pip install -q --python $(PYTHON) --require-hashes -r $(LOCK)
 	$(UV) pip install -q --python $(PYTHON) --no-deps -e .
+	@if command -v pyenv >/dev/null 2>&1; then pyenv rehash; fi  # pyenv's shims (pip's hook does it; uv has none)
 
 eval: setup
 	$(SGOLAM) eval episodes/val.json
