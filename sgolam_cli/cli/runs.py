@@ -82,20 +82,31 @@ def eval_command(
 
 
 def _print_summary(summary, out_dir: Path) -> None:
-    """The means per k, each over the episodes that ended without an error (``scored``); no
-    table at all when none did, since there is no score to show."""
+    """The means per k, each over the episodes that ended without an error (a ``scored`` column
+    where some did not); no table at all when none did, since there is no score to show. A log
+    gets the table whole, at its own width, not cut to a terminal's 80 columns."""
+    from rich.measure import Measurement
     from rich.table import Table
 
+    partly = bool((summary["scored"] < summary["episodes"]).any())
     summary = summary[summary["scored"] > 0]
     if summary.empty:
         return
     table = Table(title=f"summary ({out_dir})")
-    for col in ("k", "episodes", "scored", *(METRIC_NAMES[m] for m in METRICS)):
+    for col in ("k", "episodes", *(["scored"] if partly else []), *(METRIC_NAMES[m] for m in METRICS)):
         table.add_column(col, justify="right", no_wrap=True)
     for row in summary.itertuples(index=False):
         cells = [f"{getattr(row, m):.3f}±{getattr(row, m + '_ci'):.3f}" for m in METRICS]
-        table.add_row(f"{row.num_goals}-ON", str(row.episodes), str(row.scored), *cells)
-    out.print(table)
+        table.add_row(f"{row.num_goals}-ON", str(row.episodes), *([str(row.scored)] if partly else []), *cells)
+    if out.is_terminal:
+        out.print(table)
+        return
+    width = out.width  # print() cannot go wider than the console: widen it for this table
+    out.width = max(width, Measurement.get(out, out.options.update(width=1000), table).maximum)
+    try:
+        out.print(table)
+    finally:
+        out.width = width
 
 
 def leaderboard_command(

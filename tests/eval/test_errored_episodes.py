@@ -35,6 +35,14 @@ def test_the_means_leave_errored_episodes_out_and_count_them_apart():
     assert math.isclose(summary["spl"], 0.7)
 
 
+def test_the_printed_summary_has_a_scored_column_when_some_episodes_errored_and_is_whole_in_a_log(tmp_path):
+    rows = [episode_row(0, 3, 3, 0.8), errored(episode_row(1, 3, 3, 0.7))]
+    with out.capture() as printed:
+        _print_summary(run_tables(rows)[2], tmp_path / "a-run-folder-with-a-long-name")
+    text = printed.get()
+    assert "scored" in text and "1.000±0.000" in text and "0.800±0.000" in text and "…" not in text
+
+
 def test_the_leaderboard_shows_how_many_episodes_were_scored(tmp_path):
     rows = [episode_row(0, 3, 3, 0.8), errored(episode_row(1, 3, 3, 0.7))]
     table, _ = leaderboard_table([run_folder(tmp_path / "run", rows)])
@@ -54,4 +62,4 @@ def test_a_run_where_every_episode_errored_has_no_means_and_no_table(tmp_path, c
     assert printed.get() == ""
     with out.capture() as printed:
         _print_summary(run_tables([episode_row(0, 3, 3, 0.8)])[2], folder)
-    assert "0.800±0.000" in printed.get()
+    assert "0.800±0.000" in printed.get() and "scored" not in printed.get()  # none errored
