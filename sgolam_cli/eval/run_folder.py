@@ -308,9 +308,23 @@ def check_resumable(out_dir: Path, meta: dict[str, Any]) -> None:
                for key, label in RESUME_KEYS.items() if old.get(key) != meta.get(key)]
     if recorded_track(old) != recorded_track(meta):
         changed.append(f"track ({recorded_track(old)['name']} -> {recorded_track(meta)['name']})")
+    changed += _drawing_changes(old, meta)
     if changed:
         raise InputError(out_dir, "cannot resume: " + "; ".join(changed) + " changed since the run started",
                          fix="resume with the same inputs, or start a new run with another --out")
+
+
+PIXEL_VERSIONS = ("mujoco", "PyOpenGL")  # of run.json's versions: they draw the frames the agent acts on
+
+
+def _drawing_changes(old: dict[str, Any], meta: dict[str, Any]) -> list[str]:
+    """The versions that draw the pixels and differ between a run and its resume (a run of an
+    older sgolam that did not record one is not refused for it)."""
+    before, now = old.get("versions"), meta.get("versions", {})
+    if not isinstance(before, dict):
+        return []
+    return [f"{name} version ({before[name]} -> {now.get(name)})" for name in PIXEL_VERSIONS
+            if name in before and before[name] != now.get(name)]
 
 
 def check_resumable_rows(log: LogRead) -> None:

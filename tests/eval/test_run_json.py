@@ -83,6 +83,20 @@ def test_a_run_of_an_older_sgolam_without_the_built_in_config_text_resumes(world
         prepare(dataclasses.replace(req, resume=True, agent_config=config))  # a config file now, none then
 
 
+def test_a_run_is_not_resumed_under_other_versions_that_draw_the_pixels(world, tmp_path):
+    req = request(world, tmp_path / "run", "oracle")
+    prepare(req)
+    path = req.out_dir / "run.json"
+    meta = json.loads(path.read_text())
+    meta["versions"]["mujoco"] = "3.17.0"
+    path.write_text(json.dumps(meta))
+    with pytest.raises(InputError, match=r"cannot resume: mujoco version \(3\.17\.0 -> 4\..*\) changed"):
+        prepare(dataclasses.replace(req, resume=True))
+    del meta["versions"]["mujoco"], meta["versions"]["PyOpenGL"]  # as an older sgolam recorded none
+    path.write_text(json.dumps(meta))
+    assert prepare(dataclasses.replace(req, resume=True)).total == 1
+
+
 def test_a_config_file_that_cannot_be_read_is_bad_input(world, tmp_path):
     missing = tmp_path / "missing.toml"  # the random agent takes no options, so only recording it reads it
     with pytest.raises(InputError, match="file not found") as e:
