@@ -20,9 +20,8 @@ actions itself) is in the README's "Trust" section.
 
 from __future__ import annotations
 
-import math
-
 import json
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
