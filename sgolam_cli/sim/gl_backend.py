@@ -37,6 +37,7 @@ from collections.abc import Mapping, MutableMapping, Sequence
 from dataclasses import dataclass
 
 from sgolam_cli.errors import SgolamError
+from sgolam_cli.sim.mujoco_install import check_mujoco_install
 
 CHOSEN_VAR = "SGOLAM_GL_BACKEND"  # set once a backend was probed and works
 DEVICE_VAR = "MUJOCO_EGL_DEVICE_ID"  # mujoco.egl's choice of EGL device (GPUs first, in CUDA order)
@@ -157,11 +158,13 @@ def configure(environ: MutableMapping[str, str] | None = None,
 
     Raises:
         GLBackendError: if no backend works; the message names the packages to install.
+        MujocoInstallError: the environment mixes MuJoCo 3 and 4 packages (``mujoco_install``).
     """
     env = os.environ if environ is None else environ
     user_choice = env.get("MUJOCO_GL", "").strip().lower()
     if user_choice and env.get(CHOSEN_VAR) == user_choice:
         return user_choice  # probed already, by this process or the parent
+    check_mujoco_install()  # a broken MuJoCo would fail every probe, read as a broken OpenGL
     candidates = [user_choice] if user_choice else list(order)
     failures = []
     for name in candidates:

@@ -122,3 +122,13 @@ def test_the_installed_pyopengl_reports_the_platform_it_loaded():
     done = subprocess.run([sys.executable, "-c", code], env=clean_env(), capture_output=True, text=True, timeout=60)
     assert done.returncode == 0, done.stderr[-2000:]
     assert done.stdout.split() == ["egl", "-"]
+
+
+def test_mujoco_3_beside_mujoco_core_4_is_named_with_its_repair():
+    from sgolam_cli.sim.mujoco_install import mixed_install
+
+    versions = {"mujoco": "3.17.0", "mujoco-core": "4.2.0"}
+    problem = mixed_install(versions.get)
+    assert "mujoco 3.17.0 and mujoco-core 4.2.0" in problem and "pip uninstall -y mujoco mujoco-core" in problem
+    assert mixed_install({"mujoco": "4.2.0", "mujoco-core": "4.2.0"}.get) == ""  # the 4.x metapackage on its core
+    assert mixed_install({"mujoco-core": "4.2.0"}.get) == "" and mixed_install({"mujoco": "3.17.0"}.get) == ""
