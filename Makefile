@@ -50,7 +50,7 @@ test-latest: system-packages
 	rm -rf $(LATEST_VENV) && $(PYTHON) -m venv $(LATEST_VENV)
 	$(LATEST_VENV)/bin/python -m pip install -q --disable-pip-version-check "uv==$(UV_VERSION)"
 	$(LATEST_VENV)/bin/python -m uv pip install -q --python $(LATEST_VENV)/bin/python --upgrade -e ".[test]"
-	$(LATEST_VENV)/bin/python -m uv pip list --python $(LATEST_VENV)/bin/python | grep -iE "^(mujoco|pyopengl|numpy|pandas|opencv|scipy) "
+	$(LATEST_VENV)/bin/python -m uv pip list --python $(LATEST_VENV)/bin/python | grep -iE "^(mujoco(-core)?|pyopengl|numpy|pandas|opencv-python-headless|scipy) "
 	$(LATEST_VENV)/bin/python -m pytest -q
 
 bench: setup
