@@ -130,29 +130,38 @@ def show_command(
     out_dir: Path = typer.Option(None, "--out", help="Folder for topdown/ and videos/ (default: RUN_DIR)."),
     episodes: Path = typer.Option(None, "--episodes", help="The run's episode file, if it moved."),
     root: Path = typer.Option(None, "--root", help="The scenes folder, if it moved (default: the run's)."),
+    agent: str = typer.Option(None, "--agent", help="An agent to run alongside, to draw its map (default: the "
+                              "run's, if built in; a plug-in is never imported from a run folder)."),
+    agent_config: Path = typer.Option(None, "--agent-config", help="That agent's config file (default: the "
+                                      "run's recorded config, when --agent is the run's agent)."),
 ) -> None:
     """Draw one episode of a finished run again, by replaying the actions the run stored.
 
     Writes RUN_DIR/topdown/EPISODE_ID.png (and with --video RUN_DIR/videos/EPISODE_ID.mp4), and
-    checks that the replay gives the run's steps, path length, collisions and metrics.
+    checks that the replay gives the run's steps, path length, collisions and metrics. No code
+    is taken from the run folder: a plug-in agent's map is drawn only when you name it (--agent).
 
     Example: sgolam show runs/oracle val-0003 --video
     """
     from sgolam_cli.sim.gl_backend import configure
 
     configure()
-    from sgolam_cli.eval.replay import show_episode
+    from sgolam_cli.errors import InputError
+    from sgolam_cli.eval.replay import ShownAgent, show_episode
     from sgolam_cli.eval.run_folder import topdown_name
 
     topdown_name(episode_id)  # the file it would write: an id that is no plain name is refused here
-    result = show_episode(run_dir, episode_id, video, out_dir, episodes, root)
+    if agent_config is not None and agent is None:
+        raise InputError("--agent-config", "configures no agent", fix="name the agent with --agent, or drop it")
+    named = ShownAgent(agent, agent_config) if agent else None
+    result = show_episode(run_dir, episode_id, video, out_dir, episodes, root, named)
     for path in result.files:
-        out.print(f"wrote {path}")
+        out.print(f"wrote {path}", markup=False, highlight=False)
     for note in result.notes:
-        err.print(f"note: {note}")
+        err.print(f"note: {note}", markup=False, highlight=False, soft_wrap=True)
     if result.mismatches:
         err.print("warning: the replay differs from the run (changed scenes or code?): "
-                  + "; ".join(result.mismatches))
+                  + "; ".join(result.mismatches), markup=False, highlight=False)
         raise typer.Exit(REPLAY_MISMATCH)
 
 
@@ -180,7 +189,7 @@ def verify_command(
     result = verify_run(run_dir, episodes, root)
     seconds = time.perf_counter() - started
     for note in result.notes:
-        err.print(f"note: {note}", markup=False, highlight=False)
+        err.print(f"note: {note}", markup=False, highlight=False, soft_wrap=True)
     if result.mismatches:
         shown = result.mismatches[:MISMATCHES_SHOWN]
         more = len(result.mismatches) - len(shown)

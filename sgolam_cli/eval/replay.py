@@ -9,11 +9,16 @@ robust: it is written in the same flushed line as the episode's metrics, so a ro
 without its actions, and it needs no second file that a killed run could leave half-written.
 
 The replay runs through the same ``EpisodeRunner`` as ``sgolam eval``, with a ``ReplayAgent``
-that plays the actions back, so the pictures are drawn by the same code. When the run's agent
-has a map (``debug_state()``), it is rebuilt and fed the same rendered observations alongside,
-so that the top-down picture and the video show its map as the run's did; its actions are
-compared with the stored ones, and its map is dropped if they ever differ (the stored actions
-always drive the replay). The replayed row is checked against the stored one.
+that plays the actions back, so the pictures are drawn by the same code. When an agent with a
+map (``debug_state()``) is at hand, it is fed the same rendered observations alongside, so that
+the top-down picture and the video show its map as the run's did; its actions are compared with
+the stored ones, and its map is dropped if they ever differ (the stored actions always drive
+the replay). The replayed row is checked against the stored one.
+
+A run folder is data, never code: the agent alongside is a built-in one that run.json names
+(our code, its recorded config read as the TOML it is), or the agent the user names with
+``--agent``. A plug-in that run.json names is never imported from there: whoever sent the
+folder chose that name and its config text.
 """
 
 from __future__ import annotations
@@ -25,7 +30,7 @@ from typing import Any
 
 from sgolam_cli.agents.base import is_privileged
 from sgolam_cli.errors import InputError
-from sgolam_cli.eval.agent_proxy import Isolation, close_agent, open_agent
+from sgolam_cli.eval.agent_proxy import Isolation, close_agent, is_plugin, open_agent
 from sgolam_cli.eval.reports import outcome_row
 from sgolam_cli.eval.run_folder import (RESULTS_FILE, ResultsLog, is_privileged_run, read_meta, recorded_path,
                                         run_track,
@@ -145,34 +150,50 @@ def run_episode_of(meta: dict[str, Any], row: dict[str, Any], episodes: Path | N
     return episode_set.episodes[index], root
 
 
-def load_run_agent(meta: dict[str, Any]) -> Any:
-    """The run's agent, built again from run.json (its config text is written to a temporary file);
-    a plug-in in its own process, given the ground truth only if the run was privileged."""
-    config = None
-    if meta.get("agent_config_text"):
+@dataclass(frozen=True)
+class ShownAgent:
+    """The agent the user names to draw its map in a replay (``sgolam show --agent``), and its
+    config file; without a config, the run's recorded config text when it is the run's agent."""
+
+    agent: str
+    config: Path | None = None
+
+
+def load_run_agent(meta: dict[str, Any], named: ShownAgent | None = None) -> Any:
+    """The agent to run alongside a replay, or None: the named one, else the run's own only if it
+    is built in (a plug-in that run.json names is code from the folder's author). The recorded
+    config text is written to a temporary file for it when no config is named; a plug-in runs in
+    its own process, given the ground truth only if the run was privileged."""
+    spec = named.agent if named else meta["agent"]
+    if named is None and is_plugin(spec):
+        return None
+    config = named.config if named else None
+    temporary = None
+    if config is None and spec == meta["agent"] and meta.get("agent_config_text"):
         suffix = Path(meta.get("agent_config") or "config.toml").suffix
         with tempfile.NamedTemporaryFile("w", suffix=suffix, prefix="sgolam-config-", delete=False) as f:
             f.write(meta["agent_config_text"])
-        config = Path(f.name)
+        config = temporary = Path(f.name)
     try:
-        return open_agent(meta["agent"], config, Isolation(allow_privileged=is_privileged_run(meta)))
+        return open_agent(spec, config, Isolation(allow_privileged=is_privileged_run(meta)))
     finally:
-        if config is not None:
-            config.unlink(missing_ok=True)
+        if temporary is not None:
+            temporary.unlink(missing_ok=True)
 
 
 def replay(run_dir: Path, episode_id: str, video: bool = False, episodes: Path | None = None,
-           root: Path | None = None) -> tuple[EpisodeOutcome, dict[str, Any], ReplayAgent]:
+           root: Path | None = None, named: ShownAgent | None = None) -> tuple[EpisodeOutcome, dict[str, Any], ReplayAgent]:
     """Replay one episode of a run; returns the replayed outcome (with its pictures), the stored
-    row and the replay agent (whose ``diverged_at`` tells whether the agent's map was kept)."""
+    row and the replay agent (whose ``diverged_at`` tells whether the agent's map was kept).
+    ``named`` is the agent the user named to show its map (``load_run_agent``)."""
     run_dir = Path(run_dir)
     meta = read_meta(run_dir, required=("agent",))
     row = find_row(run_dir, episode_id)
     actions = decode_actions(row["actions"], f"{run_dir / RESULTS_FILE}: {episode_id}")
     episode, root = run_episode_of(meta, row, episodes, root)
     shadow, rebuild_error = None, ""
-    try:  # the run's agent again, to show its map as the run's pictures do
-        shadow = load_run_agent(meta)
+    try:  # an agent alongside, to show its map as the run's pictures do
+        shadow = load_run_agent(meta, named)
     except InputError as e:
         rebuild_error = str(e)
     if not callable(getattr(shadow, "debug_state", None)):
@@ -199,13 +220,14 @@ def differences(replayed: dict[str, Any], stored: dict[str, Any]) -> list[str]:
 
 
 def show_episode(run_dir: Path, episode_id: str, video: bool = False, out_dir: Path | None = None,
-                 episodes: Path | None = None, root: Path | None = None) -> ShowResult:
+                 episodes: Path | None = None, root: Path | None = None,
+                 named: ShownAgent | None = None) -> ShowResult:
     """Replay an episode of a finished run and write its top-down picture (and video) again.
 
     Writes ``OUT/topdown/<episode_id>.png`` and, with video, ``OUT/videos/<episode_id>.mp4``;
     OUT is the run folder unless out_dir is given.
     """
-    outcome, row, agent = replay(run_dir, episode_id, video, episodes, root)
+    outcome, row, agent = replay(run_dir, episode_id, video, episodes, root, named)
     meta = read_meta(Path(run_dir))
     result = ShowResult(outcome=outcome)
     replayed = outcome_row(outcome, meta["agent"])
@@ -215,6 +237,9 @@ def show_episode(run_dir: Path, episode_id: str, video: bool = False, out_dir: P
     if agent.rebuild_error:
         result.notes.append("no agent map in the pictures: the run's agent cannot be built here "
                             f"({agent.rebuild_error})")
+    elif named is None and is_plugin(meta["agent"]):
+        result.notes.append(f"no agent map in the pictures: the run's agent {meta['agent']!r:.80} is a plug-in, "
+                            "never imported from a run folder; name it with --agent to draw its map")
     elif agent.diverged_at is not None:
         result.notes.append(f"the agent's map stops at step {agent.diverged_at}: the rebuilt agent acted "
                             "otherwise than the stored actions from there (changed code or config?)")
