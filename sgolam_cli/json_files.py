@@ -13,15 +13,16 @@ from sgolam_cli.errors import InputError
 from sgolam_cli.user_files import GZIP_MAGIC, gunzip_capped, read_capped
 
 
-def read_json_file(path: str | Path, fix: str) -> tuple[bytes, Any]:
-    """The file's bytes (for hashing) and the document they hold, gunzipped when compressed.
+def read_json_file(path: str | Path, fix: str, follow: bool = True) -> tuple[bytes, Any]:
+    """The file's bytes (for hashing) and the document they hold, gunzipped when compressed;
+    with ``follow`` False a symbolic link is refused (``user_files.read_capped``).
 
     Raises:
         InputError: the file is missing, not a regular file, over the size caps, corrupt gzip or
             not JSON; ``fix`` says what to do about the last.
     """
     path = Path(path)
-    raw = read_capped(path)
+    raw = read_capped(path, follow=follow)
     try:
         doc = json.loads(gunzip_capped(raw, path) if raw[:2] == GZIP_MAGIC else raw)
     except ValueError as e:  # a JSON, UTF-8 or integer error (an int of over 4300 digits)
@@ -31,9 +32,9 @@ def read_json_file(path: str | Path, fix: str) -> tuple[bytes, Any]:
     return raw, doc
 
 
-def read_json(path: str | Path, fix: str) -> Any:
+def read_json(path: str | Path, fix: str, follow: bool = True) -> Any:
     """The parsed document of a JSON file (plain or gzip-compressed)."""
-    return read_json_file(path, fix)[1]
+    return read_json_file(path, fix, follow)[1]
 
 
 def write_json(doc: Any, path: str | Path) -> Path:

@@ -4,6 +4,7 @@ naming the file and the limit."""
 
 from __future__ import annotations
 
+import errno
 import os
 import stat
 import zlib
@@ -17,17 +18,54 @@ MAX_CONFIG_BYTES = 2**20  # [B] an agent config is a page of TOML; anything larg
 GZIP_MAGIC = b"\x1f\x8b"
 
 
-def read_capped(path: str | Path, limit: int = MAX_FILE_BYTES, head: int | None = None) -> bytes:
+LINK_FIX = "replace the link by the file itself (files in a run folder are never followed out of it)"
+
+
+def refuse_link(path: str | Path) -> None:
+    """A symbolic link where a run folder's own file or folder belongs is refused: following it
+    would read or write outside the folder (another run's log, a file of the user's)."""
+    if Path(path).is_symlink():
+        raise InputError(path, "is a symbolic link", fix=LINK_FIX)
+
+
+def open_nofollow(path: str | Path, flags: int, mode: int = 0o644, dir_fd: int | None = None,
+                  shown: str | Path | None = None) -> int:
+    """os.open without following a link at the last part of the path (O_NOFOLLOW); a pipe opens
+    without blocking (O_NONBLOCK), so that its type can be checked. ``shown`` is the path to
+    name in the error (when ``path`` is relative to ``dir_fd``).
+
+    Raises:
+        InputError: the path is a symbolic link; OSError: it cannot be opened otherwise.
+    """
+    try:
+        return os.open(path, flags | os.O_NOFOLLOW | os.O_NONBLOCK, mode, dir_fd=dir_fd)
+    except OSError as e:  # Linux says ENOTDIR for a link opened with O_DIRECTORY, ELOOP otherwise
+        if e.errno in (errno.ELOOP, errno.ENOTDIR) and _is_link(path, dir_fd):
+            raise InputError(shown or path, "is a symbolic link", fix=LINK_FIX) from None
+        raise
+
+
+def _is_link(path: str | Path, dir_fd: int | None) -> bool:
+    try:
+        return stat.S_ISLNK(os.stat(path, dir_fd=dir_fd, follow_symlinks=False).st_mode)
+    except OSError:
+        return False
+
+
+def read_capped(path: str | Path, limit: int = MAX_FILE_BYTES, head: int | None = None,
+                follow: bool = True) -> bytes:
     """The bytes of a regular file of at most ``limit`` bytes; with ``head``, only its first
-    ``head`` bytes (the size checked from the file system, nothing else read).
+    ``head`` bytes (the size checked from the file system, nothing else read). With ``follow``
+    False, a symbolic link is refused (a run folder's files).
 
     Raises:
         InputError: missing, a folder, not a regular file (a device such as /dev/zero, a pipe),
-            or larger than the limit.
+            larger than the limit, or a link not to be followed.
     """
     path = Path(path)
     try:
-        with open(path, "rb") as f:
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK) if follow else open_nofollow(path, os.O_RDONLY)
+        with open(fd, "rb") as f:
             mode = stat.S_IFMT(os.fstat(f.fileno()).st_mode)
             if mode == stat.S_IFDIR:
                 raise IsADirectoryError

@@ -33,9 +33,10 @@ from sgolam_cli.eval.backends import check_backend, run_all
 from sgolam_cli.eval.bounds import LOCAL_WORKERS_PER_CORE, MAX_WORKERS
 from sgolam_cli.eval.reports import outcome_row, run_tables
 from sgolam_cli.eval.process_pool import ignore_stop_signals
+from sgolam_cli.eval.run_files import write_in
 from sgolam_cli.eval.run_folder import (ResultsLog, RunLock, WriteFailed, check_free_space, check_resumable,
                                         check_resumable_rows, prepare_out_dir, record_gl, remove_partial_files,
-                                        write_file, write_meta, write_tables)
+                                        write_meta, write_tables)
 from sgolam_cli.eval.runner import EpisodeOutcome, RunSpec
 from sgolam_cli.eval.scheduler import RunStopped
 from sgolam_cli.eval.selection import Selection
@@ -223,7 +224,7 @@ def execute(run: PreparedRun, on_done: Callable[[dict[str, Any]], None] = lambda
             gl_seen.append(outcome.gl)
             record_gl(req.out_dir, gl_seen)
         for name, data in outcome.files.items():  # pictures first: a logged row has its files
-            write_file(req.out_dir / name, data)
+            write_in(req.out_dir, name, data)
         row = outcome_row(outcome, req.agent)
         log.append(row, outcome.error)
         on_done(row)

@@ -32,9 +32,9 @@ from sgolam_cli.agents.base import is_privileged
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.agent_proxy import Isolation, close_agent, is_plugin, open_agent
 from sgolam_cli.eval.reports import outcome_row
+from sgolam_cli.eval.run_files import write_in
 from sgolam_cli.eval.run_folder import (RESULTS_FILE, ResultsLog, is_privileged_run, read_meta, recorded_path,
-                                        run_track,
-                                        write_file)
+                                        run_track)
 from sgolam_cli.eval.runner import ACTION_DIGITS, EpisodeOutcome, EpisodeRunner, RunSpec
 from sgolam_cli.task.metrics import METRICS
 from sgolam_cli.world.episodes import Episode, EpisodeSet, load_episodes
@@ -245,6 +245,6 @@ def show_episode(run_dir: Path, episode_id: str, video: bool = False, out_dir: P
                             "otherwise than the stored actions from there (changed code or config?)")
     target = Path(out_dir) if out_dir else Path(run_dir)
     for name, data in outcome.files.items():
-        write_file(target / name, data)
+        write_in(target, name, data)
         result.files.append(target / name)
     return result

@@ -17,6 +17,10 @@ log, whose lines are appended: a line cut by a crash or disk full is dropped whe
 read, as is any line that is not a valid row of the run (``run_schema``), with a warning naming
 the lines; two valid lines of one episode make the log untrustworthy and are refused.
 
+Nothing in a run folder is followed out of it: its files and picture folders are opened without
+following symbolic links (``run_files`` for writes), a link where one belongs is refused, and
+what is read back is capped in size.
+
 Every command that looks at finished runs (``leaderboard``, ``compare``, ``show``) reads them
 here, so a wrong path, a killed run or a folder written by an older version with fewer columns
 gets the same message everywhere: the file, what is missing, and to re-run ``sgolam eval``.
@@ -25,9 +29,11 @@ gets the same message everywhere: the file, what is missing, and to re-run ``sgo
 from __future__ import annotations
 
 import fcntl
+import io
 import json
 import os
 import shutil
+import stat
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -36,8 +42,10 @@ from typing import IO, Any
 import pandas as pd
 
 from sgolam_cli.errors import InputError
+from sgolam_cli.eval.run_files import PART, WriteFailed, write_file
 from sgolam_cli.eval.run_schema import FAILURE_FIELDS, meta_problem, row_problem
 from sgolam_cli.json_files import read_json
+from sgolam_cli.user_files import MAX_FILE_BYTES, open_nofollow, read_capped, refuse_link
 from sgolam_cli.task.failures import FAILURE_REASONS
 from sgolam_cli.task.metrics import END_REASONS, METRICS
 from sgolam_cli.task.tracks import DEFAULT_TRACK, TRACKS, Track, get_track
@@ -51,8 +59,10 @@ TIMING_FILE = "timing.csv"
 SUMMARY_FILE = "summary.csv"
 LOCK_FILE = "run.lock"
 PICTURE_FOLDERS = ("topdown", "videos")
-PART = ".part"  # the suffix of a file being written
 MAX_LINE_BYTES = 64 * 2**10  # a results line is about 3 kB (2,500 actions at most): longer is no row
+# A results line is at most about 4 kB, an episode about 1 kB, so an episode file under its cap
+# gives a log of at most four times that cap.
+MAX_RESULTS_BYTES = 4 * MAX_FILE_BYTES
 
 EPISODE_COLUMNS = (
     "episode_id", "scene_id", "agent", "num_goals", *METRICS, "steps", "path_length", "geodesic_distance",
@@ -99,35 +109,21 @@ def video_name(episode_id: str, suffix: str) -> str:
     return episode_file(episode_id, "videos", suffix)
 
 
-class WriteFailed(InputError):
-    """A file of the run folder could not be written (a full disk, say): bad input, as a folder
-    that cannot be written is; a run stops on it, and ``--resume`` finishes it once the cause is
-    gone (``evaluate.execute`` says so)."""
-
-    def __init__(self, path: Path, error: OSError):
-        self.path, self.strerror = Path(path), error.strerror or str(error)
-        super().__init__(path, f"cannot be written ({self.strerror})", fix="free some disk space or choose another folder")
+OWN_NAMES = (RUN_FILE, RESULTS_FILE, ERRORS_FILE, EPISODES_FILE, TIMING_FILE, SUMMARY_FILE, LOCK_FILE,
+             *PICTURE_FOLDERS)
 
 
-def write_file(path: Path, data: bytes) -> None:
-    """Write a whole file or nothing: into a temporary name beside it, then renamed.
-
-    Raises:
-        WriteFailed: the folder or the file could not be written (the temporary file is removed).
-    """
-    part = path.with_name(path.name + PART)
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        with open(part, "wb") as f:
-            f.write(data)
-        os.replace(part, path)
-    except OSError as e:
-        part.unlink(missing_ok=True)
-        raise WriteFailed(path, e) from None
+def refuse_links(out_dir: Path) -> None:
+    """Refuse a run folder in which a file or folder of the run is a symbolic link."""
+    for name in OWN_NAMES:
+        refuse_link(Path(out_dir) / name)
 
 
 def remove_partial_files(out_dir: Path) -> None:
-    """Delete the files a killed run was writing (their temporary names), only where it writes."""
+    """Delete the files a killed run was writing (their temporary names), only where it writes
+    (a link among those folders was refused by ``prepare_out_dir``; a leftover that is a link is
+    removed itself, never its target)."""
+    refuse_links(out_dir)
     for folder in (out_dir, *(out_dir / f for f in PICTURE_FOLDERS)):
         for leftover in folder.glob("*" + PART):
             leftover.unlink(missing_ok=True)
@@ -144,7 +140,7 @@ class RunLock:
 
     def __init__(self, out_dir: Path, made: bool = False):
         self.path, self.made = out_dir / LOCK_FILE, made
-        self._file: IO[str] | None = open(self.path, "a+")
+        self._file: IO[str] | None = open(open_nofollow(self.path, os.O_RDWR | os.O_CREAT), "r+")
         try:
             fcntl.flock(self._file, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
@@ -187,6 +183,7 @@ def prepare_out_dir(out_dir: Path, resume: bool) -> RunLock:
     A folder that holds files but no run.json is not a run: it is refused, never written into.
     The lock is held until ``RunLock.release`` (or the process ends).
     """
+    refuse_links(out_dir)
     if not resume and not (out_dir / RUN_FILE).exists() and _holds_other_files(out_dir):
         raise InputError(out_dir, "holds files but no run (no run.json), so it is not a run folder",
                          fix="choose a new or empty folder for --out")
@@ -226,6 +223,7 @@ def _run_file(run_dir: Path, name: str) -> Path:
     if not run_dir.is_dir():
         raise InputError(run_dir, "no such run folder", fix="give a folder written by `sgolam eval --out`")
     path = run_dir / name
+    refuse_link(path)
     if not path.is_file():
         raise InputError(run_dir, f"not a finished run folder (no {name})",
                          fix="give a folder written by `sgolam eval --out`, or re-run it to the end")
@@ -251,7 +249,7 @@ def read_meta(run_dir: Path, required: tuple[str, ...] = (), fix: str = RERUN) -
     """A run's run.json, its fields checked (``run_schema.META_FIELDS``) and the keys in
     ``required`` checked to be present."""
     path = _run_file(run_dir, RUN_FILE)
-    meta = read_json(path, fix=fix)
+    meta = read_json(path, fix=fix, follow=False)
     problem = meta_problem(meta)
     if problem:
         raise InputError(path, problem[1], field=problem[0] or None, fix=fix)
@@ -354,7 +352,7 @@ def _lines(f: IO[bytes]) -> Iterator[tuple[int, bytes | None]]:
         yield number, None
 
 
-def _parse_line(line: bytes | None) -> tuple[Any, str | None]:
+def parse_line(line: bytes | None) -> tuple[Any, str | None]:
     """The JSON of a line, or what is wrong with it."""
     if line is None:
         return None, f"longer than {MAX_LINE_BYTES} bytes"
@@ -382,12 +380,12 @@ class ResultsLog:
         line = json.dumps(row, sort_keys=True) + "\n"
         if error:
             try:
-                with open(self.errors, "a") as f:
+                with open(self.errors, "a", opener=open_nofollow) as f:
                     f.write(f"--- {row['episode_id']} ({row['scene_id']})\n{error}\n")
             except OSError as e:
                 raise WriteFailed(self.errors, e) from None
         try:
-            with open(self.path, "a+b") as f:
+            with open(self.path, "a+b", opener=open_nofollow) as f:
                 if f.tell() > 0:  # a line cut by a crash must not swallow the next one
                     f.seek(-1, os.SEEK_END)
                     if f.read(1) != b"\n":
@@ -407,25 +405,42 @@ class ResultsLog:
                 which is the episode's cannot be told.
         """
         found = LogRead(self.path)
-        if not self.path.exists():
-            return found
         first_line: dict[int, int] = {}
-        with open(self.path, "rb") as f:
-            for number, line in _lines(f):
-                if line is not None and not line.strip():
-                    continue  # a blank line is no row, and harmless
-                row, problem = _parse_line(line)
-                problem = problem or row_problem(row, episodes)
-                if problem:
-                    found.bad_lines.append((number, problem))
-                    continue
-                if row["index"] in first_line:
-                    raise InputError(self.path, f"lines {first_line[row['index']]} and {number} both hold episode "
-                                     f"{row['episode_id']} (index {row['index']}): the log was written twice or "
-                                     "edited", fix="start the run again with another --out")
-                first_line[row["index"]] = number
-                found.rows.append(row)
+        for number, line in self.lines():
+            if line is not None and not line.strip():
+                continue  # a blank line is no row, and harmless
+            row, problem = parse_line(line)
+            problem = problem or row_problem(row, episodes)
+            if problem:
+                found.bad_lines.append((number, problem))
+                continue
+            if row["index"] in first_line:
+                raise InputError(self.path, f"lines {first_line[row['index']]} and {number} both hold episode "
+                                 f"{row['episode_id']} (index {row['index']}): the log was written twice or "
+                                 "edited", fix="start the run again with another --out")
+            first_line[row["index"]] = number
+            found.rows.append(row)
         return found
+
+    def lines(self) -> Iterator[tuple[int, bytes | None]]:
+        """(number from 1, line) of the log (none if there is no log); a line over MAX_LINE_BYTES
+        comes as None.
+
+        Raises:
+            InputError: the log is a link, not a regular file, or over MAX_RESULTS_BYTES.
+        """
+        try:
+            f = open(self.path, "rb", opener=open_nofollow)
+        except FileNotFoundError:
+            return
+        with f:
+            info = os.fstat(f.fileno())
+            if not stat.S_ISREG(info.st_mode):
+                raise InputError(self.path, "is not a regular file", fix="start the run again with another --out")
+            if info.st_size > MAX_RESULTS_BYTES:
+                raise InputError(self.path, f"is larger than {MAX_RESULTS_BYTES // 2**20} MiB, more than any "
+                                 "episode file's run logs", fix="start the run again with another --out")
+            yield from _lines(f)
 
     def rows(self, episodes: Mapping[int, Episode] | None = None) -> list[dict[str, Any]]:
         """The valid rows, one per episode (see ``read``)."""
@@ -446,8 +461,9 @@ def write_tables(out_dir: Path, episodes: pd.DataFrame, timing: pd.DataFrame, su
 
 def _read_table(run_dir: Path, name: str, needed: tuple[str, ...]) -> pd.DataFrame:
     path = _run_file(run_dir, name)
+    data = io.BytesIO(read_capped(path, follow=False))
     try:
-        df = pd.read_csv(path, dtype={"episode_id": str, "scene_id": str, "agent": str, "failure": str})
+        df = pd.read_csv(data, dtype={"episode_id": str, "scene_id": str, "agent": str, "failure": str})
     except (ValueError, OSError) as e:  # pandas' parser and empty-file errors are ValueErrors
         raise InputError(path, f"unreadable table ({e})", fix=RERUN) from None
     if "failure" in df:  # a success's empty cell, which pandas reads as missing

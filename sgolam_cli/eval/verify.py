@@ -20,7 +20,6 @@ actions itself) is in the README's "Trust" section.
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -29,10 +28,11 @@ import numpy as np
 import pandas as pd
 
 from sgolam_cli.errors import InputError
+from sgolam_cli.user_files import refuse_link
 from sgolam_cli.eval.replay import ReplayAgent, decode_actions, run_episode_set, stored_seen
 from sgolam_cli.eval.reports import outcome_row, run_tables
 from sgolam_cli.eval.run_folder import (EPISODE_COLUMNS, EPISODES_FILE, RESULTS_FILE, SUMMARY_COLUMNS, SUMMARY_FILE,
-                                        read_episodes, read_meta, read_summary, run_track)
+                                        ResultsLog, parse_line, read_episodes, read_meta, read_summary, run_track)
 from sgolam_cli.eval.run_schema import row_problem
 from sgolam_cli.eval.runner import EpisodeRunner, RunSpec
 from sgolam_cli.eval.scheduler import scene_order
@@ -85,16 +85,18 @@ def verify_run(run_dir: Path, episodes: Path | None = None, root: Path | None = 
 
 def _stored_lines(run_dir: Path, episode_set: EpisodeSet, result: Verification) -> list[StoredLine]:
     """Every line of results.jsonl that names an episode of the run; the others are reported."""
-    path = run_dir / RESULTS_FILE
-    if not path.is_file():
+    log = ResultsLog(run_dir)
+    refuse_link(log.path)
+    if not log.path.is_file():
         raise InputError(run_dir, f"not a run folder (no {RESULTS_FILE})", fix="give a folder written by `sgolam eval`")
     episodes = dict(enumerate(episode_set.episodes))
     lines, seen = [], set()
-    for number, text in enumerate(path.read_text(errors="replace").splitlines(), 1):
+    for number, text in log.lines():
         where = f"{RESULTS_FILE} line {number}"
-        try:
-            row = json.loads(text)
-        except (ValueError, RecursionError):  # a cut line, or one nested to break the parser
+        if text is not None and not text.strip():
+            continue  # a blank line is no row, as eval reads it
+        row, problem = parse_line(text)
+        if problem:  # a cut line, one too long or nested to break the parser
             result.notes.append(f"{where} is not a whole line (cut by a killed run?): skipped, as eval skips it")
             continue
         problem = row_problem(row, episodes)

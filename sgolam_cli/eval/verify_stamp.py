@@ -14,14 +14,22 @@ from datetime import datetime, timezone
 from pathlib import Path
 
 from sgolam_cli import __version__
+from sgolam_cli.errors import InputError
 from sgolam_cli.eval.run_folder import EPISODES_FILE, RESULTS_FILE, RUN_FILE, SUMMARY_FILE, write_file
+from sgolam_cli.user_files import open_nofollow, read_capped
 
 VERIFIED_FILE = "verified.json"
+STAMP_BYTES = 2**16  # a stamp is four hashes and a date
 STAMPED = (RUN_FILE, RESULTS_FILE, EPISODES_FILE, SUMMARY_FILE)  # what verify checks and the leaderboard reads
 
 
 def _sha256(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
+    """The file's hash, read in blocks and never through a link (a run folder is someone's data)."""
+    digest = hashlib.sha256()
+    with open(path, "rb", opener=open_nofollow) as f:
+        while block := f.read(2**20):
+            digest.update(block)
+    return digest.hexdigest()
 
 
 def write_stamp(run_dir: Path, episodes: int) -> None:
@@ -38,7 +46,7 @@ def remove_stamp(run_dir: Path) -> None:
 def is_verified(run_dir: Path) -> bool:
     """Whether `sgolam verify` passed on a run's files as they are now (its stamp's hashes match)."""
     try:
-        stamp = json.loads((Path(run_dir) / VERIFIED_FILE).read_text())
+        stamp = json.loads(read_capped(Path(run_dir) / VERIFIED_FILE, STAMP_BYTES, follow=False))
         return all(stamp["sha256"][name] == _sha256(Path(run_dir) / name) for name in STAMPED)
-    except (OSError, ValueError, KeyError, TypeError):
+    except (OSError, ValueError, KeyError, TypeError, InputError):
         return False

@@ -13,7 +13,7 @@ import pandas as pd
 import pytest
 
 from sgolam_cli.errors import InputError
-from sgolam_cli.eval import run_folder
+from sgolam_cli.eval import run_files, run_folder
 from sgolam_cli.eval.evaluate import EvalRequest, execute, prepare
 from sgolam_cli.eval.run_folder import RunLock, episode_file, topdown_name, video_name
 from tests.eval.helpers import sgolam_main as sgolam
@@ -85,7 +85,7 @@ def test_the_lock_is_the_systems_and_goes_with_its_holder(tmp_path):
 
 
 class FullDisk:
-    """run_folder's open(): a file opened for writing (whose name ends in `only`) takes `after`
+    """run_folder's and run_files' open(): a file opened for writing (whose name ends in `only`) takes `after`
     writes, then fails with ENOSPC, having written half the bytes, as a full disk does."""
 
     def __init__(self, after: int, only: str = ""):
@@ -126,7 +126,9 @@ def test_a_full_disk_stops_the_run_with_one_line_and_resume_finishes_it(world, t
                                                                          kept):
     req = request(world, tmp_path / "run", workers=1)
     run = prepare(req)
-    monkeypatch.setattr(run_folder, "open", FullDisk(after, only), raising=False)
+    disk = FullDisk(after, only)  # one disk for both modules' writes
+    for module in (run_folder, run_files):
+        monkeypatch.setattr(module, "open", disk, raising=False)
     with pytest.raises(InputError) as e:
         execute(run)
     assert "cannot be written (No space left on device): the run stopped" in str(e.value)
