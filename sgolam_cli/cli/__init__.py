@@ -16,6 +16,7 @@ import typer
 from sgolam_cli.cli import bench, episodes, runs, scenes
 from sgolam_cli.cli.exit_codes import BAD_INPUT, DONE, FAULT, HUNG_UP, INTERRUPTED, TERMINATED
 from sgolam_cli.errors import InputError, SgolamError
+from sgolam_cli.shown_text import one_line
 
 app = typer.Typer(help="MultiON evaluation in MuJoCo-rendered houses, with the SGoLAM agent.\n\n"
                   "Example: sgolam eval episodes/minival.json --agent oracle --out runs/oracle",
@@ -62,11 +63,11 @@ def main() -> None:
         # without standalone mode, typer.Exit(n) comes back as n; the name is the command's however
         # it was started (python -m sgolam_cli.cli, say), for usage lines and help hints
         code = app(standalone_mode=False, prog_name="sgolam")
-    except InputError as e:
-        print(f"error: {e}", file=sys.stderr)
+    except InputError as e:  # one line, whatever names it holds (a path with a newline, say)
+        print(f"error: {one_line(e)}", file=sys.stderr)
         sys.exit(BAD_INPUT)
     except SgolamError as e:
-        print(f"error: {e}", file=sys.stderr)
+        print(f"error: {one_line(e)}", file=sys.stderr)
         sys.exit(FAULT)
     except typer.Exit as e:
         sys.exit(e.exit_code)

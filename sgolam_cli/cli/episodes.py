@@ -22,7 +22,7 @@ def episodes_generate(
     split: str = typer.Option(..., "--split", help="The scenes split to draw from."),
     goals: int = typer.Option(..., "--goals", min=1, max=5, help="Goals per episode (k of k-ON, 1 to 5)."),
     count: int = typer.Option(..., "--count", min=1, max=MAX_EPISODES, help="Number of episodes."),
-    seed: int = typer.Option(0, "--seed", help="Seed of the set; episode i gets its own seed from it."),
+    seed: int = typer.Option(0, "--seed", min=0, help="Seed of the set; episode i gets its own seed from it."),
     out_path: Path = typer.Option(..., "--out", help="Episode file (.json or .json.gz)."),
     prefix: str = typer.Option(None, "--prefix", help="Episode id prefix (default: the split)."),
     distractors: int = typer.Option(0, "--distractors", min=0, max=7,

@@ -20,7 +20,7 @@ app = typer.Typer(help="Make, import and look at scenes.\n\n"
 def scenes_generate(
     split: str = typer.Option(..., "--split", help="train, val, test or minival."),
     count: int = typer.Option(..., "--count", min=1, max=MAX_SCENES, help="How many houses."),
-    seed: int = typer.Option(0, "--seed", help="Seed of the split; house i gets its own seed from it."),
+    seed: int = typer.Option(0, "--seed", min=0, help="Seed of the split; house i gets its own seed from it."),
     first: int = typer.Option(0, "--first", min=0, help="Index of the first house (house_<index>)."),
     max_footprint: float = typer.Option(320.0, "--max-footprint", min=60, max=320,
                                         help="Largest footprint drawn [m^2]; small values give small houses."),

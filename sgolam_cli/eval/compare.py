@@ -14,7 +14,7 @@ A run whose agent took the task's ground truth is said to be privileged, in both
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -25,6 +25,7 @@ from sgolam_cli.errors import InputError
 from sgolam_cli.eval.bounds import MAX_RESAMPLES
 from sgolam_cli.eval.leaderboard import PRIVILEGED_NOTE
 from sgolam_cli.eval.run_folder import is_privileged_run, read_episodes, read_meta, recorded_track
+from sgolam_cli.shown_text import markdown_code, markdown_literal, one_line
 from sgolam_cli.task.tracks import rule_differences
 from sgolam_cli.task.metrics import METRIC_NAMES, METRICS, metric_key
 
@@ -305,20 +306,21 @@ def _groups(c: Comparison) -> tuple[Group, ...]:
     return (c.overall, *c.per_k)
 
 
-def _agent(name: str, privileged: bool) -> str:
-    return f"{name}, privileged" if privileged else name
+def _agent(name: str, privileged: bool, show: Callable[[object], str] = one_line) -> str:
+    """An agent's name as ``show`` writes users' text (``shown_text``), marked when privileged."""
+    return f"{show(name)}, privileged" if privileged else show(name)
 
 
-def _notes(c: Comparison) -> list[str]:
+def _notes(c: Comparison, show: Callable[[object], str] = one_line) -> list[str]:
     """A note when the runs' tracks differ, when either run is privileged, and when the new
-    run's episodes are in another file."""
-    notes = [f"note: the tracks differ: {'; '.join(c.track_change)}"] if c.track_change else []
+    run's episodes are in another file (names from run.json as ``show`` writes them)."""
+    notes = [f"note: the tracks differ: {show('; '.join(c.track_change))}"] if c.track_change else []
     runs = [run for run, privileged in (("base", c.base_privileged), ("new", c.new_privileged)) if privileged]
     if runs:
         notes.append(f"note: the {' and the '.join(runs)} run{'s are' if len(runs) > 1 else ' is'} privileged: "
                      f"{PRIVILEGED_NOTE}")
     if c.new_episodes_file:
-        notes.append(f"note: the new run's episodes are those of {c.new_episodes_file}: the same ids and seeds "
+        notes.append(f"note: the new run's episodes are those of {show(c.new_episodes_file)}: the same ids and seeds "
                      "on other scenes")
     return notes
 
@@ -326,9 +328,9 @@ def _notes(c: Comparison) -> list[str]:
 def render_text(c: Comparison) -> str:
     """The report for a terminal or a CI log."""
     lines = [
-        f"base  {c.base_dir}  ({_agent(c.base_agent, c.base_privileged)})",
-        f"new   {c.new_dir}  ({_agent(c.new_agent, c.new_privileged)})",
-        f"{c.overall.episodes} episodes matched by episode_id, episode file {c.episodes_file} "
+        f"base  {one_line(c.base_dir)}  ({_agent(c.base_agent, c.base_privileged)})",
+        f"new   {one_line(c.new_dir)}  ({_agent(c.new_agent, c.new_privileged)})",
+        f"{c.overall.episodes} episodes matched by episode_id, episode file {one_line(c.episodes_file)} "
         f"(sha256 {c.episodes_sha256[:12]})",
         f"{LEVEL:.0%} CI: paired bootstrap over episodes, {c.resamples} resamples, seed {c.seed}",
         *_notes(c),
@@ -349,11 +351,12 @@ def render_markdown(c: Comparison) -> str:
     """The report as a pull-request comment: a heading line, a table, the flips and the verdict."""
     verdict = verdict_lines(c)
     lines = [
-        f"**sgolam compare** `{c.base_dir}` ({_agent(c.base_agent, c.base_privileged)}) -> "
-        f"`{c.new_dir}` ({_agent(c.new_agent, c.new_privileged)}): "
-        f"{c.overall.episodes} episodes of `{c.episodes_file}` matched by id",
+        f"**sgolam compare** {markdown_code(c.base_dir)} "
+        f"({_agent(c.base_agent, c.base_privileged, markdown_literal)}) -> {markdown_code(c.new_dir)} "
+        f"({_agent(c.new_agent, c.new_privileged, markdown_literal)}): "
+        f"{c.overall.episodes} episodes of {markdown_code(c.episodes_file)} matched by id",
         "",
-        *(line for note in _notes(c) for line in (f"- {note}", "")),
+        *(line for note in _notes(c, markdown_literal) for line in (f"- {note}", "")),
         f"| k | Episodes | Metric | Base | New | Diff (new - base) | {LEVEL:.0%} CI |",
         "| --- | ---: | --- | ---: | ---: | ---: | --- |",
     ]

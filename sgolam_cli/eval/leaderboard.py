@@ -19,6 +19,7 @@ from sgolam_cli.errors import InputError
 from sgolam_cli.eval.run_folder import (ci_column, failure_column, is_privileged_run, read_meta, read_summary,
                                         recorded_track)
 from sgolam_cli.eval.verify_stamp import is_verified
+from sgolam_cli.shown_text import markdown_literal, one_line
 from sgolam_cli.task.failures import FAILURE_REASONS
 from sgolam_cli.task.metrics import CHALLENGE_ORDER, METRIC_NAMES, metric_key
 
@@ -47,7 +48,8 @@ def leaderboard_table(run_dirs: list[Path], sort: str = "ppl", failures: bool = 
     df = pd.concat([read_run(Path(d)) for d in run_dirs], ignore_index=True)
     df = df.sort_values(["track", "num_goals", sort], ascending=[True, True, False], kind="stable")
     agents = df["agent"].where(~df["privileged"], df["agent"] + " (privileged)")
-    table = pd.DataFrame({"Run": df["run"], "Track": df["track"], "Agent": agents,
+    table = pd.DataFrame({"Run": df["run"].map(one_line), "Track": df["track"].map(one_line),
+                          "Agent": agents.map(one_line),
                           "k": df["num_goals"].map(lambda k: f"{k}-ON"),
                           "Episodes": df["episodes"]})
     for m in CHALLENGE_ORDER:
@@ -69,7 +71,7 @@ def leaderboard(run_dirs: list[Path], sort: str = "ppl", fmt: str = "text", fail
     if fmt == "markdown":
         head = "| " + " | ".join(table.columns) + " |"
         rule = "| " + " | ".join("---" for _ in table.columns) + " |"
-        body = ["| " + " | ".join(str(v) for v in row) + " |" for row in table.itertuples(index=False)]
+        body = ["| " + " | ".join(map(markdown_literal, row)) + " |" for row in table.itertuples(index=False)]
         text = "\n".join([head, rule, *body])
     else:
         text = table.to_string(index=False)

@@ -23,6 +23,7 @@ from matplotlib.ticker import MaxNLocator
 
 from sgolam_cli.eval.report_data import HOUSE_AREA, SUCCESS, ReportRun
 from sgolam_cli.eval.reports import mean_ci
+from sgolam_cli.shown_text import plot_text
 from sgolam_cli.task.metrics import METRIC_NAMES
 
 DIFFICULTY = (  # column, axis label
@@ -64,14 +65,14 @@ def failure_bars(runs: list[ReportRun], source: str) -> bytes:
         height = 0.8 / len(runs)
         y = np.arange(len(counts))
         for i, label in enumerate(counts.columns):
-            bars = ax.barh(y + (i - (len(runs) - 1) / 2) * height, counts[label], height, label=label)
+            bars = ax.barh(y + (i - (len(runs) - 1) / 2) * height, counts[label], height, label=plot_text(label))
             ax.bar_label(bars, padding=2, fontsize=8)
-        ax.set_yticks(y, [reason.replace("_", " ") for reason in counts.index])
+        ax.set_yticks(y, [plot_text(reason).replace("_", " ") for reason in counts.index])
         ax.invert_yaxis()
         ax.set_xlabel("episodes")
         ax.xaxis.set_major_locator(MaxNLocator(integer=True))
         fig.legend(loc="outside lower center", ncols=min(len(runs), 3), fontsize=8)
-    ax.set_title(f"why episodes failed (from {source})", fontsize=10)
+    ax.set_title(f"why episodes failed (from {plot_text(source)})", fontsize=10)
     return png(fig)
 
 
@@ -118,7 +119,7 @@ def difficulty_plots(runs: list[ReportRun]) -> bytes:
                 mx, my, ci = binned_means(x[keep], run.episodes[metric].to_numpy(float)[keep], edges)
                 # the metrics are fractions: an interval is cut to [0, 1]
                 below, above = my - np.maximum(my - ci, 0.0), np.minimum(my + ci, 1.0) - my
-                ax.errorbar(mx, my, yerr=[below, above], marker="o", capsize=3, label=run.label)
+                ax.errorbar(mx, my, yerr=[below, above], marker="o", capsize=3, label=plot_text(run.label))
     drawn = next((ax for ax in axes.flat if ax.lines), None)
     if drawn is not None:
         fig.legend(*drawn.get_legend_handles_labels(), loc="outside lower center", ncols=min(len(runs), 3), fontsize=8)

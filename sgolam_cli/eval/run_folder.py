@@ -83,6 +83,7 @@ def failure_column(reason: str) -> str:
 
 SUMMARY_MEANS = ("num_goals", "episodes", *METRICS, *map(ci_column, METRICS))
 SUMMARY_COLUMNS = (*SUMMARY_MEANS, *(f"ended_{r}" for r in END_REASONS), *map(failure_column, FAILURE_REASONS))
+TEXT_COLUMNS = ("episode_id", "scene_id", "agent", "end_reason", "failure")
 EPISODE_KEY_COLUMNS = ("episode_id", "num_goals", *METRICS)  # what a comparison of runs needs
 RERUN = "re-run `sgolam eval` with this version"
 
@@ -471,9 +472,9 @@ def _read_table(run_dir: Path, name: str, needed: tuple[str, ...]) -> pd.DataFra
     missing = [c for c in needed if c not in df.columns]
     if missing:
         raise InputError(path, f"missing columns {', '.join(missing)} (written by an older sgolam?)", fix=RERUN)
-    for col in needed:
-        if col in ("episode_id", "scene_id", "agent"):
-            continue
+    numeric = [c for c in dict.fromkeys((*needed, *EPISODE_COLUMNS, *SUMMARY_COLUMNS))
+               if c in df.columns and c not in TEXT_COLUMNS]  # every number the commands read, not only the needed
+    for col in numeric:
         values = pd.to_numeric(df[col], errors="coerce")
         bad = values.isna() | (~values.between(0, 1) if col in METRICS else False)  # metrics are fractions
         if bad.any():

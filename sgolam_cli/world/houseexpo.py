@@ -31,6 +31,9 @@ SIMPLIFY = 0.01  # [m]: removes the 1 cm staircase of the contour, far below the
 MIN_ROOM_AREA = 1.0  # smaller room pieces are slivers of a box beyond a wall [m^2]
 SLIVER = 0.05  # half the width of the thinnest room part kept [m]
 MAIN_SHARE = 0.8  # a repaired contour must keep this share of its area in one piece
+# Rooms are cut pair by pair (quadratic: 100 boxes take about a second); HouseExpo's plans hold
+# a few to a few dozen rooms.
+MAX_BOXES = 100
 
 # HouseExpo (SUNCG) room names onto ours; anything else is "other".
 _ROOM_TYPE = {
@@ -147,6 +150,9 @@ def _boxes(path: Path, data: dict) -> list[tuple[str, Polygon]]:
                                  f"{entry!r}", field=f"room_category.{name}[{k}]")
             x1, y1, x2, y2 = xy
             boxes.append((room_type, box(min(x1, x2), min(y1, y2), max(x1, x2), max(y1, y2))))
+    if len(boxes) > MAX_BOXES:
+        raise InputError(path, f"{len(boxes)} room boxes, more than {MAX_BOXES}", field="room_category",
+                         fix=f"a house plan has at most {MAX_BOXES} rooms; split the plan")
     return boxes
 
 
@@ -172,7 +178,9 @@ def _rooms(floor: Polygon, boxes: list[tuple[str, Polygon]]) -> list[Room]:
         ranked = nested + sorted((k for k in holders if k not in nested),
                                  key=lambda k: (-border[k], boxes[k][1].area))
         shares = [(piece, ranked)]
-        if not nested and len(ranked) > 1 and border[ranked[1]] > border[ranked[0]] / 2:
+        # (a piece can join two boxes that do not meet, through a third: they have no overlap to cut at)
+        if not nested and len(ranked) > 1 and border[ranked[1]] > border[ranked[0]] / 2 \
+                and boxes[ranked[0]][1].intersects(boxes[ranked[1]][1]):
             first, second = _split_between(piece, boxes[ranked[0]][1], boxes[ranked[1]][1])
             shares = [(first, ranked), (second, [ranked[1], ranked[0], *ranked[2:]])]
         for part, order in shares:

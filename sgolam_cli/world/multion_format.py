@@ -237,7 +237,7 @@ class _MultiONReader:
         if not isinstance(obj, dict):
             raise self.fail(fld, "expected an object with object_category and position")
         name = obj.get("object_category")
-        if name not in FROM_MULTION and name not in CATEGORY_IDS:
+        if not isinstance(name, str) or name not in FROM_MULTION and name not in CATEGORY_IDS:
             raise self.fail(f"{fld}.object_category", f"unknown category {name!r:.40}",
                             fix="use one of " + ", ".join(MULTION_CATEGORY_IDS))
         x, y, _ = from_habitat_position(self.vector(obj, "position", fld, 3))

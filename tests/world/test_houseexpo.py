@@ -165,6 +165,8 @@ def test_repaired_contour_says_so(tmp_path):
      r"room_category\.Bedroom\[0\]", "box"),
     ({"verts": [[0, 0], [4, 0], [4, 4]], "room_category": {"Bedroom": [0, 0, 1, 1]}},
      r"room_category\.Bedroom\[0\]", "box"),
+    ({"verts": [[0, 0], [4, 0], [4, 4]], "room_category": {"Bedroom": [[0, 0, 1, 1]] * 101}},
+     "room_category", "101 room boxes, more than 100"),  # cut pair by pair: refused before the cost
 ])
 def test_bad_files_name_the_file_and_field(tmp_path, plan, fld, problem):
     path = write(tmp_path, plan)
@@ -182,6 +184,17 @@ def test_unreadable_files_are_input_errors(tmp_path, content, problem):
         import_houseexpo(write(tmp_path, content), "bad", None)
     with pytest.raises(InputError, match="file not found"):
         import_houseexpo(tmp_path / "missing.json", "bad", None)
+
+
+def test_a_piece_joining_boxes_that_do_not_meet_imports(tmp_path):
+    """Floor shared by boxes a and b, which do not overlap, through others: no overlap of theirs to
+    split at (it was a GEOSException, from a cut line at NaN)."""
+    boxes = [[23.816, 1.418, 28.193, 4.335], [24.846, 1.022, 28.26, 5.688], [19.84, 0.827, 24.06, 2.93],
+             [22.597, 0.539, 27.388, 2.556], [21.334, 2.922, 24.557, 6.898]]
+    plan = {"id": "t", "verts": [[0, 0], [45, 0], [45, 45], [0, 45]], "room_category": {"bedroom": boxes}}
+    layout = import_houseexpo(write(tmp_path, plan), "t", None)
+    rooms = [Polygon(r.polygon) for r in layout.rooms]
+    assert rooms and all(a.intersection(b).area < 1e-6 for a, b in itertools.combinations(rooms, 2))
 
 
 @pytest.mark.parametrize("seed", [1, 13])
