@@ -67,3 +67,18 @@ def test_other_counts_are_refused_as_usage_errors(monkeypatch, capsys, args, sai
 def test_compare_bounds_its_resamples_itself():
     with pytest.raises(InputError, match="--resamples: 1000000000 is outside 1-1000000"):
         compare_runs(Path("a"), Path("b"), resamples=10**9)
+
+
+def test_a_scene_too_large_to_draw_is_refused_before_its_picture_is_allocated(tmp_path, monkeypatch, capsys):
+    """A layout of a 2 km square (a file of a few hundred bytes) at 40 px/m would be 6,400 Mpx."""
+    from sgolam_cli.world.layout import Layout, Room, rectangle
+    from sgolam_cli.world.scene_store import save_scene
+
+    square = Layout(id="huge", boundary=rectangle(0, 0, 2000, 2000), rooms=(Room("hallway", rectangle(0, 0, 2000, 2000)),))
+    save_scene(square, tmp_path / "scenes", "t/huge")
+    code, err = sgolam(monkeypatch, capsys, "scenes", "show", "t/huge", "--root", str(tmp_path / "scenes"),
+                       "--out", str(tmp_path / "huge.png"))
+    assert code == 2 and err.count("\n") == 1, err
+    assert "t/huge: a picture of its 2000 x 2000 m at 40 px/m would be" in err and "over 64 Mpx" in err
+    assert "or draw it at 3.9 px/m or less)" in err
+    assert not (tmp_path / "huge.png").exists()

@@ -93,9 +93,10 @@ def scenes_show(
     from sgolam_cli.world.episode_generator import episode_leg_paths
     from sgolam_cli.world.navigation import NavigationMap
     from sgolam_cli.world.scene_store import load_layout
-    from sgolam_cli.eval.topdown import draw_episode, draw_layout, legend
+    from sgolam_cli.eval.topdown import draw_episode, draw_layout, legend, picture_size
 
     layout = load_layout(root, scene_id)
+    picture_size(layout.bounds(), scale, scene_id)  # before the navigation of a scene too large to draw
     nav = NavigationMap(layout.free_floor())
     canvas = draw_layout(layout, nav.region, scale)
     lines = [f"{scene_id}  {nav.area:.0f} m^2 navigable  {len(layout.rooms)} rooms"]

@@ -14,6 +14,7 @@ import cv2
 import numpy as np
 from shapely.geometry import Polygon
 
+from sgolam_cli.errors import InputError
 from sgolam_cli.world.episodes import Episode
 from sgolam_cli.world.layout import Layout
 
@@ -27,16 +28,37 @@ GOAL_BGR = {"red": (0, 0, 230), "green": (0, 200, 0), "blue": (230, 0, 0), "cyan
             "magenta": (220, 0, 220), "yellow": (0, 220, 240), "black": (20, 20, 20),
             "white": (255, 255, 255)}
 LEG_BGR = (70, 70, 70)  # the dashed shortest paths of the legs, dark beside the blue trajectory
+# A picture is at most 64 Mpx (192 MB of BGR, and as much again for a fill's mask): a 40 x 40 m
+# house at 200 px/m is 64 Mpx; a layout of a 2 km square at 40 px/m would be 6,400 Mpx.
+MAX_PICTURE_PIXELS = 64 * 10**6
+MARGIN_M = 0.5  # [m] of white around the scene
+
+
+def picture_size(bounds: tuple[float, float, float, float], scale: float, source: str = "scene") -> tuple[int, int]:
+    """(width, height) [px] of a picture of ``bounds`` at ``scale`` px/m.
+
+    Raises:
+        InputError: the picture would be over MAX_PICTURE_PIXELS.
+    """
+    x0, y0, x1, y1 = bounds
+    w = int(math.ceil((x1 - x0 + 2 * MARGIN_M) * scale))
+    h = int(math.ceil((y1 - y0 + 2 * MARGIN_M) * scale))
+    if w * h > MAX_PICTURE_PIXELS:
+        most = math.sqrt(MAX_PICTURE_PIXELS / ((x1 - x0 + 2 * MARGIN_M) * (y1 - y0 + 2 * MARGIN_M)))
+        raise InputError(source, f"a picture of its {x1 - x0:.0f} x {y1 - y0:.0f} m at {scale:g} px/m would be "
+                         f"{w} x {h} px, over {MAX_PICTURE_PIXELS // 10**6} Mpx",
+                         fix=f"check the layout's size (a house is tens of metres across), or draw it at "
+                             f"{math.floor(most * 10) / 10:g} px/m or less")
+    return w, h
 
 
 class Canvas:
     """An image of a rectangle of the world at a fixed scale [px / m]."""
 
-    def __init__(self, bounds: tuple[float, float, float, float], scale: float = 40.0, margin: float = 0.5):
+    def __init__(self, bounds: tuple[float, float, float, float], scale: float = 40.0, source: str = "scene"):
         x0, y0, x1, y1 = bounds
-        self.x0, self.y1, self.scale = x0 - margin, y1 + margin, scale
-        w = int(math.ceil((x1 - x0 + 2 * margin) * scale))
-        h = int(math.ceil((y1 - y0 + 2 * margin) * scale))
+        self.x0, self.y1, self.scale = x0 - MARGIN_M, y1 + MARGIN_M, scale
+        w, h = picture_size(bounds, scale, source)
         self.image = np.full((h, w, 3), 255, np.uint8)
 
     def px(self, pts) -> np.ndarray:
@@ -114,7 +136,7 @@ def dash_segments(pts: np.ndarray, dash: float, gap: float) -> list[tuple[np.nda
 def draw_layout(layout: Layout, navigable=None, scale: float = 40.0) -> Canvas:
     """Rooms (tinted, labelled), navigable area (hatched green), walls and furniture (dark: the
     parts that block the agent, so a rug or a picture above its head is not drawn)."""
-    canvas = Canvas(layout.bounds(), scale)
+    canvas = Canvas(layout.bounds(), scale, layout.id)
     for room in layout.rooms:
         canvas.fill(Polygon(room.polygon).intersection(layout.floor()), ROOM_TINTS.get(room.type, (230,) * 3))
     if navigable is not None:
