@@ -315,7 +315,19 @@ class NavigationMap:
             return False
         if ei.dtype != np.int64 or ej.dtype != np.int64 or ei.ndim != 1 or ei.shape != ej.shape:
             return False
-        return bool(len(ei) == 0 or (ei.min() >= 0 and ej.max() < len(nodes) and (ei < ej).all()))
+        if len(ei) and not (ei.min() >= 0 and ej.max() < len(nodes) and (ei < ej).all()):
+            return False
+        return self._are_visibility_edges(ei, ej)
+
+    def _are_visibility_edges(self, ei: np.ndarray, ej: np.ndarray) -> bool:
+        """Whether every edge is one the build would make (each pair once, tangent at both ends,
+        inside the region): a forged edge through a wall would shorten geodesics. An entry
+        missing edges is not caught here (it lengthens them; the episode checks see that)."""
+        if len(np.unique(ei * len(self.nodes) + ej)) != len(ei):
+            return False
+        n, prev, nxt = self.nodes, self.node_prev, self.node_next
+        tangent = _tangent_at(n[ei], prev[ei], nxt[ei], n[ej]) & _tangent_at(n[ej], prev[ej], nxt[ej], n[ei])
+        return bool(tangent.all() and self.covers_segments(n[ei], n[ej]).all())
 
     def _static_edges(self) -> tuple[np.ndarray, np.ndarray]:
         n, prev, nxt = self.nodes, self.node_prev, self.node_next

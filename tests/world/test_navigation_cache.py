@@ -91,6 +91,21 @@ def test_entry_of_other_nodes_or_bad_indices_is_a_miss(house, two_rooms, tmp_pat
         assert len(builds) == 2
 
 
+def test_an_entry_with_an_edge_through_a_wall_is_a_miss(house, tmp_path, builds):
+    """Forged edges would shorten geodesics: every cached edge must be one the build makes."""
+    cache = ArrayCache(tmp_path)
+    fresh = NavigationMap(house.free_floor(), cache=NO_CACHE)
+    made = set(zip(fresh.edge_i.tolist(), fresh.edge_j.tolist()))
+    extra = next((i, j) for i in range(len(fresh.nodes)) for j in range(i + 1, len(fresh.nodes)) if (i, j) not in made)
+    cache.put(fresh.graph_key(), {"nodes": fresh.nodes, "edge_i": np.append(fresh.edge_i, extra[0]),
+                                  "edge_j": np.append(fresh.edge_j, extra[1])})
+    builds.clear()
+    nav = NavigationMap(house.free_floor(), cache=cache)
+    points = _points(nav)
+    assert _geodesics(nav, points) == _geodesics(fresh, points)
+    assert len(builds) == 1  # the forged entry was not used: the graph was built again
+
+
 def test_switched_off_writes_nothing(house, tmp_path, monkeypatch):
     monkeypatch.setenv("SGOLAM_CACHE_DIR", str(tmp_path))
     monkeypatch.setenv("SGOLAM_NO_CACHE", "1")
