@@ -3,6 +3,7 @@ Gymnasium-style policy given as ``gym:package.module:policy``."""
 
 from __future__ import annotations
 
+import hashlib
 import importlib
 import os
 import sys
@@ -10,7 +11,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 from sgolam_cli.errors import InputError
-from sgolam_cli.user_files import MAX_CONFIG_BYTES, read_text_capped
+from sgolam_cli.user_files import MAX_CONFIG_BYTES, read_capped, read_text_capped
 
 
 def _random(config: Path | None) -> Any:
@@ -110,6 +111,47 @@ def load_agent(spec: str, config: Path | None = None) -> Any:
             raise InputError("--agent", f"{spec} has no {method}() method",
                              fix="implement reset(task_info) and act(observations) -> action")
     return agent
+
+
+MAX_CODE_FILES = 10_000  # Python files of a plug-in's package, hashed for run.json
+MAX_CODE_BYTES = 256 * 2**20
+
+
+def plugin_code(spec: str) -> dict[str, Any] | None:
+    """What a plug-in's code is, for run.json: the sha256 of the Python source of its module's
+    top-level package (every .py file under it, by relative name) or of its one file, found
+    without importing anything; None for a built-in agent, {} for a module that is not found
+    from here (one of another interpreter's, ``--agent-python``).
+
+    Raises:
+        InputError: the package holds more than MAX_CODE_FILES files or MAX_CODE_BYTES.
+    """
+    if spec in BUILTIN or ":" not in spec:
+        return None
+    from importlib.machinery import PathFinder
+
+    module = spec[len(GYM_PREFIX):] if spec.startswith(GYM_PREFIX) else spec
+    top = module.partition(":")[0].split(".")[0]
+    found = PathFinder.find_spec(top, [os.getcwd(), *sys.path])
+    if found is None:
+        return {}
+    if found.submodule_search_locations:
+        folders = [Path(p) for p in found.submodule_search_locations]
+        files = sorted((f.relative_to(folder).as_posix(), f) for folder in folders for f in folder.rglob("*.py")
+                       if "__pycache__" not in f.parts)
+        where = str(folders[0])
+    elif found.origin and found.has_location:
+        files, where = [(Path(found.origin).name, Path(found.origin))], found.origin
+    else:  # a module built into the interpreter: no file to hash
+        return {}
+    if len(files) > MAX_CODE_FILES or sum(f.stat().st_size for _, f in files) > MAX_CODE_BYTES:
+        raise InputError("--agent", f"{top}'s package holds more than {MAX_CODE_FILES} Python files or "
+                         f"{MAX_CODE_BYTES // 2**20} MiB", fix="put the agent in a package of its own")
+    digest = hashlib.sha256()
+    for name, f in files:
+        data = read_capped(f, MAX_CODE_BYTES)
+        digest.update(f"{name}\0{len(data)}\0".encode() + data)
+    return {"package": top, "path": where, "files": len(files), "sha256": digest.hexdigest()}
 
 
 def _import_attribute(spec: str) -> Any:

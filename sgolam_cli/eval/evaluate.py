@@ -26,7 +26,7 @@ from typing import Any
 
 import pandas as pd
 
-from sgolam_cli.agents.registry import config_text
+from sgolam_cli.agents.registry import config_text, plugin_code
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.agent_proxy import Isolation, check_agent
 from sgolam_cli.eval.backends import check_backend, run_all
@@ -43,6 +43,7 @@ from sgolam_cli.eval.selection import Selection
 from sgolam_cli.task.tracks import DEFAULT_TRACK, check_track_episodes, get_track
 from sgolam_cli.world.episode_checks import scene_problems
 from sgolam_cli.world.episodes import Episode, EpisodeSet, load_episodes
+from sgolam_cli.world.scene_store import scene_sha256
 
 # Legs to check (each ~30 ms of geodesics) beyond which the check runs on several processes: a
 # process costs about a second to start, so fewer legs are checked here.
@@ -91,11 +92,14 @@ def _git_commit() -> str:
 def run_metadata(req: EvalRequest, episode_set: EpisodeSet, selected: list[tuple[int, Episode]],
                  privileged: bool) -> dict[str, Any]:
     """What a run needs to be reproduced: versions, commit, inputs, the agent's effective config
-    (its file's text, else the built-in one it runs with) and its hash; and whether the agent
-    took the task's ground truth (privileged); and every rule of its track."""
+    (its file's text, else the built-in one it runs with) and its hash, a plug-in's code hash;
+    whether the agent took the task's ground truth (privileged); every rule of its track; and the
+    hash of each scene it runs on (``scene_store.scene_sha256``), which verify and resume check."""
     config = config_text(req.agent, req.agent_config)
+    scenes = sorted({ep.scene_id for _, ep in selected})
     return {
         "agent": req.agent,
+        "agent_code": plugin_code(req.agent),
         "track": get_track(req.track).describe(),
         "privileged": privileged,
         "agent_config": str(req.agent_config) if req.agent_config else None,
@@ -109,6 +113,7 @@ def run_metadata(req: EvalRequest, episode_set: EpisodeSet, selected: list[tuple
         "seeds": [e.seed for _, e in selected],
         "scenes_root": str(req.root),
         "scenes_root_resolved": str(Path(req.root).resolve()),
+        "scenes_sha256": {scene_id: scene_sha256(req.root, scene_id) for scene_id in scenes},
         "backend": req.backend,
         "pictures": {"topdown": req.topdown, "video": req.video},
         "versions": _versions(),

@@ -291,6 +291,13 @@ def is_privileged_run(meta: dict[str, Any]) -> bool:
 
 RESUME_KEYS = {"agent": "agent", "agent_config_sha256": "agent config", "episodes_sha256": "episode file",
                "selection": "episode selection", "scenes_root": "scenes folder"}
+# Recorded since this version: a run of an older sgolam that lacks one resumes as before.
+RESUME_KEYS_SINCE = {"agent_code": "plug-in code", "privileged": "privileged channel (--allow-privileged)"}
+
+
+def scene_changes(recorded: dict[str, str], now: dict[str, str]) -> list[str]:
+    """The scenes whose files differ from the hashes a run recorded (``scenes_sha256``)."""
+    return [scene_id for scene_id in sorted(recorded) if now.get(scene_id) != recorded[scene_id]]
 
 
 def check_resumable(out_dir: Path, meta: dict[str, Any]) -> None:
@@ -302,6 +309,12 @@ def check_resumable(out_dir: Path, meta: dict[str, Any]) -> None:
         old["agent_config_sha256"] = meta.get("agent_config_sha256")
     changed = [f"{label} ({old.get(key)!r:.40} -> {meta.get(key)!r:.40})"
                for key, label in RESUME_KEYS.items() if old.get(key) != meta.get(key)]
+    changed += [label for key, label in RESUME_KEYS_SINCE.items() if key in old and old[key] != meta.get(key)]
+    if isinstance(old.get("scenes_sha256"), dict):
+        scenes = scene_changes(old["scenes_sha256"], meta.get("scenes_sha256") or {})
+        if scenes:
+            changed.append(f"the files of scene{'s' if len(scenes) > 1 else ''} " + ", ".join(scenes[:5])
+                           + (f" and {len(scenes) - 5} more" if len(scenes) > 5 else ""))
     if recorded_track(old) != recorded_track(meta):
         changed.append(f"track ({recorded_track(old)['name']} -> {recorded_track(meta)['name']})")
     if changed:

@@ -124,6 +124,9 @@ META_FIELDS: dict[str, Check] = {
     "selection": (lambda v: isinstance(v, dict), "an object"),
     "seeds": (lambda v: isinstance(v, list) and all(map(_integer, v)), "a list of whole numbers"),
     "track": (lambda v: isinstance(v, dict) and isinstance(v.get("name"), str), "an object with a name"),
+    "scenes_sha256": (lambda v: isinstance(v, dict) and all(isinstance(k, str) and isinstance(h, str)
+                                                             for k, h in v.items()), "an object of scene id -> hash"),
+    "agent_code": (lambda v: v is None or isinstance(v, dict), "an object or null"),
     "gl": (lambda v: isinstance(v, list) and all(isinstance(g, dict) and all(isinstance(x, str) for x in g.values())
                                                  for g in v), "a list of objects of strings"),
 }

@@ -32,13 +32,15 @@ from sgolam_cli.user_files import refuse_link
 from sgolam_cli.eval.replay import ReplayAgent, decode_actions, run_episode_set, stored_seen
 from sgolam_cli.eval.reports import outcome_row, run_tables
 from sgolam_cli.eval.run_folder import (EPISODE_COLUMNS, EPISODES_FILE, RESULTS_FILE, SUMMARY_COLUMNS, SUMMARY_FILE,
-                                        ResultsLog, parse_line, read_episodes, read_meta, read_summary, run_track)
+                                        ResultsLog, parse_line, read_episodes, read_meta, read_summary, run_track,
+                                        scene_changes)
 from sgolam_cli.eval.run_schema import row_problem
 from sgolam_cli.eval.runner import EpisodeRunner, RunSpec
 from sgolam_cli.eval.scheduler import scene_order
 from sgolam_cli.eval.verify_stamp import remove_stamp, write_stamp
 from sgolam_cli.task.spec import TaskConfig
 from sgolam_cli.world.episodes import Episode, EpisodeSet
+from sgolam_cli.world.scene_store import scene_sha256
 
 UNTIMED = ("wall_time_s", "cpu_time_s")  # differ from run to run: not recomputed
 TABLE_TOLERANCE = 5e-7  # the tables write floats with 6 decimals
@@ -65,9 +67,17 @@ def verify_run(run_dir: Path, episodes: Path | None = None, root: Path | None = 
     an old one when they do not."""
     run_dir = Path(run_dir)
     meta = read_meta(run_dir, required=("agent",))
+    given_root = root
     episode_set, root = run_episode_set(meta, episodes, root)
     result = Verification()
     lines = _stored_lines(run_dir, episode_set, result)
+    result.mismatches += _scene_differences(meta, root, sorted({line.episode.scene_id for line in lines}))
+    if result.mismatches and any(m.startswith("scene ") for m in result.mismatches):
+        remove_stamp(run_dir)  # replaying on other scenes than the run's proves nothing
+        return result
+    if given_root is None:
+        result.notes.append(f"replayed on the scenes run.json names ({root}); to check a run someone sent you, "
+                            "pass --root with your own copy of the scenes")
     replayed = _replay(lines, meta["agent"], root, run_track(meta, run_dir).rules, result)
     firsts: dict[int, dict[str, Any]] = {}
     for line, row in zip(lines, replayed):
@@ -81,6 +91,19 @@ def verify_run(run_dir: Path, episodes: Path | None = None, root: Path | None = 
     else:
         write_stamp(run_dir, result.episodes)
     return result
+
+
+def _scene_differences(meta: dict[str, Any], root: Path, used: list[str]) -> list[str]:
+    """The scenes the lines use whose files at root differ from those the run recorded, or that
+    it recorded no hash of (``scenes_sha256``; none at all for a run of an older sgolam)."""
+    recorded = meta.get("scenes_sha256")
+    if recorded is None:
+        return []
+    unrecorded = [f"scene {s}: run.json records no hash of it" for s in used if s not in recorded]
+    changed = scene_changes({s: recorded[s] for s in used if s in recorded},
+                            {s: scene_sha256(root, s) for s in used if s in recorded})
+    return unrecorded + [f"scene {s}: its files under {root} differ from those the run used (sha256 in run.json)"
+                         for s in changed]
 
 
 def _stored_lines(run_dir: Path, episode_set: EpisodeSet, result: Verification) -> list[StoredLine]:

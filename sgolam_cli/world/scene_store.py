@@ -10,6 +10,7 @@ from pathlib import Path, PurePosixPath
 
 from sgolam_cli.errors import InputError
 from sgolam_cli.user_files import read_capped
+from sgolam_cli.world.array_cache import digest
 from sgolam_cli.world.layout import Layout
 
 SPLITS = ("train", "val", "test", "minival")
@@ -82,9 +83,10 @@ def scene_xml(root: str | Path, scene_id: str) -> Path:
     return path
 
 
-def check_scene_xml(path: Path, folder: Path) -> None:
+def check_scene_xml(path: Path, folder: Path) -> list[str]:
     """Refuses a scene.xml that reaches outside its scene folder (a link, an include, an absolute
-    or '..' file name) or that is over the documented limits (geoms, texture sizes, file sizes).
+    or '..' file name) or that is over the documented limits (geoms, texture sizes, file sizes);
+    returns the files it names (its assets), sorted, each once.
 
     Raises:
         InputError: naming the file, the element and the fix.
@@ -103,6 +105,7 @@ def check_scene_xml(path: Path, folder: Path) -> None:
             if key in compiler.attrib:
                 raise InputError(path, f"sets {key}={compiler.attrib[key]!r}; our scenes keep their files "
                                  "beside scene.xml", field=f"compiler.{key}", fix=fix)
+    assets = set()
     geoms = sum(1 for _ in root.iter("geom"))
     if geoms > MAX_GEOMS:
         raise InputError(path, f"has {geoms} geoms, over the limit of {MAX_GEOMS}", field="geom", fix=fix)
@@ -110,6 +113,7 @@ def check_scene_xml(path: Path, folder: Path) -> None:
         for key, name in element.attrib.items():
             if key.startswith("file"):
                 _check_asset(path, folder, element.tag, key, name)
+                assets.add(name)
         if element.tag == "texture":
             try:
                 side = max(float(element.get(k, "0")) for k in ("width", "height"))
@@ -119,6 +123,16 @@ def check_scene_xml(path: Path, folder: Path) -> None:
             if side > MAX_TEXTURE_SIDE:
                 raise InputError(path, f"texture {element.get('name', '?')!r} is {side:g} px, over the limit of "
                                  f"{MAX_TEXTURE_SIDE}", field="texture", fix=fix)
+    return sorted(assets)
+
+
+def scene_sha256(root: str | Path, scene_id: str) -> str:
+    """A hash of all a scene is made of: its layout.json, its scene.xml and every file that
+    names (meshes, textures), each with its name, so that a run records the scenes it ran on and
+    a replay on other scenes (walls taken away, say) is told apart."""
+    xml = scene_xml(root, scene_id)
+    names = ["layout.json", "scene.xml", *check_scene_xml(xml, xml.parent)]
+    return digest(*(part for name in names for part in (name, read_capped(xml.parent / name, MAX_SCENE_FILE_BYTES))))
 
 
 def _check_asset(path: Path, folder: Path, tag: str, key: str, name: str) -> None:

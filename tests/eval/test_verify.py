@@ -98,7 +98,7 @@ def test_a_line_cut_by_a_killed_run_is_a_note_not_a_mismatch(run):
         f.write('{"index": 1, "episo')
     result = verify_run(run)
     assert result.mismatches == [] and result.episodes == 2
-    assert result.notes == ["results.jsonl line 3 is not a whole line (cut by a killed run?): skipped, as eval skips it"]
+    assert result.notes[0] == "results.jsonl line 3 is not a whole line (cut by a killed run?): skipped, as eval skips it"
 
 
 def test_a_stamp_that_is_not_json_is_not_verified(run):
