@@ -9,7 +9,7 @@ from pathlib import Path
 import typer
 
 from sgolam_cli.cli.exit_codes import EPISODES_ERRORED, REGRESSION, REPLAY_MISMATCH
-from sgolam_cli.cli.options import RootOption
+from sgolam_cli.cli.options import NoiseKeyOption, RootOption
 from sgolam_cli.cli.terminal import err, out
 from sgolam_cli.eval.bounds import MAX_RESAMPLES
 from sgolam_cli.task.metrics import METRIC_NAMES, METRICS
@@ -45,6 +45,7 @@ def eval_command(
     track: str = typer.Option("multion2021", "--track", help="The challenge's rules: multion2021 (default), "
                               "multion2022 (5-ON, 1.0 m), multion2021-noisy (PointNav 2020 noise), "
                               "multion2023-cylinders (3 goals, 5 distractors, view points)."),
+    noise_key: str = NoiseKeyOption,
     root: Path = RootOption,
 ) -> None:
     """Evaluate an agent on every episode; writes episodes.csv, summary.csv, run.json.
@@ -69,7 +70,7 @@ def eval_command(
     isolation = Isolation(agent_python, step_timeout, episode_timeout, allow_privileged)
     run = prepare(EvalRequest(episodes, agent, out_dir, root, agent_config, selection, workers, resume,
                               topdown=topdown, video=video, backend=backend, address=address,
-                              isolation=isolation, track=track))
+                              isolation=isolation, track=track, noise_key=_noise_key(noise_key)))
     for warning in run.warnings:
         err.print(f"warning: {warning}", markup=False, highlight=False, soft_wrap=True)
     totals = {m: 0.0 for m in METRICS}
@@ -93,6 +94,16 @@ def eval_command(
     if errors:
         err.print(f"{errors} episode(s) ended in an error; tracebacks in {out_dir / 'errors.log'}")
         raise typer.Exit(EPISODES_ERRORED)
+
+
+def _noise_key(given: str | None) -> str:
+    """The noise key of --noise-key (or SGOLAM_NOISE_KEY), else the public default."""
+    from sgolam_cli.errors import InputError
+    from sgolam_cli.task.noise_seeds import DEFAULT_NOISE_KEY
+
+    if given == "":
+        raise InputError("--noise-key", "is empty", fix="give a key, or leave the option out for the public default")
+    return DEFAULT_NOISE_KEY if given is None else given
 
 
 def _print_summary(summary, out_dir: Path) -> None:
@@ -134,6 +145,7 @@ def show_command(
                               "run's, if built in; a plug-in is never imported from a run folder)."),
     agent_config: Path = typer.Option(None, "--agent-config", help="That agent's config file (default: the "
                                       "run's recorded config, when --agent is the run's agent)."),
+    noise_key: str = NoiseKeyOption,
 ) -> None:
     """Draw one episode of a finished run again, by replaying the actions the run stored.
 
@@ -154,7 +166,7 @@ def show_command(
     if agent_config is not None and agent is None:
         raise InputError("--agent-config", "configures no agent", fix="name the agent with --agent, or drop it")
     named = ShownAgent(agent, agent_config) if agent else None
-    result = show_episode(run_dir, episode_id, video, out_dir, episodes, root, named)
+    result = show_episode(run_dir, episode_id, video, out_dir, episodes, root, named, _noise_key(noise_key))
     for path in result.files:
         out.print(f"wrote {path}", markup=False, highlight=False)
     for note in result.notes:
@@ -172,6 +184,7 @@ def verify_command(
     run_dir: Path = typer.Argument(..., help="A finished run folder written by sgolam eval."),
     episodes: Path = typer.Option(None, "--episodes", help="The run's episode file, if it moved."),
     root: Path = typer.Option(None, "--root", help="The scenes folder, if it moved (default: the run's)."),
+    noise_key: str = NoiseKeyOption,
 ) -> None:
     """Recompute every row of a run from its stored actions, without rendering; exit code 4 on a mismatch.
 
@@ -186,7 +199,7 @@ def verify_command(
     from sgolam_cli.eval.verify_stamp import VERIFIED_FILE
 
     started = time.perf_counter()
-    result = verify_run(run_dir, episodes, root)
+    result = verify_run(run_dir, episodes, root, _noise_key(noise_key))
     seconds = time.perf_counter() - started
     for note in result.notes:
         err.print(f"note: {note}", markup=False, highlight=False, soft_wrap=True)

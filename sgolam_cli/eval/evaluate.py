@@ -40,6 +40,7 @@ from sgolam_cli.eval.run_folder import (ResultsLog, RunLock, WriteFailed, check_
 from sgolam_cli.eval.runner import EpisodeOutcome, RunSpec
 from sgolam_cli.eval.scheduler import RunStopped
 from sgolam_cli.eval.selection import Selection
+from sgolam_cli.task.noise_seeds import DEFAULT_NOISE_KEY, key_sha256
 from sgolam_cli.task.tracks import DEFAULT_TRACK, check_track_episodes, get_track
 from sgolam_cli.world.episode_checks import scene_problems
 from sgolam_cli.world.episodes import Episode, EpisodeSet, load_episodes
@@ -66,6 +67,7 @@ class EvalRequest:
     address: str | None = None  # of a Ray cluster
     isolation: Isolation = Isolation()  # how a plug-in agent's own process runs
     track: str = DEFAULT_TRACK  # the challenge's rules (task/tracks.py)
+    noise_key: str = DEFAULT_NOISE_KEY  # the evaluator's, for the noise draws (run.json keeps its hash)
 
 
 def _versions() -> dict[str, str]:
@@ -102,6 +104,7 @@ def run_metadata(req: EvalRequest, episode_set: EpisodeSet, selected: list[tuple
         "agent_code": plugin_code(req.agent),
         "track": get_track(req.track).describe(),
         "privileged": privileged,
+        "noise_key_sha256": key_sha256(req.noise_key),
         "agent_config": str(req.agent_config) if req.agent_config else None,
         "agent_config_text": config,
         "agent_config_sha256": hashlib.sha256(config.encode()).hexdigest(),
@@ -120,8 +123,21 @@ def run_metadata(req: EvalRequest, episode_set: EpisodeSet, selected: list[tuple
         "git_commit": _git_commit(),
         "gl_backend": os.environ.get("MUJOCO_GL", ""),
         "machine": {"platform": platform.platform(), "cpus": os.cpu_count(), "python": sys.version.split()[0]},
-        "command": sys.argv,
+        "command": recorded_command(sys.argv),
     }
+
+
+SECRET_OPTIONS = ("--noise-key",)
+
+
+def recorded_command(argv: list[str]) -> list[str]:
+    """The command line for run.json, with the value of a secret option (the noise key) left out."""
+    shown, hide = [], False
+    for arg in argv:
+        name = arg.split("=", 1)[0]
+        shown.append("<hidden>" if hide else f"{name}=<hidden>" if name in SECRET_OPTIONS and "=" in arg else arg)
+        hide = arg in SECRET_OPTIONS
+    return shown
 
 
 def check_workers(workers: int | None, backend: str) -> None:
@@ -235,7 +251,7 @@ def execute(run: PreparedRun, on_done: Callable[[dict[str, Any]], None] = lambda
         on_done(row)
 
     spec = RunSpec(req.root, req.agent, req.agent_config, task_config=get_track(req.track).rules,
-                   topdown=req.topdown, video=req.video, isolation=req.isolation)
+                   topdown=req.topdown, video=req.video, isolation=req.isolation, noise_key=req.noise_key)
     try:
         remove_partial_files(req.out_dir)
         run_all(spec, run.todo, req.workers, finished, req.backend, req.address)

@@ -33,10 +33,11 @@ from sgolam_cli.errors import InputError
 from sgolam_cli.eval.agent_proxy import Isolation, close_agent, is_plugin, open_agent
 from sgolam_cli.eval.reports import outcome_row
 from sgolam_cli.eval.run_files import write_in
-from sgolam_cli.eval.run_folder import (RESULTS_FILE, ResultsLog, is_privileged_run, read_meta, recorded_path,
-                                        run_track)
+from sgolam_cli.eval.run_folder import (RESULTS_FILE, ResultsLog, check_noise_key, is_privileged_run, read_meta,
+                                        recorded_path, run_track)
 from sgolam_cli.eval.runner import ACTION_DIGITS, EpisodeOutcome, EpisodeRunner, RunSpec
 from sgolam_cli.task.metrics import METRICS
+from sgolam_cli.task.noise_seeds import DEFAULT_NOISE_KEY
 from sgolam_cli.world.episodes import Episode, EpisodeSet, load_episodes
 
 CHECKED = ("steps", "path_length", "collisions", "goals_found", "end_reason", "failure", "goals", *METRICS)
@@ -182,12 +183,14 @@ def load_run_agent(meta: dict[str, Any], named: ShownAgent | None = None) -> Any
 
 
 def replay(run_dir: Path, episode_id: str, video: bool = False, episodes: Path | None = None,
-           root: Path | None = None, named: ShownAgent | None = None) -> tuple[EpisodeOutcome, dict[str, Any], ReplayAgent]:
+           root: Path | None = None, named: ShownAgent | None = None,
+           noise_key: str = DEFAULT_NOISE_KEY) -> tuple[EpisodeOutcome, dict[str, Any], ReplayAgent]:
     """Replay one episode of a run; returns the replayed outcome (with its pictures), the stored
     row and the replay agent (whose ``diverged_at`` tells whether the agent's map was kept).
     ``named`` is the agent the user named to show its map (``load_run_agent``)."""
     run_dir = Path(run_dir)
     meta = read_meta(run_dir, required=("agent",))
+    check_noise_key(meta, noise_key, run_dir)
     row = find_row(run_dir, episode_id)
     actions = decode_actions(row["actions"], f"{run_dir / RESULTS_FILE}: {episode_id}")
     episode, root = run_episode_of(meta, row, episodes, root)
@@ -203,7 +206,8 @@ def replay(run_dir: Path, episode_id: str, video: bool = False, episodes: Path |
     agent.rebuild_error = rebuild_error
     render = video or shadow is not None  # a shadow agent needs the images it saw
     rules = run_track(meta, run_dir).rules
-    runner = EpisodeRunner(RunSpec(root, meta["agent"], task_config=rules, topdown=True, video=video), render=render)
+    runner = EpisodeRunner(RunSpec(root, meta["agent"], task_config=rules, topdown=True, video=video,
+                                   noise_key=noise_key), render=render)
     try:
         seen = None if render else stored_seen(row)  # a replay that draws nothing takes them as stored
         outcome = runner.run(int(row["index"]), episode, agent=agent, stored_seen=seen)
@@ -221,13 +225,13 @@ def differences(replayed: dict[str, Any], stored: dict[str, Any]) -> list[str]:
 
 def show_episode(run_dir: Path, episode_id: str, video: bool = False, out_dir: Path | None = None,
                  episodes: Path | None = None, root: Path | None = None,
-                 named: ShownAgent | None = None) -> ShowResult:
+                 named: ShownAgent | None = None, noise_key: str = DEFAULT_NOISE_KEY) -> ShowResult:
     """Replay an episode of a finished run and write its top-down picture (and video) again.
 
     Writes ``OUT/topdown/<episode_id>.png`` and, with video, ``OUT/videos/<episode_id>.mp4``;
     OUT is the run folder unless out_dir is given.
     """
-    outcome, row, agent = replay(run_dir, episode_id, video, episodes, root, named)
+    outcome, row, agent = replay(run_dir, episode_id, video, episodes, root, named, noise_key)
     meta = read_meta(Path(run_dir))
     result = ShowResult(outcome=outcome)
     replayed = outcome_row(outcome, meta["agent"])

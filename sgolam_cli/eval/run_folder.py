@@ -48,6 +48,7 @@ from sgolam_cli.json_files import read_json
 from sgolam_cli.user_files import MAX_FILE_BYTES, open_nofollow, read_capped, refuse_link
 from sgolam_cli.task.failures import FAILURE_REASONS
 from sgolam_cli.task.metrics import END_REASONS, METRICS
+from sgolam_cli.task.noise_seeds import key_sha256
 from sgolam_cli.task.tracks import DEFAULT_TRACK, TRACKS, Track, get_track
 from sgolam_cli.world.episodes import PLAIN_ID_FIX, Episode, is_plain_id
 
@@ -292,7 +293,17 @@ def is_privileged_run(meta: dict[str, Any]) -> bool:
 RESUME_KEYS = {"agent": "agent", "agent_config_sha256": "agent config", "episodes_sha256": "episode file",
                "selection": "episode selection", "scenes_root": "scenes folder"}
 # Recorded since this version: a run of an older sgolam that lacks one resumes as before.
-RESUME_KEYS_SINCE = {"agent_code": "plug-in code", "privileged": "privileged channel (--allow-privileged)"}
+RESUME_KEYS_SINCE = {"agent_code": "plug-in code", "privileged": "privileged channel (--allow-privileged)",
+                     "noise_key_sha256": "noise key (--noise-key)"}
+
+
+def check_noise_key(meta: dict[str, Any], key: str, source: Path) -> None:
+    """Refuse to replay a run with another noise key than its own (its hash in run.json): the
+    actuation noise moves the agent, so the replay would not be the run's."""
+    recorded = meta.get("noise_key_sha256")
+    if recorded is not None and recorded != key_sha256(key):
+        raise InputError("--noise-key", f"is not the key {source} was run with (its sha256 differs from run.json's)",
+                         fix="give the run's --noise-key (or SGOLAM_NOISE_KEY)")
 
 
 def scene_changes(recorded: dict[str, str], now: dict[str, str]) -> list[str]:

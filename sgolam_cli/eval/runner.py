@@ -28,6 +28,7 @@ from sgolam_cli.errors import InvalidAction
 from sgolam_cli.eval.agent_proxy import AgentFailed, Isolation, close_agent, open_agent
 from sgolam_cli.task.goal_tracking import GoalTracker
 from sgolam_cli.task.multion import EpisodeRecord, MultiONTask, TaskConfig
+from sgolam_cli.task.noise_seeds import DEFAULT_NOISE_KEY
 from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.world.episodes import Episode
 
@@ -60,6 +61,7 @@ class RunSpec:
     topdown: draw ``topdown/<episode_id>.png`` of every episode.
     video: record ``videos/<episode_id>.mp4`` of every episode (RGB, depth, agent map, top-down).
     isolation: how a plug-in agent's process runs (interpreter, timeouts, privileged channel).
+    noise_key: the evaluator's key the noise is drawn with (``task.noise_seeds``); never the agent's.
     """
 
     root: Path
@@ -69,6 +71,7 @@ class RunSpec:
     topdown: bool = False
     video: bool = False
     isolation: Isolation = field(default_factory=Isolation)
+    noise_key: str = DEFAULT_NOISE_KEY
 
 
 def encode_actions(actions: Iterable[int]) -> str:
@@ -132,7 +135,7 @@ class EpisodeRunner:
         if self.scene is None or self.scene.scene_id != scene_id:
             self._close_scene()  # release the previous renderer before making the next one
             self.scene = LoadedScene.from_disk(self.spec.root, scene_id, render=self.render)
-            self.task = MultiONTask(self.scene, self.spec.task_config)
+            self.task = MultiONTask(self.scene, self.spec.task_config, self.spec.noise_key)
         return self.task
 
     def _scene_pictures(self) -> Any:

@@ -32,13 +32,13 @@ from sgolam_cli.user_files import refuse_link
 from sgolam_cli.eval.replay import ReplayAgent, decode_actions, run_episode_set, stored_seen
 from sgolam_cli.eval.reports import outcome_row, run_tables
 from sgolam_cli.eval.run_folder import (EPISODE_COLUMNS, EPISODES_FILE, RESULTS_FILE, SUMMARY_COLUMNS, SUMMARY_FILE,
-                                        ResultsLog, parse_line, read_episodes, read_meta, read_summary, run_track,
-                                        scene_changes)
+                                        ResultsLog, check_noise_key, parse_line, read_episodes, read_meta,
+                                        read_summary, run_track, scene_changes)
 from sgolam_cli.eval.run_schema import row_problem
 from sgolam_cli.eval.runner import EpisodeRunner, RunSpec
 from sgolam_cli.eval.scheduler import scene_order
 from sgolam_cli.eval.verify_stamp import remove_stamp, write_stamp
-from sgolam_cli.task.spec import TaskConfig
+from sgolam_cli.task.noise_seeds import DEFAULT_NOISE_KEY
 from sgolam_cli.world.episodes import Episode, EpisodeSet
 from sgolam_cli.world.scene_store import scene_sha256
 
@@ -62,11 +62,13 @@ class StoredLine:
     episode: Episode
 
 
-def verify_run(run_dir: Path, episodes: Path | None = None, root: Path | None = None) -> Verification:
+def verify_run(run_dir: Path, episodes: Path | None = None, root: Path | None = None,
+               noise_key: str = DEFAULT_NOISE_KEY) -> Verification:
     """Replay every line of a run and compare; writes verified.json when all agree, and removes
-    an old one when they do not."""
+    an old one when they do not. ``noise_key`` is the run's (``check_noise_key``)."""
     run_dir = Path(run_dir)
     meta = read_meta(run_dir, required=("agent",))
+    check_noise_key(meta, noise_key, run_dir)
     given_root = root
     episode_set, root = run_episode_set(meta, episodes, root)
     result = Verification()
@@ -78,7 +80,8 @@ def verify_run(run_dir: Path, episodes: Path | None = None, root: Path | None = 
     if given_root is None:
         result.notes.append(f"replayed on the scenes run.json names ({root}); to check a run someone sent you, "
                             "pass --root with your own copy of the scenes")
-    replayed = _replay(lines, meta["agent"], root, run_track(meta, run_dir).rules, result)
+    replayed = _replay(lines, RunSpec(root, meta["agent"], task_config=run_track(meta, run_dir).rules,
+                                      noise_key=noise_key), result)
     firsts: dict[int, dict[str, Any]] = {}
     for line, row in zip(lines, replayed):
         firsts.setdefault(line.row["index"], row)
@@ -134,10 +137,10 @@ def _stored_lines(run_dir: Path, episode_set: EpisodeSet, result: Verification) 
     return lines
 
 
-def _replay(lines: list[StoredLine], agent: str, root: Path, rules: TaskConfig,
-            result: Verification) -> list[dict[str, Any]]:
+def _replay(lines: list[StoredLine], spec: RunSpec, result: Verification) -> list[dict[str, Any]]:
     """The row each line's actions give, in the lines' order; mismatching fields are reported."""
-    runner = EpisodeRunner(RunSpec(root, agent, task_config=rules), render=False)
+    agent = spec.agent
+    runner = EpisodeRunner(spec, render=False)
     by_number = {line.number: line for line in lines}
     replayed: dict[int, dict[str, Any]] = {}
     try:

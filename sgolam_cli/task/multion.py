@@ -17,7 +17,8 @@ from sgolam_cli.task.metrics import EpisodeMetrics, episode_metrics
 from sgolam_cli.task.noise_actuation import LoCoBotActuationNoise, Motion
 from sgolam_cli.task.noise_depth import RedwoodDepthNoise
 from sgolam_cli.task.noise_rgb import GaussianRGBNoise
-from sgolam_cli.task.noise_seeds import ACTUATION_STREAM, DEPTH_STREAM, RGB_STREAM, noise_rng
+from sgolam_cli.task.noise_seeds import (ACTUATION_STREAM, DEFAULT_NOISE_KEY, DEPTH_STREAM, RGB_STREAM, noise_rng,
+                                         noise_seed)
 from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.task.spec import FOUND, MOVE_FORWARD, TURN_LEFT, TaskConfig, TaskInfo, is_action
 from sgolam_cli.world.episodes import Episode, Goal
@@ -70,8 +71,8 @@ def wrap_angle(a: float) -> float:
 class MultiONTask:
     """MultiON on one loaded scene; reset it with each episode of that scene in turn."""
 
-    def __init__(self, scene: LoadedScene, config: TaskConfig = TaskConfig()):
-        self.scene, self.config = scene, config
+    def __init__(self, scene: LoadedScene, config: TaskConfig = TaskConfig(), noise_key: str = DEFAULT_NOISE_KEY):
+        self.scene, self.config, self.noise_key = scene, config, noise_key
         self.episode: Episode | None = None
         noise = config.noise  # each part only when switched on: a noiseless run draws nothing
         self.rgb_noise = GaussianRGBNoise(noise.rgb_intensity) if noise.rgb_intensity else None
@@ -99,6 +100,7 @@ class MultiONTask:
     def reset(self, episode: Episode) -> dict:
         """Place the cylinders and the agent; returns the first observations."""
         self.episode = episode
+        self.noise_seed = noise_seed(self.noise_key, episode.seed)  # what the agent is not told
         self.record = EpisodeRecord.empty(episode)
         self.scene.place_cylinders(episode.cylinders)
         self.position = np.array(episode.start_position[:2], float)
@@ -121,9 +123,9 @@ class MultiONTask:
         ep = self._episode()
         step = self.record.steps
         if self.rgb_noise is not None and rgb is not None:
-            rgb = self.rgb_noise.apply(rgb, noise_rng(ep.seed, step, RGB_STREAM))
+            rgb = self.rgb_noise.apply(rgb, noise_rng(self.noise_seed, step, RGB_STREAM))
         if self.depth_noise is not None and depth is not None:
-            depth = self.depth_noise.apply(depth, self.scene.camera.max_depth, noise_rng(ep.seed, step, DEPTH_STREAM))
+            depth = self.depth_noise.apply(depth, self.scene.camera.max_depth, noise_rng(self.noise_seed, step, DEPTH_STREAM))
         d = self.position - np.asarray(ep.start_position[:2])
         c, s = math.cos(self.start_yaw), math.sin(self.start_yaw)
         goal = ep.goals[min(self.goal_index, ep.num_goals - 1)]
@@ -207,7 +209,7 @@ class MultiONTask:
     def _noisy_motion(self, action: int) -> None:
         """A move or turn with actuation noise: the translation (exact against the walls, its
         length the path's), then the rotation; the turn count keeps the command, drift the error."""
-        rng = noise_rng(self._episode().seed, self.record.steps, ACTUATION_STREAM)
+        rng = noise_rng(self.noise_seed, self.record.steps, ACTUATION_STREAM)
         turn = math.radians(self.config.turn_angle_deg)
         if action == MOVE_FORWARD:
             motion: Motion = self.actuation_noise.forward(self.config.forward_step, rng)
