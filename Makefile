@@ -1,8 +1,9 @@
 # Set-up and the two jobs of the README. Runs as root on a fresh Debian machine (apt for GL).
 PYTHON ?= python3
 GL_PACKAGES := libegl1 libgl1-mesa-dri libopengl0 libosmesa6
+SANDBOX_PACKAGES := bubblewrap  # the sandbox of plug-in agents (eval/sandbox.py)
 TEST_PACKAGES := chromium  # the browser test of `sgolam report` (headless; only `make test` needs it)
-PACKAGES ?= $(GL_PACKAGES)
+PACKAGES ?= $(GL_PACKAGES) $(SANDBOX_PACKAGES)
 
 .PHONY: setup system-packages eval test bench
 
@@ -19,7 +20,7 @@ setup: system-packages
 eval: setup
 	sgolam eval episodes/val.json
 
-test: PACKAGES = $(GL_PACKAGES) $(TEST_PACKAGES)
+test: PACKAGES = $(GL_PACKAGES) $(SANDBOX_PACKAGES) $(TEST_PACKAGES)
 test: setup
 	$(PYTHON) -m pytest -q
 

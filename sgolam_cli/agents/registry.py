@@ -117,15 +117,10 @@ MAX_CODE_FILES = 10_000  # Python files of a plug-in's package, hashed for run.j
 MAX_CODE_BYTES = 256 * 2**20
 
 
-def plugin_code(spec: str) -> dict[str, Any] | None:
-    """What a plug-in's code is, for run.json: the sha256 of the Python source of its module's
-    top-level package (every .py file under it, by relative name) or of its one file, found
-    without importing anything; None for a built-in agent, {} for a module that is not found
-    from here (one of another interpreter's, ``--agent-python``).
-
-    Raises:
-        InputError: the package holds more than MAX_CODE_FILES files or MAX_CODE_BYTES.
-    """
+def plugin_location(spec: str) -> tuple[str, list[Path]] | None:
+    """A plug-in's top-level package (or module) name and where its code is: the package's
+    folders, or its one file; found without importing anything. None for a built-in agent, or a
+    module not found from here (one of another interpreter's, ``--agent-python``, or built in)."""
     if spec in BUILTIN or ":" not in spec:
         return None
     from importlib.machinery import PathFinder
@@ -134,16 +129,34 @@ def plugin_code(spec: str) -> dict[str, Any] | None:
     top = module.partition(":")[0].split(".")[0]
     found = PathFinder.find_spec(top, [os.getcwd(), *sys.path])
     if found is None:
-        return {}
+        return None
     if found.submodule_search_locations:
-        folders = [Path(p) for p in found.submodule_search_locations]
-        files = sorted((f.relative_to(folder).as_posix(), f) for folder in folders for f in folder.rglob("*.py")
-                       if "__pycache__" not in f.parts)
-        where = str(folders[0])
-    elif found.origin and found.has_location:
-        files, where = [(Path(found.origin).name, Path(found.origin))], found.origin
-    else:  # a module built into the interpreter: no file to hash
+        return top, [Path(p) for p in found.submodule_search_locations]
+    if found.origin and found.has_location:
+        return top, [Path(found.origin)]
+    return None
+
+
+def plugin_code(spec: str) -> dict[str, Any] | None:
+    """What a plug-in's code is, for run.json: the sha256 of the Python source of its module's
+    top-level package (every .py file under it, by relative name) or of its one file
+    (``plugin_location``); None for a built-in agent, {} for a module not found from here.
+
+    Raises:
+        InputError: the package holds more than MAX_CODE_FILES files or MAX_CODE_BYTES.
+    """
+    if spec in BUILTIN:
+        return None
+    located = plugin_location(spec)
+    if located is None:
         return {}
+    top, paths = located
+    if paths[0].is_dir():
+        files = sorted((f.relative_to(folder).as_posix(), f) for folder in paths for f in folder.rglob("*.py")
+                       if "__pycache__" not in f.parts)
+    else:
+        files = [(paths[0].name, paths[0])]
+    where = str(paths[0])
     if len(files) > MAX_CODE_FILES or sum(f.stat().st_size for _, f in files) > MAX_CODE_BYTES:
         raise InputError("--agent", f"{top}'s package holds more than {MAX_CODE_FILES} Python files or "
                          f"{MAX_CODE_BYTES // 2**20} MiB", fix="put the agent in a package of its own")

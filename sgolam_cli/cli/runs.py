@@ -11,7 +11,7 @@ import typer
 from sgolam_cli.cli.exit_codes import EPISODES_ERRORED, REGRESSION, REPLAY_MISMATCH
 from sgolam_cli.cli.options import NoiseKeyOption, RootOption
 from sgolam_cli.cli.terminal import err, out
-from sgolam_cli.eval.bounds import MAX_RESAMPLES
+from sgolam_cli.eval.bounds import MAX_AGENT_MEMORY_GB, MAX_RESAMPLES
 from sgolam_cli.task.metrics import METRIC_NAMES, METRICS
 
 
@@ -42,6 +42,11 @@ def eval_command(
     allow_privileged: bool = typer.Option(False, "--allow-privileged", help="Give a plug-in agent that sets "
                                           "uses_ground_truth = True the task's ground truth; its run is marked "
                                           "privileged."),
+    no_sandbox: bool = typer.Option(False, "--no-sandbox", help="Run a plug-in agent as your user, outside the "
+                                    "sandbox (bubblewrap: no network, no other processes, no files but its own); "
+                                    "run.json and the leaderboard say so."),
+    agent_memory: float = typer.Option(8.0, "--agent-memory", min=0.25, max=MAX_AGENT_MEMORY_GB,
+                                       help="GiB of memory a plug-in agent's process may use."),
     track: str = typer.Option("multion2021", "--track", help="The challenge's rules: multion2021 (default), "
                               "multion2022 (5-ON, 1.0 m), multion2021-noisy (PointNav 2020 noise), "
                               "multion2023-cylinders (3 goals, 5 distractors, view points)."),
@@ -61,13 +66,15 @@ def eval_command(
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 
     from sgolam_cli.eval.agent_proxy import Isolation
+    from sgolam_cli.eval.sandbox import Limits
     from sgolam_cli.eval.evaluate import EvalRequest, execute, prepare
     from sgolam_cli.eval.selection import Selection
 
     if out_dir is None:
         out_dir = Path("runs") / f"{agent.replace(':', '.').replace('/', '.')}-{episodes.name.split('.')[0]}"
     selection = Selection.from_options(episode_range, ids, scenes, limit)
-    isolation = Isolation(agent_python, step_timeout, episode_timeout, allow_privileged)
+    isolation = Isolation(agent_python, step_timeout, episode_timeout, allow_privileged, sandbox=not no_sandbox,
+                          limits=Limits(memory_bytes=int(agent_memory * 2**30)))
     run = prepare(EvalRequest(episodes, agent, out_dir, root, agent_config, selection, workers, resume,
                               topdown=topdown, video=video, backend=backend, address=address,
                               isolation=isolation, track=track, noise_key=_noise_key(noise_key)))

@@ -22,6 +22,7 @@ import binascii
 import io
 import math
 import os
+import shutil
 import signal
 import socket
 import subprocess
@@ -36,10 +37,11 @@ import numpy as np
 
 import sgolam_cli
 from sgolam_cli.agents.base import is_action, is_privileged
-from sgolam_cli.agents.registry import BUILTIN, load_agent
+from sgolam_cli.agents.registry import BUILTIN, load_agent, plugin_location
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.agent_host import SHARED
 from sgolam_cli.eval.agent_protocol import IMAGE_KEYS, SharedImages, pack, receive, send, unpack
+from sgolam_cli.eval.sandbox import Limits, agent_environment, python_paths, sandboxed
 from sgolam_cli.task.spec import GroundTruthView, TaskInfo
 
 START_TIMEOUT_S = 300.0  # [s] to start the agent's Python, import its module and build the agent
@@ -49,7 +51,14 @@ CLOSE_WAIT_S = 2.0  # [s] for the agent's process to exit on its own once its so
 # The agent's process imports exactly the sgolam_cli package of this evaluator, from its files,
 # and nothing else of this environment: another interpreter (``--agent-python``) keeps its own
 # site-packages (its own NumPy, its own torch).
-BOOTSTRAP = """import importlib.util, sys
+BOOTSTRAP = """import importlib.util, resource, sys
+limits = [(resource.RLIMIT_DATA, sys.argv[5]), (resource.RLIMIT_FSIZE, sys.argv[7])]
+if sys.argv[8] == "sandbox":  # counted per user: outside a sandbox's own user, the user's other processes count
+    limits.append((resource.RLIMIT_NPROC, sys.argv[6]))
+for which, value in limits:
+    hard = resource.getrlimit(which)[1]
+    value = int(value) if hard == resource.RLIM_INFINITY else min(int(value), hard)
+    resource.setrlimit(which, (value, value))
 spec = importlib.util.spec_from_file_location("sgolam_cli", sys.argv[1], submodule_search_locations=[sys.argv[2]])
 package = importlib.util.module_from_spec(spec)
 sys.modules["sgolam_cli"] = package
@@ -62,6 +71,9 @@ main(int(sys.argv[3]), int(sys.argv[4]))
 # step (0.45 MB at 256 x 256) come from the heap instead of fresh mmaps, whose page faults cost
 # five times the copy (0.1 ms a step); freed memory is kept up to 64 MB for the next steps.
 MALLOC = {"MALLOC_MMAP_THRESHOLD_": str(4 * 2**20), "MALLOC_TRIM_THRESHOLD_": str(64 * 2**20)}
+
+# What the evaluator's environment holds for itself, never for an agent's process.
+EVALUATOR_SECRETS = ("SGOLAM_NOISE_KEY",)
 
 # The privileged channel's requests: each method and the forms of arguments it takes.
 TRUTH_ARGUMENTS = {"pose": [()], "goal_index": [()], "goal_distance": [(), ("position",)],
@@ -78,12 +90,17 @@ class Isolation:
         step_timeout_s: the longest one reset() or act() may take [s]; None for no limit.
         episode_timeout_s: the longest an episode may take, from its reset() [s]; None for no limit.
         allow_privileged: serve the ground truth to a plug-in that asks for it (its run is marked).
+        sandbox: run its process in the sandbox (``sandbox``); ``evaluate.prepare`` turns it off,
+            with a warning, where the sandbox cannot run.
+        limits: the memory, processes and file size it may use.
     """
 
     python: str | None = None
     step_timeout_s: float | None = 60.0
     episode_timeout_s: float | None = None
     allow_privileged: bool = False
+    sandbox: bool = True
+    limits: Limits = Limits()
 
     def __post_init__(self) -> None:
         for option, value in (("--step-timeout", self.step_timeout_s), ("--episode-timeout", self.episode_timeout_s)):
@@ -153,7 +170,8 @@ class AgentProxy:
         self.agent, self.isolation = agent, isolation
         self._truth: GroundTruthView | None = None
         self._steps, self._episode_end = 0, math.inf
-        self._start(isolation.python or sys.executable)
+        config = Path(config).absolute() if config is not None else None  # the same path in the sandbox
+        self._start(isolation.python or sys.executable, config)
         try:
             loaded = self._load(config)
         except BaseException:
@@ -168,15 +186,31 @@ class AgentProxy:
                              fix="add --allow-privileged to give it the task's ground truth (its run is marked "
                                  "privileged)")
 
-    def _start(self, python: str) -> None:
+    def _command(self, python: str, config: Path | None, fds: tuple[int, int]) -> tuple[list[str], dict[str, str]]:
+        """The agent process's command line and environment: in the sandbox, or as this user's."""
         package = Path(sgolam_cli.__file__).resolve().parent
+        sandbox = self.isolation.sandbox
+        command = [python, "-c", BOOTSTRAP, str(package / "__init__.py"), str(package), *map(str, fds),
+                   *self.isolation.limits.argv(), "sandbox" if sandbox else "user"]
+        environ = {**MALLOC, **os.environ}
+        if not sandbox:
+            return command, {k: v for k, v in environ.items() if k not in EVALUATOR_SECRETS}
+        located = plugin_location(self.agent)
+        code = located[1] if located else []
+        visible = [*python_paths(python), package, *code, *([config] if config is not None else [])]
+        workdir = code[0].parent if code else Path("/tmp")  # where the module imports from, as from the cwd
+        return sandboxed(command, visible, workdir), agent_environment(environ)
+
+    def _start(self, python: str, config: Path | None) -> None:
+        if shutil.which(python) is None:  # said here: in the sandbox, bwrap would say it less clearly
+            raise InputError("--agent-python", f"cannot run {python} (no such program)",
+                             fix="give the path of a Python interpreter")
         ours, theirs = socket.socketpair()
         self._images = SharedImages.create()
+        command, environ = self._command(python, config, (theirs.fileno(), self._images.fd))
         try:
             self._proc = subprocess.Popen(
-                [python, "-c", BOOTSTRAP, str(package / "__init__.py"), str(package), str(theirs.fileno()),
-                 str(self._images.fd)],
-                pass_fds=(theirs.fileno(), self._images.fd), stdin=subprocess.DEVNULL, env={**MALLOC, **os.environ},
+                command, pass_fds=(theirs.fileno(), self._images.fd), stdin=subprocess.DEVNULL, env=environ,
                 start_new_session=True)  # its own process group: stopping it stops what it started
         except OSError as e:
             ours.close()

@@ -11,4 +11,5 @@ LOCAL_WORKERS_PER_CORE = 4  # --workers with the local backend: at most this man
 MAX_STEPS = 1_000_000  # bench --steps: steps timed, about an hour at this
 MAX_ROUNDS = 100  # bench --rounds: repeats of every configuration
 MAX_SCENES = 10_000  # scenes generate --count: a few GB of scene folders at this
+MAX_AGENT_MEMORY_GB = 1024  # eval --agent-memory: GiB a plug-in's process may use
 MAX_EPISODES = 1_000_000  # episodes generate --count: an episode file under its size cap holds fewer

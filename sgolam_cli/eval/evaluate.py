@@ -11,6 +11,7 @@ bad input, keeping the rows logged, and ``--resume`` finishes it.
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import multiprocessing
 import os
@@ -28,7 +29,7 @@ import pandas as pd
 
 from sgolam_cli.agents.registry import config_text, plugin_code
 from sgolam_cli.errors import InputError
-from sgolam_cli.eval.agent_proxy import Isolation, check_agent
+from sgolam_cli.eval.agent_proxy import Isolation, check_agent, is_plugin
 from sgolam_cli.eval.backends import check_backend, run_all
 from sgolam_cli.eval.bounds import LOCAL_WORKERS_PER_CORE, MAX_WORKERS
 from sgolam_cli.eval.reports import outcome_row, run_tables
@@ -38,6 +39,7 @@ from sgolam_cli.eval.run_folder import (ResultsLog, RunLock, WriteFailed, check_
                                         check_resumable_rows, prepare_out_dir, record_gl, remove_partial_files,
                                         write_meta, write_tables)
 from sgolam_cli.eval.runner import EpisodeOutcome, RunSpec
+from sgolam_cli.eval.sandbox import sandbox_problem
 from sgolam_cli.eval.scheduler import RunStopped
 from sgolam_cli.eval.selection import Selection
 from sgolam_cli.task.noise_seeds import DEFAULT_NOISE_KEY, key_sha256
@@ -104,6 +106,7 @@ def run_metadata(req: EvalRequest, episode_set: EpisodeSet, selected: list[tuple
         "agent_code": plugin_code(req.agent),
         "track": get_track(req.track).describe(),
         "privileged": privileged,
+        "sandbox": req.isolation.sandbox if is_plugin(req.agent) else None,
         "noise_key_sha256": key_sha256(req.noise_key),
         "agent_config": str(req.agent_config) if req.agent_config else None,
         "agent_config_text": config,
@@ -138,6 +141,18 @@ def recorded_command(argv: list[str]) -> list[str]:
         shown.append("<hidden>" if hide else f"{name}=<hidden>" if name in SECRET_OPTIONS and "=" in arg else arg)
         hide = arg in SECRET_OPTIONS
     return shown
+
+
+def with_sandbox(req: EvalRequest) -> tuple[EvalRequest, list[str]]:
+    """The request with a plug-in's sandbox off where it cannot run (``sandbox.sandbox_problem``),
+    and the warning that says so; run.json records whether the run was sandboxed."""
+    if not (req.isolation.sandbox and is_plugin(req.agent)):
+        return req, []
+    problem = sandbox_problem()
+    if problem is None:
+        return req, []
+    unsandboxed = dataclasses.replace(req, isolation=dataclasses.replace(req.isolation, sandbox=False))
+    return unsandboxed, [f"the plug-in runs without a sandbox: {problem}; run.json and the leaderboard say so"]
 
 
 def check_workers(workers: int | None, backend: str) -> None:
@@ -206,6 +221,7 @@ def prepare(req: EvalRequest) -> PreparedRun:
         check_video_writer()
     episode_set = load_episodes(req.episodes, req.root)
     check_track_episodes(track, episode_set)
+    req, sandbox_warnings = with_sandbox(req)
     privileged = check_agent(req.agent, req.agent_config, req.isolation)
     selected = req.selection.apply(episode_set.episodes, req.episodes)
     for scene_id in sorted({ep.scene_id for _, ep in selected}):
@@ -214,12 +230,12 @@ def prepare(req: EvalRequest) -> PreparedRun:
     meta = run_metadata(req, episode_set, selected, privileged)
     lock = prepare_out_dir(req.out_dir, req.resume)
     try:
-        warnings, done = [], set()
+        warnings, done = list(sandbox_warnings), set()
         if req.resume:
             check_resumable(req.out_dir, meta)
             log = ResultsLog(req.out_dir).read(dict(selected))
             check_resumable_rows(log)
-            warnings = [w for w in [log.warning()] if w]
+            warnings += [w for w in [log.warning()] if w]
             done = {row["index"] for row in log.rows}
         todo = [(i, ep) for i, ep in selected if i not in done]
         check_free_space(req.out_dir, len(todo), req.topdown, req.video)

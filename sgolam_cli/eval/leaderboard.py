@@ -16,13 +16,15 @@ from pathlib import Path
 import pandas as pd
 
 from sgolam_cli.errors import InputError
-from sgolam_cli.eval.run_folder import (ci_column, failure_column, is_privileged_run, read_meta, read_summary,
-                                        recorded_track)
+from sgolam_cli.eval.run_folder import (ci_column, failure_column, is_privileged_run, is_unsandboxed_run, read_meta,
+                                        read_summary, recorded_track)
 from sgolam_cli.eval.verify_stamp import is_verified
 from sgolam_cli.shown_text import markdown_literal, one_line
 from sgolam_cli.task.failures import FAILURE_REASONS
 from sgolam_cli.task.metrics import CHALLENGE_ORDER, METRIC_NAMES, metric_key
 
+UNSANDBOXED_NOTE = ("the plug-in ran as the user, outside the sandbox (--no-sandbox, or none on its machine): "
+                    "it could read other runs and the evaluator's processes")
 PRIVILEGED_NOTE = ("a privileged agent reads the task's ground truth (its true pose, exact geodesics), "
                    "not only its observations: rank it apart from the others")
 
@@ -35,19 +37,21 @@ def read_run(run_dir: Path) -> pd.DataFrame:
     df.insert(0, "run", Path(run_dir).name)
     df.insert(1, "agent", meta.get("agent", Path(run_dir).name))
     df.insert(2, "privileged", is_privileged_run(meta))
-    df.insert(3, "verified", is_verified(run_dir))
-    df.insert(4, "track", recorded_track(meta)["name"])
+    df.insert(3, "unsandboxed", is_unsandboxed_run(meta))
+    df.insert(4, "verified", is_verified(run_dir))
+    df.insert(5, "track", recorded_track(meta)["name"])
     return df
 
 
-def leaderboard_table(run_dirs: list[Path], sort: str = "ppl", failures: bool = False) -> tuple[pd.DataFrame, bool]:
+def leaderboard_table(run_dirs: list[Path], sort: str = "ppl", failures: bool = False) -> tuple[pd.DataFrame, list[str]]:
     """The table's cells as text (metrics in % with their 95 % half-widths; with ``failures``, a
     count column per failure reason after the metrics), best first by the sort metric within each
-    track and k, and whether any run is privileged (the table then needs the footnote)."""
+    track and k, and the footnotes its marks need (privileged, unsandboxed)."""
     sort = metric_key(sort, "--sort")
     df = pd.concat([read_run(Path(d)) for d in run_dirs], ignore_index=True)
     df = df.sort_values(["track", "num_goals", sort], ascending=[True, True, False], kind="stable")
     agents = df["agent"].where(~df["privileged"], df["agent"] + " (privileged)")
+    agents = agents.where(~df["unsandboxed"], agents + " (unsandboxed)")
     table = pd.DataFrame({"Run": df["run"].map(one_line), "Track": df["track"].map(one_line),
                           "Agent": agents.map(one_line),
                           "k": df["num_goals"].map(lambda k: f"{k}-ON"),
@@ -59,7 +63,10 @@ def leaderboard_table(run_dirs: list[Path], sort: str = "ppl", failures: bool = 
             counts = df.get(failure_column(reason), pd.Series(float("nan"), index=df.index))
             table[reason] = ["?" if pd.isna(n) else str(int(n)) for n in counts]
     table["Verified"] = df["verified"].map({True: "yes", False: "no"})
-    return table.reset_index(drop=True), bool(df["privileged"].any())
+    notes = [f"({mark}): {note}" for mark, note, flags in (("privileged", PRIVILEGED_NOTE, df["privileged"]),
+                                                           ("unsandboxed", UNSANDBOXED_NOTE, df["unsandboxed"]))
+             if flags.any()]
+    return table.reset_index(drop=True), notes
 
 
 def leaderboard(run_dirs: list[Path], sort: str = "ppl", fmt: str = "text", failures: bool = False) -> str:
@@ -67,7 +74,7 @@ def leaderboard(run_dirs: list[Path], sort: str = "ppl", fmt: str = "text", fail
     and k; with ``failures``, a count column per failure reason after the metrics."""
     if fmt not in ("text", "markdown"):
         raise InputError("--format", f"unknown format {fmt!r}", fix="use text or markdown")
-    table, privileged = leaderboard_table(run_dirs, sort, failures)
+    table, notes = leaderboard_table(run_dirs, sort, failures)
     if fmt == "markdown":
         head = "| " + " | ".join(table.columns) + " |"
         rule = "| " + " | ".join("---" for _ in table.columns) + " |"
@@ -75,6 +82,6 @@ def leaderboard(run_dirs: list[Path], sort: str = "ppl", fmt: str = "text", fail
         text = "\n".join([head, rule, *body])
     else:
         text = table.to_string(index=False)
-    if privileged:  # after a blank line, which ends a markdown table
-        text += f"\n\n(privileged): {PRIVILEGED_NOTE}"
+    for note in notes:  # each after a blank line, which ends a markdown table
+        text += f"\n\n{note}"
     return text

@@ -32,6 +32,7 @@ from sgolam_cli.agents.base import is_privileged
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.agent_proxy import Isolation, close_agent, is_plugin, open_agent
 from sgolam_cli.eval.reports import outcome_row
+from sgolam_cli.eval.sandbox import sandbox_problem
 from sgolam_cli.eval.run_files import write_in
 from sgolam_cli.eval.run_folder import (RESULTS_FILE, ResultsLog, check_noise_key, is_privileged_run, read_meta,
                                         recorded_path, run_track)
@@ -176,7 +177,8 @@ def load_run_agent(meta: dict[str, Any], named: ShownAgent | None = None) -> Any
             f.write(meta["agent_config_text"])
         config = temporary = Path(f.name)
     try:
-        return open_agent(spec, config, Isolation(allow_privileged=is_privileged_run(meta)))
+        isolation = Isolation(allow_privileged=is_privileged_run(meta), sandbox=sandbox_problem() is None)
+        return open_agent(spec, config, isolation)
     finally:
         if temporary is not None:
             temporary.unlink(missing_ok=True)

@@ -23,7 +23,7 @@ import matplotlib
 from sgolam_cli import __version__
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.compare import LEVEL, Comparison, compare_runs, interval_text, signed, verdict_lines
-from sgolam_cli.eval.leaderboard import PRIVILEGED_NOTE, leaderboard_table
+from sgolam_cli.eval.leaderboard import leaderboard_table
 from sgolam_cli.eval.report_data import ReportRun, read_report_run
 from sgolam_cli.eval.report_plots import difficulty_plots, failure_bars
 from sgolam_cli.task.metrics import METRIC_NAMES, METRICS
@@ -111,8 +111,8 @@ def table_html(heads: Iterable[str], rows: Iterable[Iterable[str]], css: str = "
 
 
 def leaderboard_section(runs: list[ReportRun]) -> str:
-    table, privileged = leaderboard_table([run.run_dir for run in runs])
-    note = f"<p class=note>(privileged): {esc(PRIVILEGED_NOTE)}</p>" if privileged else ""
+    table, notes = leaderboard_table([run.run_dir for run in runs])
+    note = "".join(f"<p class=note>{esc(n)}</p>" for n in notes)
     return ("<h2>Leaderboard</h2><p>Metrics in %, with the half-width of their 95 % interval, best PPL first "
             "within each number of goals.</p>" + table_html(table.columns, table.itertuples(index=False)) + note)
 

@@ -284,6 +284,12 @@ def recorded_path(meta: dict[str, Any], key: str, given: str | Path | None = Non
     return next((p for p in paths if p.exists()), paths[0])
 
 
+def is_unsandboxed_run(meta: dict[str, Any]) -> bool:
+    """Whether a run's plug-in ran outside the sandbox (--no-sandbox, or none here); built-in
+    agents and runs of an older sgolam, which recorded nothing, read as not."""
+    return meta.get("sandbox") is False
+
+
 def is_privileged_run(meta: dict[str, Any]) -> bool:
     """Whether a run's agent took the task's ground truth; runs of an older sgolam, which did
     not record it, read as not privileged."""
@@ -294,7 +300,7 @@ RESUME_KEYS = {"agent": "agent", "agent_config_sha256": "agent config", "episode
                "selection": "episode selection", "scenes_root": "scenes folder"}
 # Recorded since this version: a run of an older sgolam that lacks one resumes as before.
 RESUME_KEYS_SINCE = {"agent_code": "plug-in code", "privileged": "privileged channel (--allow-privileged)",
-                     "noise_key_sha256": "noise key (--noise-key)"}
+                     "noise_key_sha256": "noise key (--noise-key)", "sandbox": "sandbox (--no-sandbox)"}
 
 
 def check_noise_key(meta: dict[str, Any], key: str, source: Path) -> None:

@@ -120,6 +120,7 @@ META_FIELDS: dict[str, Check] = {
                          "backend", "noise_key_sha256")},
     "agent_config": OPTIONAL_TEXT,
     "privileged": (lambda v: isinstance(v, bool), "true or false"),
+    "sandbox": (lambda v: v is None or isinstance(v, bool), "true, false or null"),
     "episodes_selected": COUNT,
     "selection": (lambda v: isinstance(v, dict), "an object"),
     "seeds": (lambda v: isinstance(v, list) and all(map(_integer, v)), "a list of whole numbers"),

@@ -94,11 +94,23 @@ def test_a_plugin_cannot_ask_for_the_ground_truth_down_its_socket():
     assert "asked for the ground truth ('pose') in act() at step 1 without the privileged channel" in outcome.error
 
 
-def test_rows_a_plugin_forges_are_caught_by_verify(tmp_path):
+def test_a_sandboxed_plugin_cannot_reach_its_run_folder(tmp_path):
     out = tmp_path / "forged"
     config = tmp_path / "forger.txt"
     config.write_text(str(out / "results.jsonl"))
     r = sgolam(*eval_args(out, "--limit", "1", "--workers", "1", "--agent-config", str(config),
+                          agent="tests.eval.hostile_agents:Forger"))
+    assert r.returncode == 3, r.stderr  # its write failed: its episode is an error row
+    assert "No such file or directory" in (out / "errors.log").read_text()
+    assert len((out / "results.jsonl").read_text().splitlines()) == 1  # the run's line alone
+
+
+def test_rows_a_plugin_forges_are_caught_by_verify(tmp_path):
+    """Outside the sandbox a plug-in can write the run folder: verify catches what it forged."""
+    out = tmp_path / "forged"
+    config = tmp_path / "forger.txt"
+    config.write_text(str(out / "results.jsonl"))
+    r = sgolam(*eval_args(out, "--limit", "1", "--workers", "1", "--agent-config", str(config), "--no-sandbox",
                           agent="tests.eval.hostile_agents:Forger"))
     assert r.returncode == 2 and "minival-0000" in r.stderr, r.stderr  # eval refuses a log with two lines of one
     assert len((out / "results.jsonl").read_text().splitlines()) == 2  # the forged line, then the run's

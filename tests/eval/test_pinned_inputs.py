@@ -26,7 +26,7 @@ from sgolam_cli.agents.base import FOUND, MOVE_FORWARD, TURN_LEFT
 
 
 class Walker:
-    uses_ground_truth = os.environ.get("TRUST_TEST_PRIVILEGED") == "1"
+    uses_ground_truth = os.environ.get("SGOLAM_AGENT_TEST_PRIVILEGED") == "1"
 
     def reset(self, task_info, ground_truth=None):
         self.steps = 0
@@ -112,8 +112,22 @@ def test_resume_refuses_changed_plugin_code(world, plugin, tmp_path):
 def test_resume_keeps_the_privileged_mark(world, plugin, tmp_path, monkeypatch):
     req = request(world, tmp_path / "run", "trustwalker.agent:Walker", selection=FIRST)
     execute(prepare(req))
-    monkeypatch.setenv("TRUST_TEST_PRIVILEGED", "1")  # the same code, now asking for the ground truth
+    monkeypatch.setenv("SGOLAM_AGENT_TEST_PRIVILEGED", "1")  # the same code, now asking for the ground truth
     resumed = dataclasses.replace(req, resume=True, isolation=Isolation(allow_privileged=True))
     with pytest.raises(InputError, match=r"cannot resume: privileged channel \(--allow-privileged\) changed"):
         prepare(resumed)
     assert json.loads((req.out_dir / "run.json").read_text())["privileged"] is False
+
+
+def test_a_run_outside_the_sandbox_says_so_in_run_json_and_on_the_leaderboard(world, plugin, tmp_path):
+    from sgolam_cli.eval.leaderboard import leaderboard
+
+    out = tmp_path / "run"
+    execute(prepare(request(world, out, "trustwalker.agent:Walker", selection=FIRST,
+                            isolation=Isolation(sandbox=False))))
+    assert json.loads((out / "run.json").read_text())["sandbox"] is False
+    board = leaderboard([out])
+    assert "trustwalker.agent:Walker (unsandboxed)" in board and "\n\n(unsandboxed): the plug-in ran as the user" in board
+    execute(prepare(request(world, tmp_path / "oracle", selection=FIRST)))
+    assert json.loads((tmp_path / "oracle" / "run.json").read_text())["sandbox"] is None  # built in: ours
+    assert "unsandboxed" not in leaderboard([tmp_path / "oracle"])

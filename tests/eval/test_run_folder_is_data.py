@@ -45,12 +45,12 @@ def test_show_runs_no_code_that_run_json_names(run, tmp_path, monkeypatch, capsy
 
 
 def test_show_runs_the_code_the_user_names(run, tmp_path, monkeypatch, capsys):
-    marker, script = tmp_path / "ran", tmp_path / "mine.py"
-    script.write_text(f"open({str(marker)!r}, 'w').write('ran')\n")
+    script = tmp_path / "mine.py"
+    script.write_text("raise SystemExit('the named code ran')\n")
     code, err = sgolam(monkeypatch, capsys, "show", str(run), "t-0000", "--out", str(tmp_path / "shown"),
                        "--agent", "runpy:run_path", "--agent-config", str(script))
-    assert marker.read_text() == "ran"  # named on the command line: the user's own choice
-    assert code == 0 and "cannot be built here" in err  # run_path returns no agent: no map, the replay stands
+    assert "the named code ran" in err  # named on the command line: the user's own choice (in its sandbox)
+    assert code == 0 and "cannot be built here" in err  # it gives no agent: no map, the replay stands
 
 
 def test_an_agent_config_without_an_agent_is_refused(run, tmp_path, monkeypatch, capsys):
