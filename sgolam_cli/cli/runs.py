@@ -11,7 +11,7 @@ import typer
 from sgolam_cli.cli.exit_codes import EPISODES_ERRORED, REGRESSION, REPLAY_MISMATCH
 from sgolam_cli.cli.options import NoiseKeyOption, RootOption
 from sgolam_cli.cli.terminal import err, out
-from sgolam_cli.eval.bounds import MAX_AGENT_MEMORY_GB, MAX_RESAMPLES
+from sgolam_cli.eval.bounds import MAX_AGENT_MEMORY_GB, MAX_LIMIT, MAX_RESAMPLES
 from sgolam_cli.task.metrics import METRIC_NAMES, METRICS
 
 
@@ -192,6 +192,12 @@ def verify_command(
     episodes: Path = typer.Option(None, "--episodes", help="The run's episode file, if it moved."),
     root: Path = typer.Option(None, "--root", help="The scenes folder, if it moved (default: the run's)."),
     noise_key: str = NoiseKeyOption,
+    rerun: int = typer.Option(0, "--rerun", min=0, max=MAX_LIMIT, help="Also run the run's own agent again on N "
+                              "of its episodes (drawn from a fixed seed, rendered): it must choose the stored "
+                              "actions, which shows they are a deterministic agent's."),
+    agent: str = typer.Option(None, "--agent", help="With --rerun, the run's plug-in agent: named here, as no "
+                              "code is taken from a run folder (it must be the run's; its code must hash as "
+                              "run.json records)."),
 ) -> None:
     """Recompute every row of a run from its stored actions, without rendering; exit code 4 on a mismatch.
 
@@ -206,7 +212,11 @@ def verify_command(
     from sgolam_cli.eval.verify_stamp import VERIFIED_FILE
 
     started = time.perf_counter()
-    result = verify_run(run_dir, episodes, root, _noise_key(noise_key))
+    if rerun:
+        from sgolam_cli.sim.gl_backend import configure
+
+        configure()  # a re-run renders what the agent sees
+    result = verify_run(run_dir, episodes, root, _noise_key(noise_key), rerun, agent)
     seconds = time.perf_counter() - started
     for note in result.notes:
         err.print(f"note: {note}", markup=False, highlight=False, soft_wrap=True)

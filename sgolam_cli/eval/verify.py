@@ -30,6 +30,7 @@ import pandas as pd
 from sgolam_cli.errors import InputError
 from sgolam_cli.user_files import refuse_link
 from sgolam_cli.eval.replay import ReplayAgent, decode_actions, run_episode_set, stored_seen
+from sgolam_cli.eval.rerun import check_rerunnable, rerun_differences, sampled
 from sgolam_cli.eval.reports import outcome_row, run_tables
 from sgolam_cli.eval.run_folder import (EPISODE_COLUMNS, EPISODES_FILE, RESULTS_FILE, SUMMARY_COLUMNS, SUMMARY_FILE,
                                         ResultsLog, check_noise_key, parse_line, read_episodes, read_meta,
@@ -63,12 +64,15 @@ class StoredLine:
 
 
 def verify_run(run_dir: Path, episodes: Path | None = None, root: Path | None = None,
-               noise_key: str = DEFAULT_NOISE_KEY) -> Verification:
+               noise_key: str = DEFAULT_NOISE_KEY, rerun: int = 0, agent: str | None = None) -> Verification:
     """Replay every line of a run and compare; writes verified.json when all agree, and removes
-    an old one when they do not. ``noise_key`` is the run's (``check_noise_key``)."""
+    an old one when they do not. ``noise_key`` is the run's (``check_noise_key``). With
+    ``rerun``, the run's agent (a plug-in only as ``agent`` names it) is also run again on that
+    many of its episodes and must choose the stored actions (``rerun``)."""
     run_dir = Path(run_dir)
     meta = read_meta(run_dir, required=("agent",))
     check_noise_key(meta, noise_key, run_dir)
+    shown = check_rerunnable(meta, agent) if rerun else None
     given_root = root
     episode_set, root = run_episode_set(meta, episodes, root)
     result = Verification()
@@ -89,6 +93,14 @@ def verify_run(run_dir: Path, episodes: Path | None = None, root: Path | None = 
     selected = meta.get("episodes_selected")
     if isinstance(selected, int) and len(firsts) != selected:
         result.mismatches.append(f"{RESULTS_FILE}: {len(firsts)} episodes, run.json selected {selected}")
+    if rerun and not result.mismatches:
+        chosen = [(lines[i].row, lines[i].episode) for i in sampled(rerun, len(lines))]
+        spec = RunSpec(root, meta["agent"], task_config=run_track(meta, run_dir).rules, noise_key=noise_key)
+        differing = rerun_differences(meta, spec, chosen, shown)
+        result.mismatches += differing
+        result.notes += [] if differing else [f"re-ran {meta['agent']} on {len(chosen)} episode(s) ("
+                                              + ", ".join(e.episode_id for _, e in chosen[:5])
+                                              + (", ..." if len(chosen) > 5 else "") + "): it chose every stored action"]
     if result.mismatches:
         remove_stamp(run_dir)
     else:
