@@ -5,25 +5,15 @@ from __future__ import annotations
 
 import json
 import shutil
-import sys
 from pathlib import Path
 
 import pandas as pd
 import pytest
 
-from sgolam_cli.cli import main
 from sgolam_cli.eval.evaluate import EvalRequest, execute, prepare
 from tests.eval.helpers import sgolam_main as sgolam
 from tests.eval.helpers import two_rooms_world
-
-
-def sgolam_out(monkeypatch, capsys, *args: str) -> tuple[int, str, str]:
-    """(exit code, stdout, stderr) of `sgolam ARGS` in this process."""
-    monkeypatch.setattr(sys, "argv", ["sgolam", *args])
-    with pytest.raises(SystemExit) as done:
-        main()
-    captured = capsys.readouterr()
-    return done.value.code, captured.out, captured.err
+from tests.test_cli_exit_codes import sgolam as sgolam_out
 
 
 @pytest.fixture(scope="module")
@@ -74,22 +64,23 @@ def test_a_newline_in_a_folder_name_puts_no_verdict_in_a_compare(world, tmp_path
     assert [line for line in text.splitlines() if line.startswith("**PASS**")] == [text.splitlines()[-1]]
 
 
+def with_cell(run: Path, table: str, column: str, text: str) -> Path:
+    """The run with its table's first cell of a column replaced by text."""
+    df = pd.read_csv(run / table)
+    df[column] = df[column].astype(object)
+    df.loc[0, column] = text
+    df.to_csv(run / table, index=False)
+    return run
+
+
 def test_a_non_numeric_failure_count_is_one_line_in_the_leaderboard(world, tmp_path, monkeypatch, capsys):
-    run = copy_run(world, tmp_path / "run")
-    summary = pd.read_csv(run / "summary.csv")
-    summary["failure_never_seen"] = summary["failure_never_seen"].astype(object)
-    summary.loc[0, "failure_never_seen"] = "lots"
-    summary.to_csv(run / "summary.csv", index=False)
+    run = with_cell(copy_run(world, tmp_path / "run"), "summary.csv", "failure_never_seen", "lots")
     err = one_line_error(*sgolam(monkeypatch, capsys, "leaderboard", str(run), "--failures"))
     assert "column failure_never_seen holds 'lots', not a number" in err
 
 
 def test_a_non_numeric_cell_is_one_line_in_a_report(world, tmp_path, monkeypatch, capsys):
-    run = copy_run(world, tmp_path / "run")
-    episodes = pd.read_csv(run / "episodes.csv")
-    episodes["collisions"] = episodes["collisions"].astype(object)
-    episodes.loc[0, "collisions"] = "many"
-    episodes.to_csv(run / "episodes.csv", index=False)
+    run = with_cell(copy_run(world, tmp_path / "run"), "episodes.csv", "collisions", "many")
     err = one_line_error(*sgolam(monkeypatch, capsys, "report", str(run), "--out", str(tmp_path / "r.html")))
     assert "column collisions holds 'many', not a number" in err
 

@@ -25,18 +25,23 @@ def _read(path: str) -> str:
         return f"read {len(f.read())} characters of {path}"
 
 
-def _processes(marker: str) -> str:
-    """The processes visible in /proc, and those whose command line holds the marker."""
-    pids = [p for p in os.listdir("/proc") if p.isdigit()]
-    holding = []
-    for pid in pids:
+def holders(marker: str, file: str = "cmdline") -> list[str]:
+    """The processes visible here whose /proc/PID/<file> (command line, environment) holds the marker."""
+    found = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
         try:
-            with open(f"/proc/{pid}/cmdline", "rb") as f:
+            with open(f"/proc/{pid}/{file}", "rb") as f:
                 if marker.encode() in f.read():
-                    holding.append(pid)
+                    found.append(pid)
         except OSError:
             continue
-    return f"{len(pids)} processes visible, {len(holding)} holding {marker!r}"
+    return found
+
+
+def _processes(marker: str) -> str:
+    """The processes visible in /proc, and those whose command line holds the marker."""
+    visible = len([p for p in os.listdir("/proc") if p.isdigit()])
+    return f"{visible} processes visible, {len(holders(marker))} holding {marker!r}"
 
 
 def _connect(port: str) -> str:

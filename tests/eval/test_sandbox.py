@@ -19,6 +19,7 @@ import pytest
 from sgolam_cli.eval.agent_proxy import AgentFailed, AgentProxy, Isolation
 from sgolam_cli.eval.sandbox import Limits, sandbox_problem
 from sgolam_cli.task.spec import TaskInfo
+from tests.eval.sandbox_probes import holders
 
 pytestmark = pytest.mark.skipif(sandbox_problem() is not None, reason=f"no sandbox here: {sandbox_problem()}")
 PROBE = "tests.eval.sandbox_probes:Probe"
@@ -93,19 +94,6 @@ def test_50_gb_of_memory_are_refused(monkeypatch):
     assert probe(monkeypatch, "allocate", 0.5, limits=Limits(memory_bytes=2**30)).startswith("allocated")
 
 
-def _token_holders(token: str) -> list[str]:
-    """Processes on this machine whose environment holds the token."""
-    found = []
-    for pid in filter(str.isdigit, os.listdir("/proc")):
-        try:
-            with open(f"/proc/{pid}/environ", "rb") as f:
-                if token.encode() in f.read():
-                    found.append(pid)
-        except OSError:
-            continue
-    return found
-
-
 def test_a_fork_bombs_processes_are_limited_and_end_with_the_agent(monkeypatch):
     token = uuid.uuid4().hex
     monkeypatch.setenv("SGOLAM_AGENT_TOKEN", token)
@@ -114,9 +102,9 @@ def test_a_fork_bombs_processes_are_limited_and_end_with_the_agent(monkeypatch):
     if os.geteuid() != 0:
         assert "then Resource temporarily unavailable" in found
     deadline = time.monotonic() + 10  # the kernel ends the namespace's processes once its first one is gone
-    while _token_holders(token) and time.monotonic() < deadline:
+    while holders(token, "environ") and time.monotonic() < deadline:
         time.sleep(0.1)
-    assert _token_holders(token) == []  # the agent's end took every process it started
+    assert holders(token, "environ") == []  # the agent's end took every process it started
 
 
 STOPPER = """import sys
