@@ -215,8 +215,9 @@ class AgentProxy:
         except OSError as e:
             ours.close()
             self._images.close()
-            raise InputError("--agent-python", f"cannot run {python} ({e.strerror or e})",
-                             fix="give the path of a Python interpreter") from None
+            option, fix = (("--no-sandbox", "install bubblewrap there, or pass --no-sandbox") if command[0] != python
+                           else ("--agent-python", "give the path of a Python interpreter"))  # bwrap missing on a worker
+            raise InputError(option, f"cannot run {command[0]} ({e.strerror or e})", fix=fix) from None
         finally:
             theirs.close()
         self._conn: Connection | None = Connection(ours.detach())

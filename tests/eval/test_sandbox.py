@@ -136,3 +136,13 @@ def test_the_agent_cannot_stop_its_evaluator(monkeypatch, sandbox):
         assert not stopped and out.strip() == "done"
     else:
         assert stopped  # as the user, the plug-in froze its evaluator: the wall is the sandbox's
+
+
+def test_a_worker_without_bwrap_says_so_in_one_line(monkeypatch):
+    """The head node found bwrap; a worker of a cluster may not have it."""
+    from sgolam_cli.errors import InputError
+    from sgolam_cli.eval import sandbox
+
+    monkeypatch.setattr(sandbox, "BWRAP", "/no/such/bwrap")
+    with pytest.raises(InputError, match=r"--no-sandbox: cannot run /no/such/bwrap .*install bubblewrap there"):
+        AgentProxy(PROBE, None, Isolation())
