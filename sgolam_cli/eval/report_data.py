@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import base64
 import os
+import struct
 from dataclasses import dataclass, field
 from pathlib import Path
 from urllib.parse import quote
@@ -22,8 +23,10 @@ import pandas as pd
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.run_folder import (EPISODES_FILE, is_privileged_run, read_episodes, read_meta, recorded_path,
                                         topdown_name, video_name)
+from sgolam_cli.eval.topdown import MAX_PICTURE_PIXELS
+from sgolam_cli.user_files import read_capped
 from sgolam_cli.world.house_stats import navigable_area
-from sgolam_cli.world.scene_store import load_layout
+from sgolam_cli.world.scene_store import PNG_SIGNATURE, load_layout
 
 FAILURE_COLUMN = "failure"  # why an episode failed, where the run's episodes.csv has it (empty: success)
 END_COLUMN = "end_reason"  # else how it ended: success, wrong_found, max_steps, error
@@ -78,9 +81,23 @@ def outcomes(episodes: pd.DataFrame, source: str | Path = "episodes.csv") -> tup
     return episodes[END_COLUMN].fillna("").astype(str), END_COLUMN
 
 
+MAX_PICTURE_BYTES = 32 * 2**20  # [B] a top-down PNG is some 100 kB
+
+
 def thumbnail_uri(path: Path, width: int = THUMBNAIL_WIDTH) -> str | None:
-    """A top-down picture as a PNG data: URI, downscaled to width; None if it is not a picture."""
-    image = cv2.imread(str(path), cv2.IMREAD_COLOR)
+    """A top-down picture as a PNG data: URI, downscaled to width; None if it is not a picture of
+    ours: a link (or in a linked folder: a run folder's files are not followed out of it), over
+    MAX_PICTURE_BYTES, not a PNG, or one that would decode to more than a picture's pixels."""
+    try:
+        data = b"" if path.parent.is_symlink() else read_capped(path, MAX_PICTURE_BYTES, follow=False)
+    except InputError:
+        return None
+    if data[:8] != PNG_SIGNATURE or len(data) < 24:
+        return None
+    width_px, height_px = struct.unpack(">II", data[16:24])
+    if width_px * height_px > MAX_PICTURE_PIXELS:  # a few bytes can claim a picture of gigabytes
+        return None
+    image = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_COLOR)
     if image is None:
         return None
     h, w = image.shape[:2]

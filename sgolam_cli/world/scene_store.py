@@ -20,7 +20,7 @@ _SCENE_ID = re.compile(r"^[A-Za-z0-9_\-]+(/[A-Za-z0-9_\-]+)*$")
 MAX_GEOMS = 20_000
 MAX_TEXTURE_SIDE = 2048  # [px] of a builtin or a PNG texture
 MAX_SCENE_FILE_BYTES = 32 * 2**20  # [B] scene.xml and each file it names
-_PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"  # then the IHDR chunk: width and height at bytes 16-24
 
 
 def check_scene_id(scene_id: str, source: str, fld: str) -> str:
@@ -144,7 +144,7 @@ def _check_asset(path: Path, folder: Path, tag: str, key: str, name: str) -> Non
     asset = folder / plain
     _inside(asset, folder, fld)
     data = read_capped(asset, MAX_SCENE_FILE_BYTES, head=24)  # a scene loads once per worker: read no more
-    if data[:8] == _PNG_SIGNATURE and len(data) >= 24:
+    if data[:8] == PNG_SIGNATURE and len(data) >= 24:
         width, height = struct.unpack(">II", data[16:24])  # the IHDR chunk comes first
         if max(width, height) > MAX_TEXTURE_SIDE:
             raise InputError(asset, f"is a {width} x {height} px image, over the limit of {MAX_TEXTURE_SIDE}",

@@ -6,14 +6,19 @@ from __future__ import annotations
 import dataclasses
 import os
 import shutil
+import struct
+import zlib
 from pathlib import Path
 
+import cv2
+import numpy as np
 import pytest
 
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.evaluate import EvalRequest, execute, prepare
 from sgolam_cli.eval.leaderboard import leaderboard
 from sgolam_cli.eval.replay import show_episode
+from sgolam_cli.eval.report_data import thumbnail_uri
 from sgolam_cli.eval.verify import verify_run
 from sgolam_cli.eval.verify_stamp import VERIFIED_FILE, is_verified
 from tests.eval.helpers import two_rooms_world
@@ -117,3 +122,17 @@ def test_the_leaderboard_refuses_a_huge_summary_without_reading_it(run):
     os.truncate(run_dir / "summary.csv", THREE_GB)
     with pytest.raises(InputError, match="summary.csv: is larger than 128 MiB"):
         leaderboard([run_dir], "PPL", "text", False)
+
+
+def test_a_report_embeds_no_picture_through_a_link_nor_one_too_large_to_decode(run, tmp_path):
+    run_dir, _ = run
+    picture = tmp_path / "pic.png"
+    with_topdown = run_dir / "topdown"
+    with_topdown.mkdir()
+    cv2.imwrite(str(picture), np.zeros((4, 4, 3), np.uint8))
+    (with_topdown / "t-0000.png").symlink_to(picture)
+    assert thumbnail_uri(picture) is not None and thumbnail_uri(with_topdown / "t-0000.png") is None
+    header = b"\x89PNG\r\n\x1a\n" + struct.pack(">I", 13) + b"IHDR" + struct.pack(">IIBBBBB", 10**5, 10**5, 8, 2, 0, 0, 0)
+    bomb = with_topdown / "t-0001.png"
+    bomb.write_bytes(header + struct.pack(">I", zlib.crc32(header[12:])) + b"\0" * 64)
+    assert thumbnail_uri(bomb) is None  # 10,000 Mpx claimed in 97 bytes: never decoded
