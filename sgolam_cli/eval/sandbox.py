@@ -75,8 +75,9 @@ def python_paths(python: str) -> list[Path]:
 
 def sandboxed(command: list[str], visible: Iterable[Path], workdir: Path | None) -> list[str]:
     """bwrap's command line that runs ``command`` in the sandbox, ``visible`` paths read-only."""
+    size = ["--size", str(TMP_BYTES)] if _sizes_tmpfs() else []
     args = [BWRAP, "--unshare-all", "--die-with-parent", "--new-session", "--proc", "/proc", "--dev", "/dev",
-            "--size", str(TMP_BYTES), "--tmpfs", "/tmp"]
+            *size, "--tmpfs", "/tmp"]
     for path in SYSTEM_PATHS:
         if os.path.islink(path):
             args += ["--symlink", os.readlink(path), path]
@@ -92,6 +93,16 @@ def sandboxed(command: list[str], visible: Iterable[Path], workdir: Path | None)
     if workdir is not None:
         args += ["--chdir", str(workdir)]
     return [*args, "--", *command]
+
+
+@functools.cache
+def _sizes_tmpfs() -> bool:
+    """Whether this bwrap takes --size (0.10 and later); an older one's /tmp is the kernel's default
+    size, half the memory."""
+    try:
+        return "--size" in subprocess.run([BWRAP, "--help"], capture_output=True, text=True, timeout=30).stdout
+    except (OSError, subprocess.SubprocessError):
+        return False
 
 
 @functools.cache
