@@ -10,6 +10,9 @@ asks for the privileged channel (``uses_ground_truth = True``) and runs with
 ``--allow-privileged`` gets a ``GroundTruthView``, served by the worker one request at a time;
 its run is marked privileged.
 
+On Linux the process runs in a sandbox (``sandbox``: bubblewrap) unless ``--no-sandbox``, and
+limits its own memory, processes and file sizes before it imports the plug-in (``BOOTSTRAP``).
+
 Whatever the agent's process does (raise, exit, die, hang past ``--step-timeout`` or
 ``--episode-timeout``), the proxy raises ``AgentFailed`` with what happened: the episode
 becomes an error row, and the next episode gets a fresh process.
