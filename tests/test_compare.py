@@ -314,7 +314,8 @@ def test_compare_says_in_one_line_when_the_frames_were_drawn_differently(tmp_pat
             "(LLVM 15.0.6, 256 bits) -> NVIDIA H100/PCIe/SSE2): a difference may be the renderer's, not the agent's")
     c = compare_runs(base, new, resamples=200)
     assert [ln for ln in render_text(c).splitlines() if "drawn differently" in ln] == [line]
-    assert [ln for ln in render_markdown(c).splitlines() if "drawn differently" in ln] == [f"- {line}"]
+    escaped = line.replace("->", "-\\>")  # markdown shows it as the text's "->"
+    assert [ln for ln in render_markdown(c).splitlines() if "drawn differently" in ln] == [f"- {escaped}"]
     for quiet in (compare_runs(base, same, resamples=200), compare_runs(base, older, resamples=200)):
         assert "drawn differently" not in render_text(quiet) + render_markdown(quiet)
 

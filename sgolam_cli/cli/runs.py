@@ -9,9 +9,9 @@ from pathlib import Path
 import typer
 
 from sgolam_cli.cli.exit_codes import EPISODES_ERRORED, REGRESSION, REPLAY_MISMATCH
-from sgolam_cli.cli.options import RootOption
+from sgolam_cli.cli.options import NoiseKeyOption, RootOption
 from sgolam_cli.cli.terminal import err, out
-from sgolam_cli.eval.bounds import MAX_RESAMPLES
+from sgolam_cli.eval.bounds import MAX_AGENT_MEMORY_GB, MAX_LIMIT, MAX_RESAMPLES
 from sgolam_cli.task.metrics import METRIC_NAMES, METRICS
 
 
@@ -42,9 +42,15 @@ def eval_command(
     allow_privileged: bool = typer.Option(False, "--allow-privileged", help="Give a plug-in agent that sets "
                                           "uses_ground_truth = True the task's ground truth; its run is marked "
                                           "privileged."),
+    no_sandbox: bool = typer.Option(False, "--no-sandbox", help="Run a plug-in agent as your user, outside the "
+                                    "sandbox (bubblewrap: no network, no other processes, no files but its own); "
+                                    "run.json and the leaderboard say so."),
+    agent_memory: float = typer.Option(8.0, "--agent-memory", min=0.25, max=MAX_AGENT_MEMORY_GB,
+                                       help="GiB of memory a plug-in agent's process may use."),
     track: str = typer.Option("multion2021", "--track", help="The challenge's rules: multion2021 (default), "
                               "multion2022 (5-ON, 1.0 m), multion2021-noisy (PointNav 2020 noise), "
                               "multion2023-cylinders (3 goals, 5 distractors, view points)."),
+    noise_key: str = NoiseKeyOption,
     root: Path = RootOption,
 ) -> None:
     """Evaluate an agent on every episode; writes episodes.csv, summary.csv, run.json.
@@ -59,16 +65,18 @@ def eval_command(
     configure()
     from sgolam_cli.cli.eval_progress import EvalProgress
     from sgolam_cli.eval.agent_proxy import Isolation
+    from sgolam_cli.eval.sandbox import Limits
     from sgolam_cli.eval.evaluate import EvalRequest, execute, prepare
     from sgolam_cli.eval.selection import Selection
 
     if out_dir is None:
         out_dir = Path("runs") / f"{agent.replace(':', '.').replace('/', '.')}-{episodes.name.split('.')[0]}"
     selection = Selection.from_options(episode_range, ids, scenes, limit)
-    isolation = Isolation(agent_python, step_timeout, episode_timeout, allow_privileged)
+    isolation = Isolation(agent_python, step_timeout, episode_timeout, allow_privileged, sandbox=not no_sandbox,
+                          limits=Limits(memory_bytes=int(agent_memory * 2**30)))
     run = prepare(EvalRequest(episodes, agent, out_dir, root, agent_config, selection, workers, resume,
                               topdown=topdown, video=video, backend=backend, address=address,
-                              isolation=isolation, track=track))
+                              isolation=isolation, track=track, noise_key=_noise_key(noise_key)))
     for warning in run.warnings:
         err.print(f"warning: {warning}", markup=False, highlight=False, soft_wrap=True)
     with EvalProgress(err, run.total, run.finished) as show_progress:
@@ -79,6 +87,16 @@ def eval_command(
         err.print(f"{errors} episode(s) ended in an error and have no score; tracebacks in {out_dir / 'errors.log'}",
                   markup=False, highlight=False, soft_wrap=True)
         raise typer.Exit(EPISODES_ERRORED)
+
+
+def _noise_key(given: str | None) -> str:
+    """The noise key of --noise-key (or SGOLAM_NOISE_KEY), else the public default."""
+    from sgolam_cli.errors import InputError
+    from sgolam_cli.task.noise_seeds import DEFAULT_NOISE_KEY
+
+    if given == "":
+        raise InputError("--noise-key", "is empty", fix="give a key, or leave the option out for the public default")
+    return DEFAULT_NOISE_KEY if given is None else given
 
 
 def _print_summary(summary, out_dir: Path) -> None:
@@ -132,29 +150,39 @@ def show_command(
     out_dir: Path = typer.Option(None, "--out", help="Folder for topdown/ and videos/ (default: RUN_DIR)."),
     episodes: Path = typer.Option(None, "--episodes", help="The run's episode file, if it moved."),
     root: Path = typer.Option(None, "--root", help="The scenes folder, if it moved (default: the run's)."),
+    agent: str = typer.Option(None, "--agent", help="An agent to run alongside, to draw its map (default: the "
+                              "run's, if built in; a plug-in is never imported from a run folder)."),
+    agent_config: Path = typer.Option(None, "--agent-config", help="That agent's config file (default: the "
+                                      "run's recorded config, when --agent is the run's agent)."),
+    noise_key: str = NoiseKeyOption,
 ) -> None:
     """Draw one episode of a finished run again, by replaying the actions the run stored.
 
     Writes RUN_DIR/topdown/EPISODE_ID.png (and with --video RUN_DIR/videos/EPISODE_ID.mp4), and
-    checks that the replay gives the run's steps, path length, collisions and metrics.
+    checks that the replay gives the run's steps, path length, collisions and metrics. No code
+    is taken from the run folder: a plug-in agent's map is drawn only when you name it (--agent).
 
     Example: sgolam show runs/oracle val-0003 --video
     """
     from sgolam_cli.sim.gl_backend import configure
 
     configure()
-    from sgolam_cli.eval.replay import show_episode
+    from sgolam_cli.errors import InputError
+    from sgolam_cli.eval.replay import ShownAgent, show_episode
     from sgolam_cli.eval.run_folder import topdown_name
 
     topdown_name(episode_id)  # the file it would write: an id that is no plain name is refused here
-    result = show_episode(run_dir, episode_id, video, out_dir, episodes, root)
+    if agent_config is not None and agent is None:
+        raise InputError("--agent-config", "configures no agent", fix="name the agent with --agent, or drop it")
+    named = ShownAgent(agent, agent_config) if agent else None
+    result = show_episode(run_dir, episode_id, video, out_dir, episodes, root, named, _noise_key(noise_key))
     for path in result.files:
-        out.print(f"wrote {path}")
+        out.print(f"wrote {path}", markup=False, highlight=False)
     for note in result.notes:
-        err.print(f"note: {note}")
+        err.print(f"note: {note}", markup=False, highlight=False, soft_wrap=True)
     if result.mismatches:
         err.print("warning: the replay differs from the run (changed scenes or code?): "
-                  + "; ".join(result.mismatches))
+                  + "; ".join(result.mismatches), markup=False, highlight=False)
         raise typer.Exit(REPLAY_MISMATCH)
 
 
@@ -165,6 +193,13 @@ def verify_command(
     run_dir: Path = typer.Argument(..., help="A finished run folder written by sgolam eval."),
     episodes: Path = typer.Option(None, "--episodes", help="The run's episode file, if it moved."),
     root: Path = typer.Option(None, "--root", help="The scenes folder, if it moved (default: the run's)."),
+    noise_key: str = NoiseKeyOption,
+    rerun: int = typer.Option(0, "--rerun", min=0, max=MAX_LIMIT, help="Also run the run's own agent again on N "
+                              "of its episodes (drawn from a fixed seed, rendered): it must choose the stored "
+                              "actions, which shows they are a deterministic agent's."),
+    agent: str = typer.Option(None, "--agent", help="With --rerun, the run's plug-in agent: named here, as no "
+                              "code is taken from a run folder (it must be the run's; its code must hash as "
+                              "run.json records)."),
 ) -> None:
     """Recompute every row of a run from its stored actions, without rendering; exit code 4 on a mismatch.
 
@@ -179,10 +214,14 @@ def verify_command(
     from sgolam_cli.eval.verify_stamp import VERIFIED_FILE
 
     started = time.perf_counter()
-    result = verify_run(run_dir, episodes, root)
+    if rerun:
+        from sgolam_cli.sim.gl_backend import configure
+
+        configure()  # a re-run renders what the agent sees
+    result = verify_run(run_dir, episodes, root, _noise_key(noise_key), rerun, agent)
     seconds = time.perf_counter() - started
     for note in result.notes:
-        err.print(f"note: {note}", markup=False, highlight=False)
+        err.print(f"note: {note}", markup=False, highlight=False, soft_wrap=True)
     if result.mismatches:
         shown = result.mismatches[:MISMATCHES_SHOWN]
         more = len(result.mismatches) - len(shown)

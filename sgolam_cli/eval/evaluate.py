@@ -11,6 +11,7 @@ bad input, keeping the rows logged, and ``--resume`` finishes it.
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import multiprocessing
 import os
@@ -26,23 +27,27 @@ from typing import Any
 
 import pandas as pd
 
-from sgolam_cli.agents.registry import config_text
+from sgolam_cli.agents.registry import config_text, plugin_code
 from sgolam_cli.errors import InputError
-from sgolam_cli.eval.agent_proxy import Isolation, check_agent
+from sgolam_cli.eval.agent_proxy import Isolation, check_agent, is_plugin
 from sgolam_cli.eval.backends import check_backend, run_all
 from sgolam_cli.eval.bounds import LOCAL_WORKERS_PER_CORE, MAX_WORKERS
 from sgolam_cli.eval.reports import outcome_row, run_tables
 from sgolam_cli.eval.process_pool import ignore_stop_signals
+from sgolam_cli.eval.run_files import write_in
 from sgolam_cli.eval.run_folder import (ResultsLog, RunLock, WriteFailed, check_free_space, check_resumable,
                                         check_resumable_rows, prepare_out_dir, record_gl, remove_partial_files,
-                                        write_file, write_meta, write_tables)
+                                        write_meta, write_tables)
 from sgolam_cli.eval.runner import EpisodeOutcome, RunSpec
+from sgolam_cli.eval.sandbox import sandbox_problem
 from sgolam_cli.eval.scheduler import RunStopped
 from sgolam_cli.eval.selection import Selection
 from sgolam_cli.sim.gl_backend import GLBackendError
+from sgolam_cli.task.noise_seeds import DEFAULT_NOISE_KEY, key_sha256
 from sgolam_cli.task.tracks import DEFAULT_TRACK, check_track_episodes, get_track
 from sgolam_cli.world.episode_checks import scene_problems
 from sgolam_cli.world.episodes import Episode, EpisodeSet, load_episodes
+from sgolam_cli.world.scene_store import scene_sha256
 
 # Legs to check (each ~30 ms of geodesics) beyond which the check runs on several processes: a
 # process costs about a second to start, so fewer legs are checked here.
@@ -65,6 +70,7 @@ class EvalRequest:
     address: str | None = None  # of a Ray cluster
     isolation: Isolation = Isolation()  # how a plug-in agent's own process runs
     track: str = DEFAULT_TRACK  # the challenge's rules (task/tracks.py)
+    noise_key: str = DEFAULT_NOISE_KEY  # the evaluator's, for the noise draws (run.json keeps its hash)
 
 
 # The distributions whose versions a run records, under the name run.json gives them. The two
@@ -100,13 +106,18 @@ def _git_commit() -> str:
 def run_metadata(req: EvalRequest, episode_set: EpisodeSet, selected: list[tuple[int, Episode]],
                  privileged: bool) -> dict[str, Any]:
     """What a run needs to be reproduced: versions, commit, inputs, the agent's effective config
-    (its file's text, else the built-in one it runs with) and its hash; and whether the agent
-    took the task's ground truth (privileged); and every rule of its track."""
+    (its file's text, else the built-in one it runs with) and its hash, a plug-in's code hash;
+    whether the agent took the task's ground truth (privileged); every rule of its track; and the
+    hash of each scene it runs on (``scene_store.scene_sha256``), which verify and resume check."""
     config = config_text(req.agent, req.agent_config)
+    scenes = sorted({ep.scene_id for _, ep in selected})
     return {
         "agent": req.agent,
+        "agent_code": plugin_code(req.agent),
         "track": get_track(req.track).describe(),
         "privileged": privileged,
+        "sandbox": req.isolation.sandbox if is_plugin(req.agent) else None,
+        "noise_key_sha256": key_sha256(req.noise_key),
         "agent_config": str(req.agent_config) if req.agent_config else None,
         "agent_config_text": config,
         "agent_config_sha256": hashlib.sha256(config.encode()).hexdigest(),
@@ -118,18 +129,44 @@ def run_metadata(req: EvalRequest, episode_set: EpisodeSet, selected: list[tuple
         "seeds": [e.seed for _, e in selected],
         "scenes_root": str(req.root),
         "scenes_root_resolved": str(Path(req.root).resolve()),
+        "scenes_sha256": {scene_id: scene_sha256(req.root, scene_id) for scene_id in scenes},
         "backend": req.backend,
         "pictures": {"topdown": req.topdown, "video": req.video},
         "versions": _versions(),
         "git_commit": _git_commit(),
         "gl_backend": os.environ.get("MUJOCO_GL", ""),
         "machine": {"platform": platform.platform(), "cpus": os.cpu_count(), "python": sys.version.split()[0]},
-        "command": sys.argv,
+        "command": recorded_command(sys.argv),
     }
 
 
 class RendererFault(RunStopped):
     """A worker's renderer could not start: the run stops at once, as a fault of the machine."""
+
+
+SECRET_OPTIONS = ("--noise-key",)
+
+
+def recorded_command(argv: list[str]) -> list[str]:
+    """The command line for run.json, with the value of a secret option (the noise key) left out."""
+    shown, hide = [], False
+    for arg in argv:
+        name = arg.split("=", 1)[0]
+        shown.append("<hidden>" if hide else f"{name}=<hidden>" if name in SECRET_OPTIONS and "=" in arg else arg)
+        hide = arg in SECRET_OPTIONS
+    return shown
+
+
+def with_sandbox(req: EvalRequest) -> tuple[EvalRequest, list[str]]:
+    """The request with a plug-in's sandbox off where it cannot run (``sandbox.sandbox_problem``),
+    and the warning that says so; run.json records whether the run was sandboxed."""
+    if not (req.isolation.sandbox and is_plugin(req.agent)):
+        return req, []
+    problem = sandbox_problem()
+    if problem is None:
+        return req, []
+    unsandboxed = dataclasses.replace(req, isolation=dataclasses.replace(req.isolation, sandbox=False))
+    return unsandboxed, [f"the plug-in runs without a sandbox: {problem}; run.json and the leaderboard say so"]
 
 
 def check_workers(workers: int | None, backend: str) -> None:
@@ -198,6 +235,7 @@ def prepare(req: EvalRequest) -> PreparedRun:
         check_video_writer()
     episode_set = load_episodes(req.episodes, req.root)
     check_track_episodes(track, episode_set)
+    req, sandbox_warnings = with_sandbox(req)
     privileged = check_agent(req.agent, req.agent_config, req.isolation)
     selected = req.selection.apply(episode_set.episodes, req.episodes)
     for scene_id in sorted({ep.scene_id for _, ep in selected}):
@@ -206,12 +244,12 @@ def prepare(req: EvalRequest) -> PreparedRun:
     meta = run_metadata(req, episode_set, selected, privileged)
     lock = prepare_out_dir(req.out_dir, req.resume)
     try:
-        warnings, done = [], set()
+        warnings, done = list(sandbox_warnings), set()
         if req.resume:
             check_resumable(req.out_dir, meta)
             log = ResultsLog(req.out_dir).read(dict(selected))
             check_resumable_rows(log)
-            warnings = [w for w in [log.warning()] if w]
+            warnings += [w for w in [log.warning()] if w]
             done = {row["index"] for row in log.rows}
         todo = [(i, ep) for i, ep in selected if i not in done]
         check_free_space(req.out_dir, len(todo), req.topdown, req.video)
@@ -239,13 +277,13 @@ def execute(run: PreparedRun, on_done: Callable[[dict[str, Any]], None] = lambda
             gl_seen.append(outcome.gl)
             record_gl(req.out_dir, gl_seen)
         for name, data in outcome.files.items():  # pictures first: a logged row has its files
-            write_file(req.out_dir / name, data)
+            write_in(req.out_dir, name, data)
         row = outcome_row(outcome, req.agent)
         log.append(row, outcome.error)
         on_done(row)
 
     spec = RunSpec(req.root, req.agent, req.agent_config, task_config=get_track(req.track).rules,
-                   topdown=req.topdown, video=req.video, isolation=req.isolation)
+                   topdown=req.topdown, video=req.video, isolation=req.isolation, noise_key=req.noise_key)
     try:
         remove_partial_files(req.out_dir)
         run_all(spec, run.todo, req.workers, finished, req.backend, req.address)

@@ -117,13 +117,17 @@ OPTIONAL_TEXT: Check = (lambda v: v is None or isinstance(v, str), "a string or 
 META_FIELDS: dict[str, Check] = {
     **{k: TEXT for k in ("agent", "agent_config_text", "agent_config_sha256", "episodes_file",
                          "episodes_file_resolved", "episodes_sha256", "scenes_root", "scenes_root_resolved",
-                         "backend")},
+                         "backend", "noise_key_sha256")},
     "agent_config": OPTIONAL_TEXT,
     "privileged": (lambda v: isinstance(v, bool), "true or false"),
+    "sandbox": (lambda v: v is None or isinstance(v, bool), "true, false or null"),
     "episodes_selected": COUNT,
     "selection": (lambda v: isinstance(v, dict), "an object"),
     "seeds": (lambda v: isinstance(v, list) and all(map(_integer, v)), "a list of whole numbers"),
     "track": (lambda v: isinstance(v, dict) and isinstance(v.get("name"), str), "an object with a name"),
+    "scenes_sha256": (lambda v: isinstance(v, dict) and all(isinstance(k, str) and isinstance(h, str)
+                                                             for k, h in v.items()), "an object of scene id -> hash"),
+    "agent_code": (lambda v: v is None or isinstance(v, dict), "an object or null"),
     "gl": (lambda v: isinstance(v, list) and all(isinstance(g, dict) and all(isinstance(x, str) for x in g.values())
                                                  for g in v), "a list of objects of strings"),
 }

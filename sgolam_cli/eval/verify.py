@@ -20,7 +20,6 @@ actions itself) is in the README's "Trust" section.
 
 from __future__ import annotations
 
-import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -30,16 +29,20 @@ import numpy as np
 import pandas as pd
 
 from sgolam_cli.errors import InputError
+from sgolam_cli.user_files import refuse_link
 from sgolam_cli.eval.replay import ReplayAgent, decode_actions, run_episode_set, stored_seen
+from sgolam_cli.eval.rerun import check_rerunnable, rerun_differences, sampled
 from sgolam_cli.eval.reports import outcome_row, run_tables
 from sgolam_cli.eval.run_folder import (EPISODE_COLUMNS, EPISODES_FILE, RESULTS_FILE, SUMMARY_COLUMNS, SUMMARY_FILE,
-                                        read_episodes, read_meta, read_summary, run_track)
+                                        ResultsLog, check_noise_key, parse_line, read_episodes, read_meta,
+                                        read_summary, run_track, scene_changes)
 from sgolam_cli.eval.run_schema import row_problem
 from sgolam_cli.eval.runner import EpisodeRunner, RunSpec
 from sgolam_cli.eval.scheduler import scene_order
 from sgolam_cli.eval.verify_stamp import remove_stamp, write_stamp
-from sgolam_cli.task.spec import TaskConfig
+from sgolam_cli.task.noise_seeds import DEFAULT_NOISE_KEY
 from sgolam_cli.world.episodes import Episode, EpisodeSet
+from sgolam_cli.world.scene_store import scene_sha256
 
 UNTIMED = ("wall_time_s", "cpu_time_s")  # differ from run to run: not recomputed
 TABLE_TOLERANCE = 5e-7  # the tables write floats with 6 decimals
@@ -61,15 +64,29 @@ class StoredLine:
     episode: Episode
 
 
-def verify_run(run_dir: Path, episodes: Path | None = None, root: Path | None = None) -> Verification:
+def verify_run(run_dir: Path, episodes: Path | None = None, root: Path | None = None,
+               noise_key: str = DEFAULT_NOISE_KEY, rerun: int = 0, agent: str | None = None) -> Verification:
     """Replay every line of a run and compare; writes verified.json when all agree, and removes
-    an old one when they do not."""
+    an old one when they do not. ``noise_key`` is the run's (``check_noise_key``). With
+    ``rerun``, the run's agent (a plug-in only as ``agent`` names it) is also run again on that
+    many of its episodes and must choose the stored actions (``rerun``)."""
     run_dir = Path(run_dir)
     meta = read_meta(run_dir, required=("agent",))
+    check_noise_key(meta, noise_key, run_dir)
+    shown = check_rerunnable(meta, agent) if rerun else None
+    given_root = root
     episode_set, root = run_episode_set(meta, episodes, root)
     result = Verification()
     lines = _stored_lines(run_dir, episode_set, result)
-    replayed = _replay(lines, meta["agent"], root, run_track(meta, run_dir).rules, result)
+    result.mismatches += _scene_differences(meta, root, sorted({line.episode.scene_id for line in lines}))
+    if result.mismatches and any(m.startswith("scene ") for m in result.mismatches):
+        remove_stamp(run_dir)  # replaying on other scenes than the run's proves nothing
+        return result
+    if given_root is None:
+        result.notes.append(f"replayed on the scenes run.json names ({root}); to check a run someone sent you, "
+                            "pass --root with your own copy of the scenes")
+    replayed = _replay(lines, RunSpec(root, meta["agent"], task_config=run_track(meta, run_dir).rules,
+                                      noise_key=noise_key), result)
     firsts: dict[int, dict[str, Any]] = {}
     for line, row in zip(lines, replayed):
         firsts.setdefault(line.row["index"], row)
@@ -77,6 +94,14 @@ def verify_run(run_dir: Path, episodes: Path | None = None, root: Path | None = 
     selected = meta.get("episodes_selected")
     if isinstance(selected, int) and len(firsts) != selected:
         result.mismatches.append(f"{RESULTS_FILE}: {len(firsts)} episodes, run.json selected {selected}")
+    if rerun and not result.mismatches:
+        chosen = [(lines[i].row, lines[i].episode) for i in sampled(rerun, len(lines))]
+        spec = RunSpec(root, meta["agent"], task_config=run_track(meta, run_dir).rules, noise_key=noise_key)
+        differing = rerun_differences(meta, spec, chosen, shown)
+        result.mismatches += differing
+        result.notes += [] if differing else [f"re-ran {meta['agent']} on {len(chosen)} episode(s) ("
+                                              + ", ".join(e.episode_id for _, e in chosen[:5])
+                                              + (", ..." if len(chosen) > 5 else "") + "): it chose every stored action"]
     if result.mismatches:
         remove_stamp(run_dir)
     else:
@@ -84,18 +109,33 @@ def verify_run(run_dir: Path, episodes: Path | None = None, root: Path | None = 
     return result
 
 
+def _scene_differences(meta: dict[str, Any], root: Path, used: list[str]) -> list[str]:
+    """The scenes the lines use whose files at root differ from those the run recorded, or that
+    it recorded no hash of (``scenes_sha256``; none at all for a run of an older sgolam)."""
+    recorded = meta.get("scenes_sha256")
+    if recorded is None:
+        return []
+    unrecorded = [f"scene {s}: run.json records no hash of it" for s in used if s not in recorded]
+    changed = scene_changes({s: recorded[s] for s in used if s in recorded},
+                            {s: scene_sha256(root, s) for s in used if s in recorded})
+    return unrecorded + [f"scene {s}: its files under {root} differ from those the run used (sha256 in run.json)"
+                         for s in changed]
+
+
 def _stored_lines(run_dir: Path, episode_set: EpisodeSet, result: Verification) -> list[StoredLine]:
     """Every line of results.jsonl that names an episode of the run; the others are reported."""
-    path = run_dir / RESULTS_FILE
-    if not path.is_file():
+    log = ResultsLog(run_dir)
+    refuse_link(log.path)
+    if not log.path.is_file():
         raise InputError(run_dir, f"not a run folder (no {RESULTS_FILE})", fix="give a folder written by `sgolam eval`")
     episodes = dict(enumerate(episode_set.episodes))
     lines, seen = [], set()
-    for number, text in enumerate(path.read_text(errors="replace").splitlines(), 1):
+    for number, text in log.lines():
         where = f"{RESULTS_FILE} line {number}"
-        try:
-            row = json.loads(text)
-        except (ValueError, RecursionError):  # a cut line, or one nested to break the parser
+        if text is not None and not text.strip():
+            continue  # a blank line is no row, as eval reads it
+        row, problem = parse_line(text)
+        if problem:  # a cut line, one too long or nested to break the parser
             result.notes.append(f"{where} is not a whole line (cut by a killed run?): skipped, as eval skips it")
             continue
         problem = row_problem(row, episodes)
@@ -110,10 +150,10 @@ def _stored_lines(run_dir: Path, episode_set: EpisodeSet, result: Verification) 
     return lines
 
 
-def _replay(lines: list[StoredLine], agent: str, root: Path, rules: TaskConfig,
-            result: Verification) -> list[dict[str, Any]]:
+def _replay(lines: list[StoredLine], spec: RunSpec, result: Verification) -> list[dict[str, Any]]:
     """The row each line's actions give, in the lines' order; mismatching fields are reported."""
-    runner = EpisodeRunner(RunSpec(root, agent, task_config=rules), render=False)
+    agent = spec.agent
+    runner = EpisodeRunner(spec, render=False)
     by_number = {line.number: line for line in lines}
     replayed: dict[int, dict[str, Any]] = {}
     try:
