@@ -53,8 +53,21 @@ def _sgolam_paper(config: Path | None) -> Any:
     return SGoLAMAgent(config if config is not None else SGOLAM_CONFIGS["sgolam-paper"])
 
 
+LEARNED = ("nomap", "projneural")  # MultiON's learned baselines, trained by imitation: shipped weights
+
+
+def _learned(spec: str) -> Callable[[Path | None], Any]:
+    def create(config: Path | None) -> Any:
+        from sgolam_cli.agents.learned.agent import open_learned
+
+        return open_learned(spec, config)
+
+    return create
+
+
 BUILTIN: dict[str, Callable[[Path | None], Any]] = {
     "random": _random, "oracle": _oracle, "sgolam": _sgolam, "sgolam-paper": _sgolam_paper,
+    **{name: _learned(name) for name in LEARNED},
 }
 
 
@@ -65,8 +78,13 @@ def available() -> list[str]:
 def config_text(spec: str, config: Path | None = None) -> str:
     """The configuration an agent runs with, as text, for run.json: the config file's text, else
     a built-in agent's own (SGoLAM's named TOML file, the oracle's options as the TOML its config
-    file takes); "" for an agent that has none. Recorded always, so that a later change of a
+    file takes, a learned agent's weights file: its sha256 and its config); "" for an agent
+    that has none. Recorded always, so that a later change of a
     built-in default stands out against every run made before it."""
+    if spec in LEARNED:
+        from sgolam_cli.agents.learned.agent import learned_config_text
+
+        return learned_config_text(spec, config)
     if config is not None:
         return read_text_capped(config, fix="save the agent config as UTF-8 text")
     if spec in SGOLAM_CONFIGS:

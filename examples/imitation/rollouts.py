@@ -1,0 +1,110 @@
+"""Episodes for imitation: the oracle's own (behaviour cloning), or the learner's with the
+oracle's label at every state it reaches (DAgger). Only this module reads the ground truth;
+the learner's inputs are the observations, made into network inputs by the agent's own code."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from typing import Iterator
+
+import numpy as np
+
+from sgolam_cli.agents.baselines import OracleAgent
+from sgolam_cli.agents.learned.agent import LearnedAgent
+from sgolam_cli.agents.learned.inputs import MapGeometry, image_input
+from sgolam_cli.agents.learned.networks import START_ACTION
+from sgolam_cli.task.multion import MultiONTask
+from sgolam_cli.task.scene import LoadedScene
+from sgolam_cli.task.spec import MULTION_RULES
+from sgolam_cli.world.episodes import Episode
+
+
+@dataclass
+class Trajectory:
+    """One episode's network inputs and labels, step by step (T steps)."""
+
+    images: np.ndarray  # (T, 4, S, S) float16
+    goals: np.ndarray  # (T,) int64, the current goal's colour id
+    taken: np.ndarray  # (T,) int64, the action applied (the previous action of the next step)
+    labels: np.ndarray  # (T,) int64, the oracle's action there
+    writes: np.ndarray  # (T, n*n) int64, ProjNeuralMap's write cells
+    poses: np.ndarray  # (T, 3) float64: gps forward, gps left, compass
+
+    def arrays(self) -> dict[str, np.ndarray]:
+        return {k: getattr(self, k) for k in ("images", "goals", "taken", "labels", "writes", "poses")}
+
+
+def fresh_oracle(task: MultiONTask) -> OracleAgent:
+    oracle = OracleAgent()
+    oracle.reset(task.task_info(), task.ground_truth())
+    return oracle
+
+
+class Roller:
+    """Runs episodes scene by scene (one renderer at a time), in the eval's 256 px frames."""
+
+    def __init__(self, root: str, config: dict, max_steps: int):
+        self.root, self.config = root, config
+        self.geometry = MapGeometry(**config["map"]) if "map" in config else None
+        self.rules = replace(MULTION_RULES, max_steps=max_steps)
+        self.scene: LoadedScene | None = None
+
+    def _task(self, episode: Episode) -> MultiONTask:
+        if self.scene is None or self.scene.scene_id != episode.scene_id:
+            self.close()
+            self.scene = LoadedScene.from_disk(self.root, episode.scene_id)
+        return MultiONTask(self.scene, self.rules)
+
+    def close(self) -> None:
+        if self.scene is not None:
+            self.scene.close()
+            self.scene = None
+
+    def run(self, episode: Episode, learner: LearnedAgent | None, beta: float,
+            rng: np.random.Generator) -> tuple[Trajectory, dict]:
+        """One episode: at each step the oracle's action with probability beta, else the
+        learner's (beta = 1: the oracle's episode); returns the trajectory and the metrics."""
+        task = self._task(episode)
+        obs = task.reset(episode)
+        if learner is not None:
+            learner.reset(task.task_info())
+        rows: dict[str, list] = {k: [] for k in ("images", "goals", "taken", "labels", "writes", "poses")}
+        oracle = fresh_oracle(task)
+        done = False
+        while not done:
+            image = image_input(obs["rgb"], obs["depth"], self.config["image_size"], task.scene.camera.max_depth)
+            if learner is not None:  # the oracle's action from here, no memory of the learner's way here
+                oracle = fresh_oracle(task)
+            label = oracle.act(obs)
+            action = label
+            if learner is not None:
+                own = learner.act(obs)
+                if rng.random() >= beta:
+                    action = own
+                learner.previous = action  # the network's next input is the action applied
+            gps, compass = np.asarray(obs["gps"], np.float64), float(obs["compass"])
+            rows["images"].append(image.astype(np.float16))
+            rows["goals"].append(int(obs["objectgoal"]))
+            rows["taken"].append(action)
+            rows["labels"].append(label)
+            rows["writes"].append(self.geometry.write_cells(image[3], gps, compass) if self.geometry else np.zeros(0, int))
+            rows["poses"].append((gps[0], gps[1], compass))
+            obs, done = task.step(action)
+        m = task.record.metrics
+        arrays = {k: np.asarray(v) for k, v in rows.items()}
+        return Trajectory(**arrays), {"success": m.success, "progress": m.progress, "steps": task.record.steps}
+
+
+def previous_actions(taken: np.ndarray) -> np.ndarray:
+    """Each step's previous action: START_ACTION first."""
+    return np.concatenate([[START_ACTION], taken[:-1]]).astype(np.int64)
+
+
+def episodes_round_robin(episodes: tuple[Episode, ...], count: int, rng: np.random.Generator) -> Iterator[Episode]:
+    """count episodes drawn without repeats (a new shuffle per pass), grouped by scene so that
+    each scene loads once per group."""
+    chosen: list[Episode] = []
+    while len(chosen) < count:
+        order = rng.permutation(len(episodes))
+        chosen.extend(episodes[i] for i in order[: count - len(chosen)])
+    return iter(sorted(chosen, key=lambda e: e.scene_id))

@@ -1,0 +1,201 @@
+"""Train a learned MultiON baseline (NoMap or ProjNeuralMap) by imitation of the oracle, on a CPU.
+
+Round 0 is behaviour cloning: the oracle runs --bc-episodes train episodes, and the network
+learns its action at every step. Each later round is DAgger (Ross et al. 2011): the last
+round's network drives --dagger-episodes episodes (the oracle's action instead with probability
+beta, halved each round), the oracle labels every state reached, the data is aggregated and the
+network trained again. After each round the weights are saved as the agent's .npz (numpy only)
+and measured on --val-episodes of the val file; the curve goes to OUT/curve.json. Install the
+extra first (torch, a CPU build)::
+
+    pip install -e ".[train]"
+    make train-data
+    nice -n 19 python -m examples.imitation.train --network nomap --out runs/imitation/nomap
+
+It prints a line per collected episode and per epoch. Run it again with the same arguments to
+resume: finished rounds (their data, weights and val point) are kept. Seeded: the same
+arguments on the same machine give the same weights.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import time
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from examples.imitation.models import MODELS
+from examples.imitation.networks_config import CONFIGS
+from examples.imitation.rollouts import Roller, Trajectory, episodes_round_robin, previous_actions
+from sgolam_cli.agents.learned.agent import LearnedAgent
+from sgolam_cli.agents.learned.inputs import MapGeometry
+from sgolam_cli.world.episodes import load_episodes
+
+FOUND_WEIGHT = 5.0  # the loss weight of FOUND labels: 3 a episode among hundreds, and a wrong one ends it
+
+
+def save_trajectory(path: Path, trajectory: Trajectory) -> None:
+    np.savez(path, **trajectory.arrays())
+
+
+def load_trajectory(path: Path) -> Trajectory:
+    with np.load(path) as data:
+        return Trajectory(**{k: data[k] for k in data.files})
+
+
+def batch_of(trajectories: list[Trajectory], geometry: MapGeometry | None) -> dict[str, torch.Tensor]:
+    """Padded tensors (B, T, ...) of a few episodes, with the loss mask."""
+    length = max(len(t.goals) for t in trajectories)
+
+    def pad(a: np.ndarray) -> np.ndarray:
+        return np.concatenate([a, np.repeat(a[-1:], length - len(a), axis=0)])
+
+    batch = {
+        "images": torch.from_numpy(np.stack([pad(t.images) for t in trajectories]).astype(np.float32)),
+        "goals": torch.from_numpy(np.stack([pad(t.goals) for t in trajectories])),
+        "previous": torch.from_numpy(np.stack([pad(previous_actions(t.taken)) for t in trajectories])),
+        "labels": torch.from_numpy(np.stack([pad(t.labels) for t in trajectories])),
+        "mask": torch.from_numpy(np.stack([np.arange(length) < len(t.goals) for t in trajectories])),
+    }
+    if geometry is not None:
+        batch["writes"] = torch.from_numpy(np.stack([pad(t.writes) for t in trajectories]))
+        batch["reads"] = torch.from_numpy(np.stack([
+            pad(np.stack([geometry.crop_cells_of(p[:2], p[2]) for p in t.poses])) for t in trajectories]))
+    return batch
+
+
+def train_epochs(model: torch.nn.Module, optimiser: torch.optim.Optimizer, data: list[Trajectory], epochs: int,
+                 batch_size: int, geometry: MapGeometry | None, rng: np.random.Generator, log) -> None:
+    weights = torch.tensor([FOUND_WEIGHT, 1.0, 1.0, 1.0])
+    for epoch in range(epochs):
+        start, total, steps, right = time.perf_counter(), 0.0, 0, 0
+        order = rng.permutation(len(data))
+        for i in range(0, len(order), batch_size):
+            batch = batch_of([data[j] for j in order[i:i + batch_size]], geometry)
+            logits = model(batch)
+            mask = batch["mask"]
+            loss = torch.nn.functional.cross_entropy(logits[mask], batch["labels"][mask], weight=weights)
+            optimiser.zero_grad()
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)
+            optimiser.step()
+            n = int(mask.sum())
+            total, steps = total + loss.item() * n, steps + n
+            right += int((logits[mask].argmax(1) == batch["labels"][mask]).sum())
+        log(f"  epoch {epoch + 1}/{epochs}: loss {total / steps:.3f}, agrees with the oracle on "
+            f"{right / steps:.1%} of {steps} steps ({time.perf_counter() - start:.0f} s)")
+
+
+def export(model: torch.nn.Module, config: dict, path: Path, provenance: dict) -> None:
+    """The agent's weights file: float32 arrays by state-dict name, the config as JSON."""
+    params = {k: v.detach().numpy().astype(np.float32) for k, v in model.state_dict().items()}
+    np.savez(path, config=np.array(json.dumps({**config, "trained": provenance}, sort_keys=True)), **params)
+
+
+def val_point(weights: Path, roller: Roller, episodes) -> dict:
+    """Mean Success and Progress of the weights' agent on the val episodes (its own actions)."""
+    agent = LearnedAgent(weights)
+    results = [roller.run(ep, agent, beta=0.0, rng=np.random.default_rng(0))[1] for ep in episodes]
+    return {k: float(np.mean([r[k] for r in results])) for k in ("success", "progress", "steps")}
+
+
+def commit() -> str:
+    try:
+        return subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--network", choices=sorted(CONFIGS), required=True)
+    parser.add_argument("--out", type=Path, required=True)
+    parser.add_argument("--episodes", default="episodes/train.json")
+    parser.add_argument("--val", default="episodes/val.json")
+    parser.add_argument("--root", default="scenes")
+    parser.add_argument("--bc-episodes", type=int, default=120)
+    parser.add_argument("--rounds", type=int, default=3, help="DAgger rounds after behaviour cloning")
+    parser.add_argument("--dagger-episodes", type=int, default=40)
+    parser.add_argument("--epochs", type=int, default=4, help="epochs over the aggregated data per round")
+    parser.add_argument("--batch", type=int, default=8, help="episodes per batch")
+    parser.add_argument("--lr", type=float, default=1e-3)
+    parser.add_argument("--max-steps", type=int, default=400, help="step cap of the collected episodes")
+    parser.add_argument("--val-episodes", type=int, default=12)
+    parser.add_argument("--val-max-steps", type=int, default=500)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--threads", type=int, default=1)
+    args = parser.parse_args()
+    torch.set_num_threads(args.threads)
+    out = args.out
+    (out / "data").mkdir(parents=True, exist_ok=True)
+    log_file = (out / "train.log").open("a")
+
+    def log(line: str) -> None:
+        print(line, flush=True)
+        log_file.write(line + "\n")
+        log_file.flush()
+
+    config = CONFIGS[args.network]
+    geometry = MapGeometry(**config["map"]) if "map" in config else None
+    train_set = load_episodes(args.episodes, args.root).episodes
+    val_set = load_episodes(args.val, args.root).episodes[: args.val_episodes]
+    torch.manual_seed(args.seed)
+    model = MODELS[args.network](config)
+    optimiser = torch.optim.Adam(model.parameters(), lr=args.lr)
+    checkpoint = out / "checkpoint.pt"
+    curve_path = out / "curve.json"
+    curve = json.loads(curve_path.read_text()) if curve_path.exists() else []
+    if checkpoint.exists():
+        state = torch.load(checkpoint)
+        model.load_state_dict(state["model"])
+        optimiser.load_state_dict(state["optimiser"])
+        log(f"resuming after round {len(curve) - 1}")
+    roller = Roller(args.root, config, args.max_steps)
+    val_roller = Roller(args.root, config, args.val_max_steps)
+    data: list[Trajectory] = []
+    seconds = sum(p["seconds"] for p in curve)
+    for round_ in range(args.rounds + 1):
+        round_dir = out / "data" / f"round{round_}"
+        round_dir.mkdir(exist_ok=True)
+        start = time.perf_counter()
+        beta = 1.0 if round_ == 0 else 0.5 ** round_
+        learner = None if round_ == 0 else LearnedAgent(out / f"round{round_ - 1}.npz")
+        count = args.bc_episodes if round_ == 0 else args.dagger_episodes
+        chosen = episodes_round_robin(train_set, count, np.random.default_rng([args.seed, round_]))
+        log(f"round {round_}: {count} episodes, {'the oracle' if learner is None else f'the learner, beta {beta}'}")
+        for i, episode in enumerate(chosen):
+            path = round_dir / f"{episode.episode_id}.npz"  # one file an episode: a stopped run resumes there
+            if path.exists():
+                data.append(load_trajectory(path))
+                continue
+            trajectory, m = roller.run(episode, learner, beta, np.random.default_rng([args.seed, round_, i]))
+            save_trajectory(path, trajectory)
+            data.append(trajectory)
+            log(f"  episode {i + 1}/{count} {episode.episode_id}: {m['steps']} steps, "
+                f"success {m['success']:.0f}, progress {m['progress']:.2f}")
+        rng = np.random.default_rng([args.seed, round_, count])
+        if round_ < len(curve):
+            continue  # trained and measured before
+        train_epochs(model, optimiser, data, args.epochs, args.batch, geometry, rng, log)
+        seconds += time.perf_counter() - start
+        weights = out / f"round{round_}.npz"
+        provenance = {"commit": commit(), "round": round_, "episodes": len(data),
+                      "steps": int(sum(len(t.goals) for t in data)), "seed": args.seed,
+                      "torch": torch.__version__, "seconds": round(seconds)}
+        export(model, config, weights, provenance)
+        torch.save({"model": model.state_dict(), "optimiser": optimiser.state_dict()}, checkpoint)
+        point = val_point(weights, val_roller, val_set)
+        curve.append({"round": round_, **provenance, **point})
+        curve_path.write_text(json.dumps(curve, indent=1) + "\n")
+        log(f"round {round_} done: val ({len(val_set)} episodes, {args.val_max_steps} steps at most) "
+            f"success {point['success']:.2f}, progress {point['progress']:.2f}; {seconds / 60:.1f} min so far")
+    roller.close()
+    val_roller.close()
+
+
+if __name__ == "__main__":
+    main()
