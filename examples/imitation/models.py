@@ -4,12 +4,15 @@ says what each is and where MultiON has it): same parameter names, so a state di
 
 from __future__ import annotations
 
+import warnings
+
 import torch
 from torch import nn
 
 from sgolam_cli.agents.learned.networks import START_ACTION
 
 ACTIONS = 4
+warnings.filterwarnings("ignore", "index_reduce", UserWarning)  # torch calls it beta; its amax is what the map needs
 
 
 def conv_stack(channels: list[int], kernels: list[int], strides: list[int], last_relu: bool) -> nn.Sequential:

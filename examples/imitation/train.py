@@ -28,14 +28,16 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from examples.imitation.models import MODELS
-from examples.imitation.networks_config import CONFIGS
-from examples.imitation.rollouts import Roller, Trajectory, episodes_round_robin, previous_actions
-from sgolam_cli.agents.learned.agent import LearnedAgent
-from sgolam_cli.agents.learned.inputs import MapGeometry
-from sgolam_cli.world.episodes import load_episodes
+from sgolam_cli.sim.gl_backend import configure
 
-FOUND_WEIGHT = 5.0  # the loss weight of FOUND labels: 3 a episode among hundreds, and a wrong one ends it
+configure()  # the eval's GL choice, before anything imports mujoco: the frames it renders
+
+from examples.imitation.models import MODELS  # noqa: E402
+from examples.imitation.networks_config import CONFIGS  # noqa: E402
+from examples.imitation.rollouts import Roller, Trajectory, episodes_round_robin, previous_actions  # noqa: E402
+from sgolam_cli.agents.learned.agent import LearnedAgent  # noqa: E402
+from sgolam_cli.agents.learned.inputs import MapGeometry  # noqa: E402
+from sgolam_cli.world.episodes import load_episodes  # noqa: E402
 
 
 def save_trajectory(path: Path, trajectory: Trajectory) -> None:
@@ -69,8 +71,11 @@ def batch_of(trajectories: list[Trajectory], geometry: MapGeometry | None) -> di
 
 
 def train_epochs(model: torch.nn.Module, optimiser: torch.optim.Optimizer, data: list[Trajectory], epochs: int,
-                 batch_size: int, geometry: MapGeometry | None, rng: np.random.Generator, log) -> None:
-    weights = torch.tensor([FOUND_WEIGHT, 1.0, 1.0, 1.0])
+                 batch_size: int, geometry: MapGeometry | None, rng: np.random.Generator, log,
+                 found_weight: float = 1.0) -> None:
+    """Epochs of cross-entropy against the oracle's labels; found_weight scales FOUND's term (1:
+    the policy's probabilities stay the oracle's frequencies, which sampling at evaluation needs)."""
+    weights = torch.tensor([found_weight, 1.0, 1.0, 1.0])
     for epoch in range(epochs):
         start, total, steps, right = time.perf_counter(), 0.0, 0, 0
         order = rng.permutation(len(data))
@@ -123,6 +128,7 @@ def main() -> None:
     parser.add_argument("--epochs", type=int, default=4, help="epochs over the aggregated data per round")
     parser.add_argument("--batch", type=int, default=8, help="episodes per batch")
     parser.add_argument("--lr", type=float, default=1e-3)
+    parser.add_argument("--found-weight", type=float, default=1.0, help="the loss weight of FOUND labels")
     parser.add_argument("--max-steps", type=int, default=400, help="step cap of the collected episodes")
     parser.add_argument("--val-episodes", type=int, default=12)
     parser.add_argument("--val-max-steps", type=int, default=500)
@@ -180,7 +186,7 @@ def main() -> None:
         rng = np.random.default_rng([args.seed, round_, count])
         if round_ < len(curve):
             continue  # trained and measured before
-        train_epochs(model, optimiser, data, args.epochs, args.batch, geometry, rng, log)
+        train_epochs(model, optimiser, data, args.epochs, args.batch, geometry, rng, log, args.found_weight)
         seconds += time.perf_counter() - start
         weights = out / f"round{round_}.npz"
         provenance = {"commit": commit(), "round": round_, "episodes": len(data),
@@ -189,7 +195,8 @@ def main() -> None:
         export(model, config, weights, provenance)
         torch.save({"model": model.state_dict(), "optimiser": optimiser.state_dict()}, checkpoint)
         point = val_point(weights, val_roller, val_set)
-        curve.append({"round": round_, **provenance, **point})
+        curve.append({"round": round_, **provenance, **point, "val_episodes": len(val_set),
+                      "val_max_steps": args.val_max_steps})
         curve_path.write_text(json.dumps(curve, indent=1) + "\n")
         log(f"round {round_} done: val ({len(val_set)} episodes, {args.val_max_steps} steps at most) "
             f"success {point['success']:.2f}, progress {point['progress']:.2f}; {seconds / 60:.1f} min so far")

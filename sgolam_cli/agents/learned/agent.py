@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from sgolam_cli.agents.base import TaskInfo
+from sgolam_cli.agents.base import FOUND, MOVE_FORWARD, TaskInfo
 from sgolam_cli.agents.learned.blas import one_blas_thread
 from sgolam_cli.agents.learned.inputs import image_input
 from sgolam_cli.agents.learned.networks import NETWORKS, START_ACTION, Weights
@@ -69,9 +69,12 @@ def resolve_weights(shipped: Path, config: Path | None) -> Path:
 
 
 class LearnedAgent:
-    """Acts by a trained network's logits: the most likely action, or with ``sampling =
-    "sample"`` in the weights' config an action drawn from them (seeded by the episode's seed,
-    so runs repeat exactly)."""
+    """Acts by a trained network's action probabilities: the most likely action, or with
+    ``sampling = "sample"`` in the weights' config FOUND when its probability reaches
+    ``found_threshold`` and otherwise a move drawn from the others' (seeded by the episode's
+    seed, so runs repeat exactly). MultiON samples every action at evaluation; FOUND is held
+    back here because a network that learned from the oracle gives it a few percent everywhere
+    (3 labels in some 200 a episode), and one wrong FOUND ends the episode."""
 
     def __init__(self, weights: str | Path):
         self.weights_path = Path(weights)
@@ -93,13 +96,19 @@ class LearnedAgent:
         pose = (np.asarray(observations["gps"], np.float64), float(observations["compass"]))
         with one_blas_thread():
             logits = self.net.step(image, int(observations["objectgoal"]), self.previous, pose)
-        if self.config.get("sampling") == "sample":
-            p = np.exp(logits - logits.max())
-            action = int(self.rng.choice(len(p), p=p / p.sum()))
-        else:
-            action = int(np.argmax(logits))
+        action = self._choose(logits)
         self.previous = action
         return action
+
+    def _choose(self, logits: np.ndarray) -> int:
+        if self.config.get("sampling") != "sample":
+            return int(np.argmax(logits))
+        p = np.exp(logits - logits.max())
+        p /= p.sum()
+        if p[FOUND] >= self.config["found_threshold"]:
+            return FOUND
+        moves = p[MOVE_FORWARD:] / p[MOVE_FORWARD:].sum()
+        return MOVE_FORWARD + int(self.rng.choice(len(moves), p=moves))
 
 
 WEIGHTS_FIX = "give a weights file saved by examples/imitation/train.py"

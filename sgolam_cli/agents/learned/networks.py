@@ -15,9 +15,12 @@ Read from MultiON's code (Wani et al. 2020, github.com/saimwani/multiON):
   convolutions and a linear layer to 256), beside the image features' linear layer, the goal
   and the previous action, into the GRU.
 What differs here, for a CPU: a 64 px image (ProjNeuralMap's first stride 2 instead of 4, so
-its feature grid is 11 x 11 as MultiON's is 28 x 28 at 256 px), a GRU of 256 instead of 768,
-a fifth previous-action entry for the first step, and for ProjNeuralMap the map's cells of
-0.5 m (MultiON: 0.8 m) with a 32-cell crop through MapCNN's kernels 4/3/2 at strides 2/2/1.
+its feature grid is 11 x 11 as MultiON's is 28 x 28 at 256 px, and its first two convolutions
+of 16 and 32 channels instead of 32 and 64), a GRU of 256 instead of 768, a fifth
+previous-action entry for the first step, and for ProjNeuralMap the map's cells of 0.5 m
+(MultiON: 0.8 m) with a 32-cell crop through MapCNN's kernels 4/3/2 at strides 2/2/1 (its
+first two of 16 and 32 channels). The sizes are the weights file's config
+(examples/imitation/networks_config.py).
 """
 
 from __future__ import annotations

@@ -1,0 +1,44 @@
+"""The learning curves of imitation runs: val Success and Progress after each round (round 0:
+behaviour cloning; then DAgger), from each run's curve.json, as one PNG::
+
+    python -m examples.imitation.plot_curve runs/imitation/nomap runs/imitation/projneural --out docs/images/imitation_curve.png
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("runs", nargs="+", type=Path)
+    parser.add_argument("--out", type=Path, required=True)
+    args = parser.parse_args()
+    figure, axes = plt.subplots(1, 2, figsize=(8, 3.2), sharex=True)
+    for run in args.runs:
+        curve = json.loads((run / "curve.json").read_text())
+        rounds = [p["round"] for p in curve]
+        for ax, metric in zip(axes, ("success", "progress")):
+            ax.plot(rounds, [p[metric] for p in curve], marker="o", label=run.name)
+    for ax, title in zip(axes, ("Success", "Progress")):
+        ax.set_title(f"val {title}")
+        ax.set_xlabel("round (0: behaviour cloning, then DAgger)")
+        ax.set_ylim(0, 1)
+        ax.grid(alpha=0.3)
+    axes[0].legend()
+    points = curve[0]
+    figure.suptitle(f"imitation on the train houses; val: first {points.get('val_episodes', '?')} episodes", fontsize=9)
+    figure.tight_layout()
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    figure.savefig(args.out, dpi=100, metadata={"Software": None})
+
+
+if __name__ == "__main__":
+    main()
