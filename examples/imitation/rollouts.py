@@ -15,7 +15,7 @@ from sgolam_cli.agents.learned.inputs import MapGeometry, image_input
 from sgolam_cli.agents.learned.networks import START_ACTION
 from sgolam_cli.task.multion import MultiONTask
 from sgolam_cli.task.scene import LoadedScene
-from sgolam_cli.task.spec import MULTION_RULES
+from sgolam_cli.task.spec import FOUND, MULTION_RULES
 from sgolam_cli.world.episodes import Episode
 
 
@@ -63,7 +63,9 @@ class Roller:
     def run(self, episode: Episode, learner: LearnedAgent | None, beta: float,
             rng: np.random.Generator) -> tuple[Trajectory, dict]:
         """One episode: at each step the oracle's action with probability beta, else the
-        learner's (beta = 1: the oracle's episode); returns the trajectory and the metrics."""
+        learner's (beta = 1: the oracle's episode), except a wrong FOUND of the learner, for
+        which the oracle's action goes on (it would end the episode: nothing further to
+        learn); returns the trajectory and the metrics."""
         task = self._task(episode)
         obs = task.reset(episode)
         if learner is not None:
@@ -79,8 +81,8 @@ class Roller:
             action = label
             if learner is not None:
                 own = learner.act(obs)
-                if rng.random() >= beta:
-                    action = own
+                if rng.random() >= beta and (own != FOUND or label == FOUND):
+                    action = own  # a wrong FOUND is labelled but not applied: the episode goes on
                 learner.previous = action  # the network's next input is the action applied
             gps, compass = np.asarray(obs["gps"], np.float64), float(obs["compass"])
             rows["images"].append(image.astype(np.float16))

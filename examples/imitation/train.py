@@ -35,7 +35,7 @@ configure()  # the eval's GL choice, before anything imports mujoco: the frames 
 from examples.imitation.models import MODELS  # noqa: E402
 from examples.imitation.networks_config import CONFIGS  # noqa: E402
 from examples.imitation.rollouts import Roller, Trajectory, episodes_round_robin, previous_actions  # noqa: E402
-from sgolam_cli.agents.learned.agent import LearnedAgent  # noqa: E402
+from sgolam_cli.agents.learned.agent import LearnedAgent, load_weights, weights_sha256  # noqa: E402
 from sgolam_cli.agents.learned.inputs import MapGeometry  # noqa: E402
 from sgolam_cli.world.episodes import load_episodes  # noqa: E402
 
@@ -132,6 +132,7 @@ def main() -> None:
     parser.add_argument("--max-steps", type=int, default=400, help="step cap of the collected episodes")
     parser.add_argument("--val-episodes", type=int, default=12)
     parser.add_argument("--val-max-steps", type=int, default=500)
+    parser.add_argument("--init", type=Path, help="start from these weights (.npz, the same network)")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--threads", type=int, default=1)
     args = parser.parse_args()
@@ -151,6 +152,8 @@ def main() -> None:
     val_set = load_episodes(args.val, args.root).episodes[: args.val_episodes]
     torch.manual_seed(args.seed)
     model = MODELS[args.network](config)
+    if args.init is not None:
+        model.load_state_dict({k: torch.from_numpy(v) for k, v in load_weights(args.init).params.items()})
     optimiser = torch.optim.Adam(model.parameters(), lr=args.lr)
     checkpoint = out / "checkpoint.pt"
     curve_path = out / "curve.json"
@@ -189,13 +192,14 @@ def main() -> None:
         train_epochs(model, optimiser, data, args.epochs, args.batch, geometry, rng, log, args.found_weight)
         seconds += time.perf_counter() - start
         weights = out / f"round{round_}.npz"
-        provenance = {"commit": commit(), "round": round_, "episodes": len(data),
+        provenance = {"commit": commit(), "round": round_, "episodes": len(data), "found_weight": args.found_weight,
+                      "epochs": args.epochs, "init_sha256": weights_sha256(args.init) if args.init else None,
                       "steps": int(sum(len(t.goals) for t in data)), "seed": args.seed,
                       "torch": torch.__version__, "seconds": round(seconds)}
         export(model, config, weights, provenance)
         torch.save({"model": model.state_dict(), "optimiser": optimiser.state_dict()}, checkpoint)
         point = val_point(weights, val_roller, val_set)
-        curve.append({"round": round_, **provenance, **point, "val_episodes": len(val_set),
+        curve.append({"round": round_, **provenance, **{f"val_{k}": v for k, v in point.items()}, "val_episodes": len(val_set),
                       "val_max_steps": args.val_max_steps})
         curve_path.write_text(json.dumps(curve, indent=1) + "\n")
         log(f"round {round_} done: val ({len(val_set)} episodes, {args.val_max_steps} steps at most) "

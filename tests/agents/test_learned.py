@@ -1,0 +1,133 @@
+"""The learned agents (NoMap, ProjNeuralMap): the numpy forward pass is the torch one, the
+shipped weights run an episode and are pinned by their sha256 in run.json's config text, bad
+weights files are one line of bad input, and (where torch is installed) training learns."""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sgolam_cli.agents.learned.agent import WEIGHTS_DIR, LearnedAgent, WeightsError, resolve_weights
+from sgolam_cli.agents.learned.inputs import MapGeometry
+from sgolam_cli.agents.registry import config_text, load_agent
+from sgolam_cli.errors import InputError
+
+REPO = Path(__file__).resolve().parents[2]
+NETWORKS = ("nomap", "projneural")
+
+
+def synthetic_trajectory(config: dict, steps: int, seed: int):
+    """Network inputs along a made-up walk: random images (depth with holes and far returns),
+    poses that move and turn, goals that change, actions and labels."""
+    from examples.imitation.rollouts import Trajectory
+
+    rng = np.random.default_rng(seed)
+    size = config["image_size"]
+    images = rng.random((steps, 4, size, size)).astype(np.float32)
+    images[:, 3] = np.where(rng.random((steps, size, size)) < 0.1, 0.0, images[:, 3])
+    goals = np.repeat(rng.integers(0, 8, 3), -(-steps // 3))[:steps]
+    poses = np.cumsum(rng.normal(0, 0.3, (steps, 3)), axis=0)
+    geometry = MapGeometry(**config["map"]) if "map" in config else None
+    writes = np.stack([geometry.write_cells(images[t, 3], poses[t, :2], poses[t, 2]) if geometry else np.zeros(0, int)
+                       for t in range(steps)])
+    taken = rng.integers(0, 4, steps)
+    labels = (goals % 3) + 1  # a function of the goal: learnable from the goal embedding
+    return Trajectory(images.astype(np.float16), goals, taken, labels, writes.astype(np.int64), poses)
+
+
+@pytest.mark.parametrize("network", NETWORKS)
+def test_the_numpy_forward_pass_is_the_torch_one(network, tmp_path):
+    torch = pytest.importorskip("torch")
+    from examples.imitation.models import MODELS
+    from examples.imitation.networks_config import CONFIGS
+    from examples.imitation.rollouts import previous_actions
+    from examples.imitation.train import batch_of, export
+
+    config = CONFIGS[network]
+    torch.manual_seed(0)
+    model = MODELS[network](config)
+    export(model, config, tmp_path / "w.npz", {})
+    trajectory = synthetic_trajectory(config, 30, seed=1)
+    geometry = MapGeometry(**config["map"]) if "map" in config else None
+    with torch.no_grad():
+        expected = model(batch_of([trajectory], geometry))[0].numpy()
+    net = LearnedAgent(tmp_path / "w.npz").net
+    net.reset()
+    previous = previous_actions(trajectory.taken)
+    got = [net.step(trajectory.images[t].astype(np.float32), int(trajectory.goals[t]), int(previous[t]),
+                    (trajectory.poses[t, :2], trajectory.poses[t, 2])) for t in range(30)]
+    assert np.abs(expected).max() > 1e-3
+    np.testing.assert_allclose(np.array(got), expected, atol=1e-4, rtol=1e-3)
+
+
+def test_training_a_few_hundred_steps_learns_the_labels():
+    torch = pytest.importorskip("torch")
+    from examples.imitation.models import MODELS
+    from examples.imitation.networks_config import CONFIGS
+    from examples.imitation.train import train_epochs
+
+    config = CONFIGS["nomap"]
+    torch.manual_seed(0)
+    model = MODELS["nomap"](config)
+    data = [synthetic_trajectory(config, 60, seed=s) for s in range(5)]  # 300 steps
+    optimiser = torch.optim.Adam(model.parameters(), lr=3e-3)
+    lines: list[str] = []
+    train_epochs(model, optimiser, data, 8, 5, None, np.random.default_rng(0), lines.append)
+    first, last = (float(line.split("loss ")[1].split(",")[0]) for line in (lines[0], lines[-1]))
+    assert last < 0.2 * first, lines
+
+
+@pytest.mark.parametrize("network", NETWORKS)
+def test_the_shipped_weights_run_a_minival_episode(network):
+    from sgolam_cli.eval.runner import run_episode
+    from sgolam_cli.task.multion import MultiONTask
+    from sgolam_cli.task.scene import LoadedScene
+    from sgolam_cli.task.spec import MULTION_RULES
+    from sgolam_cli.world.episodes import load_episodes
+
+    episode = load_episodes(REPO / "episodes/minival.json", REPO / "scenes").episodes[0]
+    scene = LoadedScene.from_disk(REPO / "scenes", episode.scene_id)
+    try:
+        task = MultiONTask(scene, replace(MULTION_RULES, max_steps=30))
+        actions: list[int] = []
+        record = run_episode(task, load_agent(network), episode, actions)
+    finally:
+        scene.close()
+    assert record.end_reason in ("success", "wrong_found", "max_steps") and 1 <= len(actions) <= 30
+
+
+@pytest.mark.parametrize("network", NETWORKS)
+def test_run_json_records_the_shipped_weights_sha256(network):
+    sha = hashlib.sha256((WEIGHTS_DIR / f"{network}.npz").read_bytes()).hexdigest()
+    text = config_text(network)
+    assert f"weights_sha256 = '{sha}'" in text and f'"network": "{network}"' in text
+
+
+def test_a_run_s_record_finds_the_shipped_weights_only_while_their_sha_matches(tmp_path):
+    shipped = WEIGHTS_DIR / "nomap.npz"
+    record = tmp_path / "config.toml"
+    record.write_text(config_text("nomap"))
+    assert resolve_weights(shipped, record) == shipped
+    record.write_text("weights_sha256 = '" + "0" * 64 + "'\n")
+    with pytest.raises(WeightsError, match="records weights 000000000000"):
+        resolve_weights(shipped, record)
+
+
+@pytest.mark.parametrize("content", [b"not a zip", b"PK\x03\x04 broken zip"])
+def test_a_file_that_is_not_weights_is_bad_input(tmp_path, content):
+    bad = tmp_path / "weights.npz"
+    bad.write_bytes(content)
+    with pytest.raises(InputError) as e:
+        load_agent("nomap", bad)
+    assert "weights.npz" in str(e.value) and "examples/imitation/train.py" in str(e.value)
+
+
+def test_weights_without_a_known_network_are_refused(tmp_path):
+    path = tmp_path / "w.npz"
+    np.savez(path, config=np.array('{"network": "vismemory"}'))
+    with pytest.raises(InputError, match="names no known network"):
+        load_agent("projneural", path)
