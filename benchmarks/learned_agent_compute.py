@@ -3,8 +3,8 @@
     python benchmarks/learned_agent_compute.py [--agents nomap,projneural] [--episodes episodes/minival.json]
         [--steps 200] [--repeats 3]
 
-The first episode of the file is run with each agent (256 x 256 RGB-D frames, as eval renders
-them), up to --steps steps, and every observation is kept; then --repeats fresh agents replay
+The file's episodes are run in turn with each agent (256 x 256 RGB-D frames, as eval renders
+them) until --steps steps, and every observation is kept; then --repeats fresh agents replay
 them (seeded, so they act the same). A step's time is its minimum over the replays, which filters
 out other processes on a shared machine. Prints the median, mean and p95 of the whole act() and
 of its first part, the 256 -> 64 px image shrink (inputs.image_input).
@@ -30,19 +30,25 @@ from sgolam_cli.task.spec import MULTION_RULES  # noqa: E402
 from sgolam_cli.world.episodes import load_episodes  # noqa: E402
 
 
-def record(name: str, episodes: str, root: str, steps: int) -> tuple[list[dict], object]:
-    episode = load_episodes(episodes, root).episodes[0]
-    scene = LoadedScene.from_disk(root, episode.scene_id)
-    task = MultiONTask(scene, replace(MULTION_RULES, max_steps=steps))
-    agent = load_agent(name)
-    obs, observations, done = task.reset(episode), [], False
-    info = task.task_info()
-    agent.reset(info)
-    while not done:
-        observations.append(obs)
-        obs, done = task.step(agent.act(obs))
-    scene.close()
-    return observations, info
+def record(name: str, episodes: str, root: str, steps: int) -> list[tuple[object, list[dict]]]:
+    """(task info, observations) of the file's episodes in turn, run by the agent, until steps."""
+    recorded, total = [], 0
+    for episode in load_episodes(episodes, root).episodes:
+        scene = LoadedScene.from_disk(root, episode.scene_id)
+        task = MultiONTask(scene, replace(MULTION_RULES, max_steps=steps - total))
+        agent = load_agent(name)
+        obs, observations, done = task.reset(episode), [], False
+        info = task.task_info()
+        agent.reset(info)
+        while not done:
+            observations.append(obs)
+            obs, done = task.step(agent.act(obs))
+        scene.close()
+        recorded.append((info, observations))
+        total += len(observations)
+        if total >= steps:
+            break
+    return recorded
 
 
 def main() -> None:
@@ -54,19 +60,22 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=3)
     args = parser.parse_args()
     for name in args.agents.split(","):
-        observations, info = record(name, args.episodes, args.root, args.steps)
-        act = np.full(len(observations), np.inf)
-        shrink = np.full(len(observations), np.inf)
+        recorded = record(name, args.episodes, args.root, args.steps)
+        count = sum(len(observations) for _, observations in recorded)
+        act, shrink = np.full(count, np.inf), np.full(count, np.inf)
         for _ in range(args.repeats):
-            agent = load_agent(name)
-            agent.reset(info)
-            for i, obs in enumerate(observations):
-                t = time.perf_counter()
-                agent.act(obs)
-                act[i] = min(act[i], time.perf_counter() - t)
-                t = time.perf_counter()
-                image_input(obs["rgb"], obs["depth"], agent.config["image_size"], info.max_depth)
-                shrink[i] = min(shrink[i], time.perf_counter() - t)
+            i = 0
+            for info, observations in recorded:
+                agent = load_agent(name)
+                agent.reset(info)
+                for obs in observations:
+                    t = time.perf_counter()
+                    agent.act(obs)
+                    act[i] = min(act[i], time.perf_counter() - t)
+                    t = time.perf_counter()
+                    image_input(obs["rgb"], obs["depth"], agent.config["image_size"], info.max_depth)
+                    shrink[i] = min(shrink[i], time.perf_counter() - t)
+                    i += 1
         for part, times in (("act", act), ("image shrink", shrink)):
             ms = times * 1000
             print(f"{name:10s} {part:12s} {len(ms)} steps: median {np.median(ms):.2f} ms, mean {ms.mean():.2f}, "

@@ -71,3 +71,21 @@ def test_minival_metrics_equal_the_golden_values(tmp_path, world, agent, workers
 def sgolam(*args: str) -> subprocess.CompletedProcess:
     return subprocess.run([sys.executable, "-m", "sgolam_cli.cli", *args], cwd=REPO, capture_output=True, text=True,
                           timeout=900)
+
+
+LEARNED_EPISODE = "0"  # minival-0000: short for both learned agents (a wrong FOUND ends it)
+
+
+@pytest.mark.parametrize("agent", ["nomap", "projneural"])
+def test_the_shipped_learned_weights_give_the_golden_minival_episode(tmp_path, agent):
+    """One minival episode of each learned agent, from its shipped weights (a numpy forward
+    pass): episodes.csv byte for byte. New weights change it: rewrite it with them."""
+    out = tmp_path / agent
+    done = sgolam("eval", "episodes/minival.json", "--agent", agent, "--episodes", LEARNED_EPISODE,
+                  "--workers", "1", "--out", str(out))
+    assert done.returncode == 0, done.stderr
+    golden = GOLDEN / "realistic" / f"minival-{agent}.csv"
+    if os.environ.get("SGOLAM_UPDATE_GOLDEN"):
+        shutil.copyfile(out / "episodes.csv", golden)
+        pytest.skip(f"rewrote {golden}")
+    assert (out / "episodes.csv").read_bytes() == golden.read_bytes()

@@ -49,7 +49,7 @@ class Roller:
         self.rules = replace(MULTION_RULES, max_steps=max_steps)
         self.scene: LoadedScene | None = None
 
-    def _task(self, episode: Episode) -> MultiONTask:
+    def task_for(self, episode: Episode) -> MultiONTask:
         if self.scene is None or self.scene.scene_id != episode.scene_id:
             self.close()
             self.scene = LoadedScene.from_disk(self.root, episode.scene_id)
@@ -66,7 +66,7 @@ class Roller:
         learner's (beta = 1: the oracle's episode), except a wrong FOUND of the learner, for
         which the oracle's action goes on (it would end the episode: nothing further to
         learn); returns the trajectory and the metrics."""
-        task = self._task(episode)
+        task = self.task_for(episode)
         obs = task.reset(episode)
         if learner is not None:
             learner.reset(task.task_info())

@@ -37,6 +37,7 @@ from examples.imitation.networks_config import CONFIGS  # noqa: E402
 from examples.imitation.rollouts import Roller, Trajectory, episodes_round_robin, previous_actions  # noqa: E402
 from sgolam_cli.agents.learned.agent import LearnedAgent, load_weights, weights_sha256  # noqa: E402
 from sgolam_cli.agents.learned.inputs import MapGeometry  # noqa: E402
+from sgolam_cli.eval.runner import run_episode  # noqa: E402
 from sgolam_cli.world.episodes import load_episodes  # noqa: E402
 
 
@@ -102,9 +103,13 @@ def export(model: torch.nn.Module, config: dict, path: Path, provenance: dict) -
 
 
 def val_point(weights: Path, roller: Roller, episodes) -> dict:
-    """Mean Success and Progress of the weights' agent on the val episodes (its own actions)."""
+    """Mean Success and Progress of the weights' agent on the val episodes, by the eval's own
+    episode loop (the agent's every action applied, a wrong FOUND included)."""
     agent = LearnedAgent(weights)
-    results = [roller.run(ep, agent, beta=0.0, rng=np.random.default_rng(0))[1] for ep in episodes]
+    results = []
+    for episode in episodes:
+        record = run_episode(roller.task_for(episode), agent, episode)
+        results.append({"success": record.metrics.success, "progress": record.metrics.progress, "steps": record.steps})
     return {k: float(np.mean([r[k] for r in results])) for k in ("success", "progress", "steps")}
 
 
