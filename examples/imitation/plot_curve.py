@@ -26,15 +26,17 @@ def main() -> None:
         curve = json.loads((run / "curve.json").read_text())
         rounds = [p["round"] for p in curve]
         for ax, metric in zip(axes, ("success", "progress")):
-            ax.plot(rounds, [p[metric] for p in curve], marker="o", label=run.name)
+            ax.plot(rounds, [p[f"val_{metric}"] for p in curve], marker="o", label=run.name)
     for ax, title in zip(axes, ("Success", "Progress")):
         ax.set_title(f"val {title}")
-        ax.set_xlabel("round (0: behaviour cloning, then DAgger)")
-        ax.set_ylim(0, 1)
+        ax.set_xlabel("round (0: behaviour cloning; then DAgger)")
+        ax.set_ylim(0, 0.5)
+        ax.set_xticks(range(max(len(json.loads((r / "curve.json").read_text())) for r in args.runs)))
         ax.grid(alpha=0.3)
     axes[0].legend()
-    points = curve[0]
-    figure.suptitle(f"imitation on the train houses; val: first {points.get('val_episodes', '?')} episodes", fontsize=9)
+    point = curve[0]
+    figure.suptitle(f"imitation on the train houses; val: the first {point['val_episodes']} episodes of "
+                    f"episodes/val.json, {point['val_max_steps']} steps at most", fontsize=9)
     figure.tight_layout()
     args.out.parent.mkdir(parents=True, exist_ok=True)
     figure.savefig(args.out, dpi=100, metadata={"Software": None})

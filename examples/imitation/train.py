@@ -142,6 +142,7 @@ def main() -> None:
     parser.add_argument("--threads", type=int, default=1)
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
+    trained_at = commit()  # the code this process runs (HEAD at its start)
     out = args.out
     (out / "data").mkdir(parents=True, exist_ok=True)
     log_file = (out / "train.log").open("a")
@@ -197,7 +198,7 @@ def main() -> None:
         train_epochs(model, optimiser, data, args.epochs, args.batch, geometry, rng, log, args.found_weight)
         seconds += time.perf_counter() - start
         weights = out / f"round{round_}.npz"
-        provenance = {"commit": commit(), "round": round_, "episodes": len(data), "found_weight": args.found_weight,
+        provenance = {"commit": trained_at, "round": round_, "episodes": len(data), "found_weight": args.found_weight,
                       "epochs": args.epochs, "init_sha256": weights_sha256(args.init) if args.init else None,
                       "steps": int(sum(len(t.goals) for t in data)), "seed": args.seed,
                       "torch": torch.__version__, "seconds": round(seconds)}

@@ -82,21 +82,15 @@ def test_training_a_few_hundred_steps_learns_the_labels():
 
 
 @pytest.mark.parametrize("network", NETWORKS)
-def test_the_shipped_weights_run_a_minival_episode(network):
+def test_the_shipped_weights_run_a_minival_episode(network, realistic_scene):
     from sgolam_cli.eval.runner import run_episode
     from sgolam_cli.task.multion import MultiONTask
-    from sgolam_cli.task.scene import LoadedScene
     from sgolam_cli.task.spec import MULTION_RULES
-    from sgolam_cli.world.episodes import load_episodes
 
-    episode = load_episodes(REPO / "episodes/minival.json", REPO / "scenes").episodes[0]
-    scene = LoadedScene.from_disk(REPO / "scenes", episode.scene_id)
-    try:
-        task = MultiONTask(scene, replace(MULTION_RULES, max_steps=30))
-        actions: list[int] = []
-        record = run_episode(task, load_agent(network), episode, actions)
-    finally:
-        scene.close()
+    scene, episode = realistic_scene
+    task = MultiONTask(scene, replace(MULTION_RULES, max_steps=30))
+    actions: list[int] = []
+    record = run_episode(task, load_agent(network), episode, actions)
     assert record.end_reason in ("success", "wrong_found", "max_steps") and 1 <= len(actions) <= 30
 
 
