@@ -1,0 +1,1 @@
+"""MultiON's learned baselines (NoMap, ProjNeuralMap) with shipped weights, run in numpy."""
