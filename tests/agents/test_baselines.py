@@ -39,7 +39,7 @@ def test_random_never_calls_found_and_is_seeded(setup):
 
 
 def test_registry_errors_list_the_choices():
-    with pytest.raises(InputError, match="unknown agent .sglam.*oracle, random, sgolam"):
+    with pytest.raises(InputError, match="unknown agent .sglam.*nomap, oracle, projneural, random, sgolam, sgolam-paper"):
         load_agent("sglam")
     with pytest.raises(InputError, match="cannot import 'no_such_module'"):
         load_agent("no_such_module:Agent")
