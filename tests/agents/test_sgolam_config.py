@@ -131,7 +131,10 @@ def test_bad_bases_are_refused(tmp_path):
 
 def test_shipped_ablations_load_and_differ_from_their_base_in_one_place():
     folder = Path(__file__).resolve().parents[2] / "sgolam_cli" / "agents" / "sgolam" / "configs" / "ablations"
-    for path in sorted(folder.glob("*.toml")):
-        config, base = load_config(path).to_dict(), load_config("default").to_dict()
+    shipped = [(path, "default") for path in sorted(folder.glob("*.toml"))]
+    shipped += [(path, "paper") for path in sorted((folder / "paper").glob("*.toml"))]  # the entry's rules
+    assert len(shipped) > 6
+    for path, base_name in shipped:
+        config, base = load_config(path).to_dict(), load_config(base_name).to_dict()
         changed = [(s, k) for s in config for k in config[s] if config[s][k] != base[s][k]]
         assert len(changed) == 1, (path.name, changed)

@@ -39,9 +39,10 @@ def observation(blob_bearing_deg: float | None = None, blob_distance: float = 3.
             "compass": yaw, "objectgoal": 0, "goals": TASK.goals, "collided": collided_flag}
 
 
-def agent_without_sweep() -> SGoLAMAgent:
+def agent_without_sweep(**policy) -> SGoLAMAgent:
     config = load_config("paper")
-    agent = SGoLAMAgent(dataclasses.replace(config, policy=dataclasses.replace(config.policy, startup_turns=0)))
+    policy = {"startup_turns": 0, "startup_halt": False, **policy}
+    agent = SGoLAMAgent(dataclasses.replace(config, policy=dataclasses.replace(config.policy, **policy)))
     agent.reset(TASK)
     return agent
 
@@ -132,11 +133,35 @@ def test_no_found_for_a_goal_too_far_or_another_colour():
 
 
 def test_start_up_sweep_turns_left_twelve_times():
-    agent = SGoLAMAgent("paper")
-    agent.reset(TASK)
+    agent = variant("paper", policy={"startup_side": "left", "startup_halt": False})
     actions = [agent.act(observation(yaw=math.radians(30) * step)) for step in range(13)]
     assert actions[:12] == [TURN_LEFT] * 12
     assert actions[12] == MOVE_FORWARD  # then it explores: the frontier is ahead
+
+
+def test_the_papers_start_up_is_the_entrys_a_halt_then_twelve_right_turns():
+    agent = SGoLAMAgent("paper")
+    agent.reset(TASK)
+    yaws = [0, 30, 0] + [-30 * k for k in range(1, 13)]
+    actions = [agent.act(observation(yaw=math.radians(yaw))) for yaw in yaws]
+    assert actions[:14] == [TURN_LEFT, TURN_RIGHT] + [TURN_RIGHT] * 12
+    assert actions[14] == MOVE_FORWARD
+
+
+@pytest.mark.parametrize("hover_steps, founds", [(3, [False] * 3 + [True] * 3), (0, [False] * 6)])
+def test_hover_calls_found_on_every_step_past_hover_steps(hover_steps, founds):
+    agent = agent_without_sweep(hover_steps=hover_steps)
+    actions = [agent.act(observation()) for _ in range(6)]
+    # Steps 1 to 3 as usual, then FOUND from step 4 on (the entry: total_steps > hover_steps).
+    assert [action == FOUND for action in actions] == founds
+
+
+@pytest.mark.parametrize("turn_after_found, expected", [(True, TURN_LEFT), (False, FOUND)])
+def test_the_step_after_a_found_is_a_left_turn_with_turn_after_found(turn_after_found, expected):
+    agent = agent_without_sweep(turn_after_found=turn_after_found)
+    near = observation(blob_bearing_deg=0, blob_distance=0.6)
+    assert agent.act(near) == FOUND
+    assert agent.act(near) == expected  # (the goal is still in reach: only the rule turns)
 
 
 @pytest.mark.parametrize("yaw, action", [(-2.0, TURN_LEFT), (2.0, TURN_RIGHT), (0.0, MOVE_FORWARD)])
@@ -149,15 +174,34 @@ def test_agent_turns_toward_a_localized_goal(yaw, action):
 
 
 def test_collision_recovery_turns_to_the_episode_side_then_moves_forward():
-    agent = agent_without_sweep()
+    agent = agent_without_sweep(recovery_side="episode")
     assert agent.act(observation()) == MOVE_FORWARD  # exploring toward the frontier ahead
     side = agent.act(observation())  # the same gps: the step was blocked
     assert side in (TURN_LEFT, TURN_RIGHT)
     assert agent.act(observation(yaw=math.radians(30 if side == TURN_LEFT else -30))) == MOVE_FORWARD
     # Same seed, same side: the side is drawn once per episode from the seed.
-    again = agent_without_sweep()
+    again = agent_without_sweep(recovery_side="episode")
     again.act(observation())
     assert again.act(observation()) == side
+
+
+@pytest.mark.parametrize("recovery_side, draws", [("streak", [1, 1, 2]), ("episode", [0, 0, 0])])
+def test_the_recovery_side_is_drawn_again_for_each_run_of_collisions(recovery_side, draws):
+    agent = agent_without_sweep(recovery_side=recovery_side)
+    drawn = []
+    draw = agent._random_side
+    agent._random_side = lambda: drawn.append(1) or draw()
+    pose, counts = Pose(0.0, 0.0, 0.0), []
+    side = agent._decide(pose, 0, bumped=True)  # a run of collisions begins
+    counts.append(len(drawn))
+    assert agent._decide(pose, 0, bumped=False) == MOVE_FORWARD  # the recovery's forward step...
+    assert agent._decide(pose, 0, bumped=True) == side  # ...blocked too: the same run, the same side
+    counts.append(len(drawn))
+    assert agent._decide(pose, 0, bumped=False) == MOVE_FORWARD
+    agent._decide(pose, 0, bumped=False)  # a normal step
+    agent._decide(pose, 0, bumped=True)  # blocked after a normal step: a new run
+    counts.append(len(drawn))
+    assert counts == draws
 
 
 def test_a_reported_collision_triggers_recovery_even_after_moving():
@@ -219,7 +263,7 @@ def test_steer_around_never_drives_along_a_blocked_heading(bearing_deg, blocked,
 
 
 def test_collision_memory_turns_away_from_the_blocked_heading_and_forgets_it_after_moving():
-    agent = variant("paper", policy={"startup_turns": 0, "collision_memory": True, "recovery_turns": 0,
+    agent = variant("paper", policy={"startup_turns": 0, "startup_halt": False, "collision_memory": True, "recovery_turns": 0,
                                      "recovery_forwards": 0})
     assert agent.act(observation()) == MOVE_FORWARD
     turn = agent.act(observation())  # the same gps: blocked
@@ -229,7 +273,7 @@ def test_collision_memory_turns_away_from_the_blocked_heading_and_forgets_it_aft
 
 
 def test_escape_leaves_a_pocket_along_the_longest_clear_run():
-    agent = variant("paper", policy={"startup_turns": 0})
+    agent = variant("paper", policy={"startup_turns": 0, "startup_halt": False})
     # Walls all around at 0.3 m, except a corridor along +y (left of the agent).
     for angle in np.radians(np.arange(0, 360, 3)):
         if not 60 <= math.degrees(angle) <= 120:
@@ -242,7 +286,7 @@ def test_escape_leaves_a_pocket_along_the_longest_clear_run():
 
 
 def test_a_look_around_every_so_many_metres_while_searching():
-    agent = variant("paper", policy={"startup_turns": 0, "sweep_interval": 0.5})
+    agent = variant("paper", policy={"startup_turns": 0, "startup_halt": False, "sweep_interval": 0.5})
     actions = []
     x = 0.0
     for _ in range(20):

@@ -7,9 +7,13 @@ into the goal map, and the planning grid is refreshed; then the first rule that 
   1. FOUND when the current goal's estimate is within the FOUND distance of the agent
      (found_distance, or found_margin inside the track's success distance; optionally
      only with a clear line of sight to it, or a short way round over open cells);
-  2. the start-up sweep: startup_turns TURN_LEFT (the entry's full turn) to seed the maps;
-  3. after a collision, the recovery actions (optionally, collision_memory instead: never
-     forward again along a heading just blocked where the agent stands);
+  0. the entry's own rules, each a switch: FOUND on every step past hover_steps, and one
+     TURN_LEFT on the step after a FOUND (turn_after_found), before anything else;
+  2. the start-up sweep: startup_turns turns to startup_side (the entry's full turn) to seed
+     the maps, after a left and a right turn with startup_halt;
+  3. after a collision, the recovery actions, to a side drawn per episode or per run of
+     collisions (recovery_side; optionally, collision_memory instead: never forward again
+     along a heading just blocked where the agent stands);
   4. the current goal is localized: plan (planner.planner) to every open planning cell from
      which rule 1 would fire (within the FOUND distance of the estimate, in sight of it when
      required), so the path ends where the goal first comes in reach, and follow it (to the
@@ -69,7 +73,7 @@ class SGoLAMAgent:
         self._task: TaskInfo | None = None
 
     def reset(self, task_info: TaskInfo) -> None:
-        """Starts an episode: empty maps, a fresh random side for recoveries."""
+        """Starts an episode: empty maps, the start-up turns, a fresh random side for recoveries."""
         config = self.config
         self._task = task_info
         self._found_distance = found_distance(config.policy.found_distance, config.policy.found_margin, task_info)
@@ -80,9 +84,13 @@ class SGoLAMAgent:
         self.costmap = CostMap(config.planner, self.occupancy.frame)
         self.navigator = Navigator(config.planner, self.costmap)
         self._rng = np.random.default_rng(task_info.seed)
-        self._recovery_side = TURN_LEFT if self._rng.random() < 0.5 else TURN_RIGHT
+        self._recovery_side = self._random_side()
         self._queue: deque[int] = deque()
-        self._sweep_left = config.policy.startup_turns
+        self._recovery_left = 0  # how many of the queued actions are a collision recovery's
+        self._recovering = False  # the last action was one of a recovery's
+        policy = config.policy
+        side = TURN_LEFT if policy.startup_side == "left" else TURN_RIGHT
+        self._startup = deque(([TURN_LEFT, TURN_RIGHT] if policy.startup_halt else []) + [side] * policy.startup_turns)
         self._excluded = np.zeros((self.costmap.size, self.costmap.size), bool)
         self._frontier: FrontierChoice | None = None
         self._frontier_offset = (0, 0)
@@ -128,8 +136,16 @@ class SGoLAMAgent:
         self._step += 1
         return action
 
+    def _random_side(self) -> int:
+        return TURN_LEFT if self._rng.random() < 0.5 else TURN_RIGHT
+
     def _decide(self, pose: Pose, goal_id: int, bumped: bool) -> int:
         policy = self.config.policy
+        was_recovering, self._recovering = self._recovering, False
+        if policy.hover_steps and self._step >= policy.hover_steps:
+            return FOUND  # the entry's gamble: total_steps > hover_steps, checked first
+        if policy.turn_after_found and self._previous_action == FOUND:
+            return TURN_LEFT  # the entry's first action after every FOUND
         if goal_id != self._goal_id:
             self._goal_id = goal_id
             self._drop_target()
@@ -140,10 +156,10 @@ class SGoLAMAgent:
         if estimate is not None and self._goal_is_found(pose, estimate):
             self._drop_target()
             self._queue.clear()
+            self._recovery_left = 0
             return FOUND
-        if self._sweep_left > 0:
-            self._sweep_left -= 1
-            return TURN_LEFT
+        if self._startup:
+            return self._startup.popleft()
         if policy.collision_memory:
             if self._blocked_at is not None and math.dist(self._blocked_at, (pose.x, pose.y)) > _SAME_PLACE:
                 self._blocked_headings.clear()
@@ -152,8 +168,13 @@ class SGoLAMAgent:
                 self._blocked_headings.add(heading_number(pose.yaw, self._turn))
                 self._blocked_at = (pose.x, pose.y)
         if bumped:
+            if policy.recovery_side == "streak" and not was_recovering:
+                self._recovery_side = self._random_side()  # the entry: a new side once the last streak ended
             self._queue = deque(recovery_actions(self._recovery_side, policy.recovery_turns, policy.recovery_forwards))
+            self._recovery_left = len(self._queue)
         if self._queue:
+            self._recovering = self._recovery_left > 0
+            self._recovery_left = max(self._recovery_left - 1, 0)
             return self._queue.popleft()
         if estimate is not None and self._step >= self._goal_retry_step:
             self._look_left = 0

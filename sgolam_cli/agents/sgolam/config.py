@@ -25,6 +25,8 @@ OCCUPANCY_UPDATES = ("sticky", "logodds")
 PLANNERS = ("dstar_lite", "astar", "dijkstra")
 FRONTIER_RULES = ("largest", "nearest", "utility")
 GOAL_ESTIMATES = ("mean", "cluster")
+TURN_SIDES = ("left", "right")
+RECOVERY_SIDES = ("episode", "streak")
 
 
 @dataclass(frozen=True)
@@ -173,11 +175,20 @@ class PolicyConfig:
             (not in the entry; smooths the grid path's zig-zags).
         line_of_sight_horizon: path points farther than this are not considered [m].
         heading_tolerance_deg: move forward when the heading error is within this [deg].
-        startup_turns: TURN_LEFT actions before anything else (12 x 30 deg = a full turn).
+        startup_turns: turns before anything else (12 x 30 deg = a full turn).
+        startup_side: "left" or "right", the side of those turns (the entry turned right).
+        startup_halt: a TURN_LEFT and a TURN_RIGHT before the sweep, as the entry did against
+            a bad first observation in MultiON.
+        turn_after_found: one TURN_LEFT on the step after every FOUND (the entry did, before
+            anything else).
+        hover_steps: call FOUND on every step after this many steps (0 = never; the entry's
+            hover_steps 1000, a gamble once the search has gone on too long).
         sweep_interval: while the current goal is not localized, turn a full circle in place
             after every this many metres travelled (0 = never; not in the entry).
         collision_distance: a MOVE_FORWARD that moved less than this is a collision [m].
-        recovery_turns: turns (to a random side drawn once per episode) after a collision.
+        recovery_turns: turns (to a random side, see recovery_side) after a collision.
+        recovery_side: "episode" (a side drawn once per episode) or "streak" (drawn again at the
+            first collision of every run of collisions, as the entry's collision_turn was).
         recovery_forwards: MOVE_FORWARD actions after those turns.
         collision_marks_obstacle: mark the map cell just ahead as occupied after a collision
             (catches obstacles outside the height band).
@@ -200,9 +211,14 @@ class PolicyConfig:
     line_of_sight_horizon: float = 3.0
     heading_tolerance_deg: float = 20.0
     startup_turns: int = 12
+    startup_side: str = "left"
+    startup_halt: bool = False
+    turn_after_found: bool = False
+    hover_steps: int = 0
     sweep_interval: float = 0.0
     collision_distance: float = 0.03
     recovery_turns: int = 1
+    recovery_side: str = "episode"
     recovery_forwards: int = 1
     collision_marks_obstacle: bool = False
     collision_memory: bool = False
@@ -264,6 +280,7 @@ _RANGES: dict[str, tuple[float | None, float | None, bool]] = {
     "policy.line_of_sight_horizon": (0.0, None, False),
     "policy.heading_tolerance_deg": (0.0, 180.0, False),
     "policy.startup_turns": (0, None, True),
+    "policy.hover_steps": (0, None, True),
     "policy.sweep_interval": (0.0, None, True),
     "policy.collision_distance": (0.0, None, True),
     "policy.recovery_turns": (0, None, True),
@@ -277,6 +294,8 @@ _CHOICES: dict[str, tuple[str, ...]] = {
     "planner.planner": PLANNERS,
     "policy.frontier_rule": FRONTIER_RULES,
     "goals.estimate": GOAL_ESTIMATES,
+    "policy.startup_side": TURN_SIDES,
+    "policy.recovery_side": RECOVERY_SIDES,
 }
 
 

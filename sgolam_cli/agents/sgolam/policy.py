@@ -4,7 +4,8 @@ As in SGoLAM's challenge entry (spec/sgolam.md): steer to the first path point a
 waypoint_lookahead away; move forward when the heading error is within the tolerance, else turn
 toward the point; a MOVE_FORWARD that moved less than collision_distance (or that the simulator
 reports blocked) is a collision, answered by recovery_turns turns to one side (drawn once per
-episode) and recovery_forwards steps forward.
+episode, or at the first collision of each run of collisions as the entry did) and
+recovery_forwards steps forward.
 
 Optionally (not in the entry) the waypoint is instead the farthest path cell in straight-line
 sight over unblocked planning cells, as in post-smoothing of grid paths (Botea, Mueller and
