@@ -27,8 +27,9 @@ The realistic style (``layout.style``, world/style.py; docs/realistic-style.md) 
 switches own, and nothing else, so a clean layout's scene.xml stays byte for byte as it was:
 
 - ``lit_goals``: goals are shaded by the scene's lights (headlight, two directional lights, room
-  lamps) plus a view-independent GOAL_EMISSION, clamped at 1: the lit side saturates to the
-  exact colour, the side away from the light is up to 30 % darker, and black stays black. So it
+  lamps) plus a view-independent GOAL_EMISSION, clamped at 1, with the albedos LIT_GOAL_ALBEDO
+  that reproduce the goal pixels Habitat drew (HABITAT_GOAL_MEANS): red, magenta and white
+  saturate where lit, green and blue are dark, and black stays black. So it
   was in Habitat: MultiON's ``Env.reset`` inserted the goals with ``add_object``, whose default
   ``light_setup_key`` DEFAULT_LIGHTING_KEY named ``gfx::getDefaultLights()`` of habitat-sim's
   src/esp/gfx/LightSetup.cpp in 2020-21 (v0.1.x): two directional lights in the world frame,
@@ -98,6 +99,22 @@ DEPTH_HOLES_FLAG = "depth_holes"  # a custom numeric: the renderer reports backg
 
 # The realistic style (docs/realistic-style.md).
 GOAL_EMISSION = 0.15  # lit goals: the part of their light that does not depend on the view
+# lit_goals: the goal pixels Habitat drew, as the SGoLAM entry measured them (its prototypes,
+# agents/dstar_sgolam_walker.py fill_features, and its mean of cyan pixels; spec/benchmark.md):
+# green and blue far darker than their primaries, cyan with some red.
+HABITAT_GOAL_MEANS: dict[str, tuple[float, float, float]] = {
+    "red": (1.0, 0.0, 0.0017), "green": (0.0, 0.1897, 0.0), "blue": (0.0018, 0.0037, 0.5288),
+    "cyan": (0.169, 0.872, 0.869), "magenta": (0.969, 0.0001, 1.0), "yellow": (1.0, 0.931, 0.0),
+    "black": (0.0, 0.0, 0.0), "white": (1.0, 1.0, 1.0),
+}
+# The lit goals' albedos that give those means under our lights (GOAL_EMISSION, the headlight,
+# the daylight and the lamps): `python benchmarks/goal_pixels.py --calibrate scenes/train` on
+# the train houses of `make train-data`.
+LIT_GOAL_ALBEDO: dict[str, tuple[float, float, float]] = {  # 100 views of each of 4 train houses
+    "red": (1.0, 0.0, 0.0018), "green": (0.0, 0.1766, 0.0), "blue": (0.0018, 0.0022, 0.4918),
+    "cyan": (0.1572, 0.8125, 0.8091), "magenta": (0.9693, 0.0016, 1.0), "yellow": (1.0, 0.8882, 0.0),
+    "black": (0.0, 0.0, 0.0), "white": (1.0, 1.0, 1.0),
+}
 # lit_goals: habitat-sim's default light setup (getDefaultLights, v0.1.x: towards (1, 1, 0) of
 # 0.75 and towards (-0.5, 0, 1) of 0.4, y up), in our z-up frame as MuJoCo light directions (from
 # the light), at HABITAT_LIGHT_SCALE of its strength: our headlight lights every side as well.
@@ -315,10 +332,11 @@ class _SceneBuilder:
             if name != "furniture":
                 ET.SubElement(a, "material", name=f"mat_{name}", texture=f"tex_{name}",
                               texuniform="true", texrepeat=_vec(repeat, repeat), **lit)
-        goal_emission = GOAL_EMISSION if self.style.on("lit_goals") else 1.0
+        lit_goals = self.style.on("lit_goals")
         for colour, rgb in GOAL_COLORS.items():
-            ET.SubElement(a, "material", name=f"mat_goal_{colour}",
-                          rgba=_vec(*(c / 255 for c in rgb), 1), emission=_num(goal_emission), **lit)
+            albedo = LIT_GOAL_ALBEDO[colour] if lit_goals else tuple(c / 255 for c in rgb)
+            ET.SubElement(a, "material", name=f"mat_goal_{colour}", rgba=_vec(*albedo, 1),
+                          emission=_num(GOAL_EMISSION if lit_goals else 1.0), **lit)
         if self.style.on("photo_surfaces"):
             self._photo_textures()
             for name, rgba, emission in _PHOTO_FIXTURES:

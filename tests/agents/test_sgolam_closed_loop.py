@@ -42,13 +42,17 @@ class Watched:
 
 
 def variant(**sections) -> object:
+    """The paper's configuration for the toy world, whose goals are the exact primaries (not
+    Habitat's shaded pixels that the paper's prototypes describe)."""
+    sections = {"goals": {}, **sections}
+    sections["goals"] = {"colour_prototypes": (), **sections["goals"]}
     config = load_config("paper")
     return dataclasses.replace(config, **{name: dataclasses.replace(getattr(config, name), **values)
                                           for name, values in sections.items()})
 
 
 @pytest.mark.parametrize("config", [
-    load_config("paper"),
+    variant(),
     variant(planner={"planner": "astar"}),
     variant(mapping={"occupancy_update": "logodds", "row_stride": 2}, policy={"frontier_rule": "nearest"}),
     variant(policy={"frontier_rule": "utility"}, planner={"downsample": 1}),
@@ -90,7 +94,9 @@ def test_without_caching_the_second_goal_is_searched_anew():
 
 def test_the_default_agent_finds_both_goals_in_order():
     task = TaskInfo(goals=(RED, BLUE), image_size=(128, 128), max_steps=400, seed=5)
-    watched = Watched(SGoLAMAgent(load_config("default")))
+    default = load_config("default")
+    toy = dataclasses.replace(default, goals=dataclasses.replace(default.goals, colour_prototypes=()))  # exact primaries
+    watched = Watched(SGoLAMAgent(toy))
     episode = ToyEpisode(two_rooms(), task, start=(1.5, 1.0, math.pi)).run(watched)
     assert not episode.wrong_found
     assert episode.found == 2, f"found {episode.found} in {episode.steps} steps"

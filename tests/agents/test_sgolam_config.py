@@ -60,6 +60,9 @@ def test_unknown_section_is_refused():
     ("goals", "cache_all_colours", 1, r"expected bool"),
     ("policy", "startup_turns", 2.5, r"expected int"),
     ("planner", "unknown_cost", 0.5, r">= 1.0"),
+    ("policy", "recovery_side", "random", r"use one of: episode, streak"),
+    ("policy", "startup_side", "up", r"use one of: left, right"),
+    ("policy", "hover_steps", -1, r"out of range"),
 ])
 def test_bad_values_are_refused_with_the_field(section, key, value, message):
     with pytest.raises(InputError, match=message) as caught:
@@ -138,3 +141,22 @@ def test_shipped_ablations_load_and_differ_from_their_base_in_one_place():
         config, base = load_config(path).to_dict(), load_config(base_name).to_dict()
         changed = [(s, k) for s in config for k in config[s] if config[s][k] != base[s][k]]
         assert len(changed) == 1, (path.name, changed)
+
+
+@pytest.mark.parametrize("value, message", [
+    ([[1, 0, 0]] * 7, r"expected a list of 8 RGB triples"),
+    ([[1, 0, 0]] * 7 + [[1, 0]], r"white: expected \[r, g, b\] on \[0, 1\]"),
+    ([[1, 0, 0]] * 7 + [[1, 0, 300]], r"white: expected \[r, g, b\]"),
+])
+def test_bad_colour_prototypes_are_refused_with_the_colour(value, message):
+    with pytest.raises(InputError, match=message):
+        config_from_dict({"goals": {"colour_prototypes": value}})
+
+
+def test_colour_prototypes_are_matched_to_8_bits_and_default_to_the_category_colours():
+    from sgolam_cli.agents.sgolam import SGoLAMAgent
+    from sgolam_cli.categories import CATEGORY_RGB
+
+    paper = SGoLAMAgent("paper").prototypes()
+    assert paper[1] == (0, 48, 0) and paper[2] == (0, 1, 135)  # the entry's green and blue
+    assert SGoLAMAgent(config_from_dict({})).prototypes() == CATEGORY_RGB

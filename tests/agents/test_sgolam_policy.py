@@ -125,7 +125,7 @@ def test_no_found_for_a_goal_too_far_or_another_colour():
     agent.reset(TASK)
     assert agent.act(observation(blob_bearing_deg=0, blob_distance=2.0)) == TURN_LEFT  # the start-up sweep
     blue = observation(blob_bearing_deg=0, blob_distance=0.6)
-    blue["rgb"][blue["rgb"][..., 0] == 255] = (0, 0, 255)
+    blue["rgb"][blue["rgb"][..., 0] == 255] = SGoLAMAgent("paper").prototypes()[2]  # Habitat's blue, (0, 1, 135)
     fresh = SGoLAMAgent("paper")
     fresh.reset(TASK)
     assert fresh.act(blue) != FOUND  # blue is goal 2, not the current one

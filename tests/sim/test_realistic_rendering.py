@@ -13,14 +13,14 @@ import pytest
 from sgolam_cli.embodiment import CameraSpec
 from sgolam_cli.sim.renderer import SceneRenderer
 from sgolam_cli.world.layout import Layout, Room, rectangle
-from sgolam_cli.world.mjcf import GOAL_COLORS, GOAL_EMISSION, build_mjcf
+from sgolam_cli.world.mjcf import GOAL_COLORS, GOAL_EMISSION, HABITAT_GOAL_MEANS, LIT_GOAL_ALBEDO, build_mjcf
 from sgolam_cli.world.style import REALISTIC
 from tests.layouts import wide_two_rooms
 
 SIZE = 128
 CAMERA = CameraSpec(SIZE, SIZE)
 LIGHT_FLOOR = 0.55  # the headlight's and the two directional lights' ambient: lit on every side
-# No lit goal channel falls below GOAL_EMISSION + LIGHT_FLOOR of its value (docs/realistic-style.md).
+# No lit goal channel falls below GOAL_EMISSION + LIGHT_FLOOR of its albedo (docs/realistic-style.md).
 DARKEST = GOAL_EMISSION + LIGHT_FLOOR
 
 
@@ -49,21 +49,21 @@ def goal_pixels(r: SceneRenderer, category: int, spot, pose) -> np.ndarray:
     return rgb[seg == r.model.geom(f"cylinder_{list(GOAL_COLORS)[category]}").id].astype(float) / 255
 
 
-def test_lit_goals_vary_within_the_documented_distance(rooms):
+def test_lit_goals_are_habitats_goal_pixels(rooms):
+    """Each lit goal is its albedo under the light: no channel below the darkest light's share of
+    it, the mean near the pixels Habitat drew; black stays black, the lit side of white saturates."""
     _, r = rooms
     pose = ((1.0, 2.0), 0.0)
-    for category, colour in enumerate(GOAL_COLORS.values()):
-        target = np.array(colour) / 255
+    for category, colour in enumerate(GOAL_COLORS):
+        albedo, habitat = np.array(LIT_GOAL_ALBEDO[colour]), np.array(HABITAT_GOAL_MEANS[colour])
         px = goal_pixels(r, category, (3.0, 2.4), pose)
         assert len(px) > 200
-        distance = np.linalg.norm(px - target, axis=1)
-        channels = max(1, int(target.sum()))
-        assert distance.max() <= (1 - DARKEST) * math.sqrt(channels) + 0.01
-        if colour == (0, 0, 0):
-            assert distance.max() == 0  # black stays black, as the entry found (threshold 0.0001)
-        else:
-            assert 0.2 < np.mean(distance == 0) < 0.95  # saturated where lit, darker where not
-            assert np.mean(distance < 0.1 * math.sqrt(channels)) > 0.6
+        assert (px >= DARKEST * albedo - 1.5 / 255).all(), colour
+        assert np.abs(px.mean(axis=0) - habitat).max() < 0.1, (colour, px.mean(axis=0))
+        assert np.mean(px.std(axis=0)) > 0 or colour == "black"  # shaded, not flat
+    assert (goal_pixels(r, 6, (3.0, 2.4), pose) == 0).all()  # black stays black (the entry: 0.0001)
+    white = goal_pixels(r, 7, (3.0, 2.4), pose)
+    assert 0.2 < np.mean((white == 1).all(axis=1)) < 1  # exact white where lit, as the entry matched it
 
 
 def test_lit_goals_change_with_the_view(rooms):

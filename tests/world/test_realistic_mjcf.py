@@ -13,10 +13,11 @@ import numpy as np
 import pytest
 import shapely
 
+from sgolam_cli.categories import COLOURS
 from sgolam_cli.world import fixtures
 from sgolam_cli.world.layout import Layout, Room, rectangle
 from sgolam_cli.world.materials import CEILING_WHITE, WALL_PAINTS, WHITE_CEILING_RATE, room_looks
-from sgolam_cli.world.mjcf import (DEPTH_HOLES_FLAG, GOAL_EMISSION, VISUAL_GROUP, ZFAR, build_mjcf,
+from sgolam_cli.world.mjcf import (DEPTH_HOLES_FLAG, GOAL_EMISSION, LIT_GOAL_ALBEDO, VISUAL_GROUP, ZFAR, build_mjcf,
                                    write_scene)
 from sgolam_cli.world.style import CLEAN, REALISTIC, SceneStyle
 from tests.layouts import wide_two_rooms
@@ -95,6 +96,11 @@ def test_lit_goals_are_shaded_not_emissive(house):
         model = compile_scene(layout)
         for colour in ("red", "white", "black"):
             assert model.material(f"mat_goal_{colour}").emission[0] == pytest.approx(emission)
+    lit, exact = compile_scene(styled(house, "lit_goals")), compile_scene(house)
+    for colour in COLOURS:  # Habitat's goal pixels: green and blue far darker than their primaries
+        assert list(lit.material(f"mat_goal_{colour}").rgba[:3]) == pytest.approx(LIT_GOAL_ALBEDO[colour], abs=1e-6)
+    assert lit.material("mat_goal_green").rgba[1] < 0.25 and lit.material("mat_goal_blue").rgba[2] < 0.6
+    assert list(exact.material("mat_goal_green").rgba[:3]) == [0, 1, 0]  # clean: the exact primary
 
 
 def test_photo_surfaces_add_textures_lamps_screens_and_shadows():

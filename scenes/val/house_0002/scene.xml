@@ -21,12 +21,12 @@
   <texture name="tex_ceiling" type="2d" builtin="flat" width="64" height="64" rgb1="0.72 0.72 0.69" mark="random" random="0.04" markrgb="0.64 0.64 0.61" />
   <material name="mat_ceiling" texture="tex_ceiling" texuniform="true" texrepeat="0.5 0.5" specular="0" shininess="0" reflectance="0" />
   <texture name="tex_furniture" type="2d" builtin="flat" width="64" height="64" rgb1="1 1 1" mark="random" random="0.04" markrgb="0.86 0.86 0.86" />
-  <material name="mat_goal_red" rgba="1 0 0 1" emission="0.15" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_goal_green" rgba="0 1 0 1" emission="0.15" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_goal_blue" rgba="0 0 1 1" emission="0.15" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_goal_cyan" rgba="0 1 1 1" emission="0.15" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_goal_magenta" rgba="1 0 1 1" emission="0.15" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_goal_yellow" rgba="1 1 0 1" emission="0.15" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_goal_red" rgba="1 0 0.0018 1" emission="0.15" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_goal_green" rgba="0 0.1766 0 1" emission="0.15" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_goal_blue" rgba="0.0018 0.0022 0.4918 1" emission="0.15" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_goal_cyan" rgba="0.1572 0.8125 0.8091 1" emission="0.15" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_goal_magenta" rgba="0.9693 0.0016 1 1" emission="0.15" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_goal_yellow" rgba="1 0.8882 0 1" emission="0.15" specular="0" shininess="0" reflectance="0" />
   <material name="mat_goal_black" rgba="0 0 0 1" emission="0.15" specular="0" shininess="0" reflectance="0" />
   <material name="mat_goal_white" rgba="1 1 1 1" emission="0.15" specular="0" shininess="0" reflectance="0" />
   <texture name="tex_plaster" type="2d" file="tex_plaster.png" />

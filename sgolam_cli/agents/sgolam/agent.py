@@ -79,7 +79,7 @@ class SGoLAMAgent:
         self._found_distance = found_distance(config.policy.found_distance, config.policy.found_margin, task_info)
         camera = PinholeCamera.from_task(task_info)
         self.occupancy = OccupancyMap(config.mapping, camera)
-        self.goals = GoalLocalizer(config.goals, camera, self.occupancy.frame, self.colours,
+        self.goals = GoalLocalizer(config.goals, camera, self.occupancy.frame, self.prototypes(),
                                    task_info.rgb_noise_intensity, task_info.depth_noise_multiplier)
         self.costmap = CostMap(config.planner, self.occupancy.frame)
         self.navigator = Navigator(config.planner, self.costmap)
@@ -135,6 +135,14 @@ class SGoLAMAgent:
         self._previous_action, self._previous_pose = action, pose
         self._step += 1
         return action
+
+    def prototypes(self) -> tuple[tuple[int, int, int], ...]:
+        """The colours that pixels are matched against on 0..255: goals.colour_prototypes where
+        given (rounded to 8 bits), else the category colours."""
+        given = self.config.goals.colour_prototypes
+        if not given:
+            return self.colours
+        return tuple(tuple(int(round(255 * c)) for c in rgb) for rgb in given)
 
     def _random_side(self) -> int:
         return TURN_LEFT if self._rng.random() < 0.5 else TURN_RIGHT

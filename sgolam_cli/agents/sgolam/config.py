@@ -90,6 +90,9 @@ class GoalConfig:
         min_top_height: with shape_check, a region whose top is in the image (below its first
             row) must reach this high, or it is left out [m] (a goal's top is at 1 m).
         estimate: "mean" of a colour's cells (the paper) or of its largest "cluster" of cells.
+        colour_prototypes: per colour, the RGB on [0, 1] that its pixels are matched against
+            (to 8 bits), in the order of COLOURS; empty: the category colours themselves. The
+            entry matched Habitat's typical goal pixels (fill_features), not the primaries.
         rgb_denoise_kernel: on a track with RGB noise (TaskInfo.rgb_noise_intensity > 0), the
             image is median filtered over this many pixels square before matching [px, odd];
             without RGB noise the image is matched as it is (not in the entry).
@@ -119,6 +122,7 @@ class GoalConfig:
     min_width: float = 0.0
     min_top_height: float = 0.0
     estimate: str = "mean"
+    colour_prototypes: tuple[tuple[float, float, float], ...] = ()
     rgb_denoise_kernel: int = 5
     rgb_noise_sigmas: float = 4.0
     depth_outlier_margin: float = 0.5
@@ -334,7 +338,9 @@ def _section_from_table(cls: type, section: str, table: dict[str, Any], source: 
             raise InputError(source, f"unknown key '{key}'", field=dotted,
                              fix=f"use one of: {', '.join(fields)}")
         default = getattr(defaults, key)
-        if isinstance(default, tuple):
+        if key == "colour_prototypes":
+            values[key] = _checked_prototypes(dotted, value, source)
+        elif isinstance(default, tuple):
             # A per-colour list refines its scalar key (colour_epsilon: epsilon): its type and range.
             scalar = key.removeprefix("colour_")
             values[key] = _checked_per_colour(dotted, value, type(getattr(defaults, scalar)), f"{section}.{scalar}",
@@ -350,6 +356,22 @@ def _checked_per_colour(dotted: str, value: Any, kind: type, rule: str, source: 
     if not isinstance(value, (list, tuple)) or len(value) not in (0, len(COLOURS)):
         raise InputError(source, f"expected a list of {len(COLOURS)} values, got {value!r}", field=dotted, fix=fix)
     return tuple(_checked_value(f"{dotted}[{i}]", item, kind, source, rule=rule) for i, item in enumerate(value))
+
+
+def _checked_prototypes(dotted: str, value: Any, source: str) -> tuple:
+    """A list of one RGB triple on [0, 1] per colour (or empty)."""
+    fix = f"give {len(COLOURS)} [r, g, b] lists on [0, 1] in the order {', '.join(COLOURS)}, or []"
+    if not isinstance(value, (list, tuple)) or len(value) not in (0, len(COLOURS)):
+        raise InputError(source, f"expected a list of {len(COLOURS)} RGB triples, got {value!r}", field=dotted, fix=fix)
+    triples = []
+    for i, rgb in enumerate(value):
+        ok = (isinstance(rgb, (list, tuple)) and len(rgb) == 3
+              and all(isinstance(c, (int, float)) and not isinstance(c, bool) and 0 <= c <= 1 for c in rgb))
+        if not ok:
+            raise InputError(source, f"{COLOURS[i]}: expected [r, g, b] on [0, 1], got {rgb!r}", field=f"{dotted}[{i}]",
+                             fix=fix)
+        triples.append(tuple(float(c) for c in rgb))
+    return tuple(triples)
 
 
 def _checked_value(dotted: str, value: Any, kind: type, source: str, rule: str | None = None) -> Any:
