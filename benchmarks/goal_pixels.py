@@ -3,8 +3,8 @@
 usage: python benchmarks/goal_pixels.py [SCENES=scenes/val] [VIEWS=100]
        python benchmarks/goal_pixels.py --calibrate [SCENES=scenes/train] [VIEWS=30]
 
-Every layout under SCENES is built twice into a temporary folder: as it is (clean) and with the
-realistic style. From VIEWS random poses per scene, the eight goal cylinders stand at random free
+Every layout under SCENES is built twice into a temporary folder: in the clean style and in the
+realistic style (whatever style it was saved with). From VIEWS random poses per scene, the eight goal cylinders stand at random free
 spots ahead of the camera (1 to 6 m, within the field of view); the segmentation tells which
 pixels are goals. Prints two markdown tables:
 
@@ -45,7 +45,7 @@ from sgolam_cli.sim.renderer import SceneRenderer  # noqa: E402
 from sgolam_cli.world.layout import Layout  # noqa: E402
 from sgolam_cli.world import mjcf  # noqa: E402
 from sgolam_cli.world.mjcf import CYLINDER_NAMES, HABITAT_GOAL_MEANS, write_scene  # noqa: E402
-from sgolam_cli.world.style import REALISTIC  # noqa: E402
+from sgolam_cli.world.style import CLEAN, REALISTIC  # noqa: E402
 
 # The SGoLAM entry's colour thresholds on [0, 1] RGB (spec/benchmark.md), around its prototypes
 # (fill_features: Habitat's typical goal pixels; its cyan prototype was the primary).
@@ -141,7 +141,7 @@ def tally_folder(scenes: str, views: int, styles: tuple[str, ...]) -> dict[str, 
     with tempfile.TemporaryDirectory() as tmp:
         for k, layout in enumerate(layouts):
             for style in styles:
-                styled = layout if style == "clean" else dataclasses.replace(layout, style=REALISTIC)
+                styled = dataclasses.replace(layout, style=CLEAN if style == "clean" else REALISTIC)
                 xml = write_scene(styled, Path(tmp) / style / layout.id)
                 scene = tally_scene(xml, styled, views, seed=k)
                 total = tallies[style]

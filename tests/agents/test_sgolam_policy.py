@@ -309,3 +309,12 @@ def test_goal_targets_are_the_cells_that_see_the_goal_within_found_distance():
     assert (np.hypot(xs - 1.0, ys) <= 1.3).all()
     assert (xs > 0.5).all()  # none behind the wall, though many there are within 1.3 m
     assert representative in cells
+
+
+@pytest.mark.parametrize("max_range, distance, localized", [(4.95, 4.0, True), (4.95, 6.0, False), (0.0, 6.0, True)])
+def test_goals_are_mapped_only_inside_the_entrys_window(max_range, distance, localized):
+    config = load_config("paper")
+    agent = SGoLAMAgent(dataclasses.replace(config, goals=dataclasses.replace(config.goals, max_range=max_range)))
+    agent.reset(TASK)
+    agent.act(observation(blob_bearing_deg=0, blob_distance=distance))
+    assert agent.goals.goal_map.localized(0) == localized

@@ -90,6 +90,8 @@ class GoalConfig:
         min_top_height: with shape_check, a region whose top is in the image (below its first
             row) must reach this high, or it is left out [m] (a goal's top is at 1 m).
         estimate: "mean" of a colour's cells (the paper) or of its largest "cluster" of cells.
+        max_range: goal points farther than this ahead or to either side are not mapped [m]
+            (0: no limit; the entry mapped through a 10 m square window round the agent).
         colour_prototypes: per colour, the RGB on [0, 1] that its pixels are matched against
             (to 8 bits), in the order of COLOURS; empty: the category colours themselves. The
             entry matched Habitat's typical goal pixels (fill_features), not the primaries.
@@ -122,6 +124,7 @@ class GoalConfig:
     min_width: float = 0.0
     min_top_height: float = 0.0
     estimate: str = "mean"
+    max_range: float = 0.0
     colour_prototypes: tuple[tuple[float, float, float], ...] = ()
     rgb_denoise_kernel: int = 5
     rgb_noise_sigmas: float = 4.0
@@ -265,6 +268,7 @@ _RANGES: dict[str, tuple[float | None, float | None, bool]] = {
     "goals.min_height": (-1.0, None, True),  # below 0: a margin for noisy depth at the floor
     "goals.max_height": (0.0, None, False),
     "goals.max_width": (0.0, None, False),
+    "goals.max_range": (0.0, None, True),
     "goals.min_width": (0.0, None, True),
     "goals.min_top_height": (0.0, None, True),
     "goals.rgb_denoise_kernel": (1, 99, True),

@@ -364,6 +364,8 @@ class GoalLocalizer:
                 height = self.camera.camera_height + self._up[rows] * z
                 forward, left = z, -self._right[cols] * z
                 in_band = (height >= config.min_height) & (height <= config.max_height)
+                if config.max_range > 0:  # the entry's egocentric window: a square round the agent
+                    in_band &= (forward < config.max_range) & (np.abs(left) < config.max_range)
                 if config.shape_check:
                     verdict = shape_verdict(config, height, forward, left, rows.min() > 0, self._shape_quantile)
                     if verdict == "veto":
