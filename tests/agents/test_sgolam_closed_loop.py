@@ -94,9 +94,7 @@ def test_without_caching_the_second_goal_is_searched_anew():
 
 def test_the_default_agent_finds_both_goals_in_order():
     task = TaskInfo(goals=(RED, BLUE), image_size=(128, 128), max_steps=400, seed=5)
-    default = load_config("default")
-    toy = dataclasses.replace(default, goals=dataclasses.replace(default.goals, colour_prototypes=()))  # exact primaries
-    watched = Watched(SGoLAMAgent(toy))
+    watched = Watched(SGoLAMAgent(load_config("default")))  # the toy world's exact primaries match too
     episode = ToyEpisode(two_rooms(), task, start=(1.5, 1.0, math.pi)).run(watched)
     assert not episode.wrong_found
     assert episode.found == 2, f"found {episode.found} in {episode.steps} steps"

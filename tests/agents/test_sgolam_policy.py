@@ -318,3 +318,16 @@ def test_goals_are_mapped_only_inside_the_entrys_window(max_range, distance, loc
     agent.reset(TASK)
     agent.act(observation(blob_bearing_deg=0, blob_distance=distance))
     assert agent.goals.goal_map.localized(0) == localized
+
+
+@pytest.mark.parametrize("match_category_colours, localized", [(True, True), (False, False)])
+def test_the_primaries_match_beside_the_prototypes_only_when_asked(match_category_colours, localized):
+    config = load_config("default")
+    agent = SGoLAMAgent(dataclasses.replace(config, goals=dataclasses.replace(
+        config.goals, match_category_colours=match_category_colours, shape_check=False)))
+    agent.reset(TASK)
+    assert agent.prototypes()[0] == (255, 0, 0)
+    blob = observation(blob_bearing_deg=0, blob_distance=3.0)
+    blob["rgb"][blob["rgb"][..., 0] == 255] = (0, 255, 0)  # the clean world's exact green: not Habitat's (0, 48, 0)
+    agent.act(blob)
+    assert agent.goals.goal_map.localized(1) == localized

@@ -80,7 +80,8 @@ class SGoLAMAgent:
         camera = PinholeCamera.from_task(task_info)
         self.occupancy = OccupancyMap(config.mapping, camera)
         self.goals = GoalLocalizer(config.goals, camera, self.occupancy.frame, self.prototypes(),
-                                   task_info.rgb_noise_intensity, task_info.depth_noise_multiplier)
+                                   task_info.rgb_noise_intensity, task_info.depth_noise_multiplier,
+                                   also=self.colours if config.goals.match_category_colours else ())
         self.costmap = CostMap(config.planner, self.occupancy.frame)
         self.navigator = Navigator(config.planner, self.costmap)
         self._rng = np.random.default_rng(task_info.seed)

@@ -95,6 +95,8 @@ class GoalConfig:
         colour_prototypes: per colour, the RGB on [0, 1] that its pixels are matched against
             (to 8 bits), in the order of COLOURS; empty: the category colours themselves. The
             entry matched Habitat's typical goal pixels (fill_features), not the primaries.
+        match_category_colours: with colour_prototypes, match the category colours as well
+            (two worlds: exact primaries in the clean style, Habitat's pixels in the realistic).
         rgb_denoise_kernel: on a track with RGB noise (TaskInfo.rgb_noise_intensity > 0), the
             image is median filtered over this many pixels square before matching [px, odd];
             without RGB noise the image is matched as it is (not in the entry).
@@ -126,6 +128,7 @@ class GoalConfig:
     estimate: str = "mean"
     max_range: float = 0.0
     colour_prototypes: tuple[tuple[float, float, float], ...] = ()
+    match_category_colours: bool = False
     rgb_denoise_kernel: int = 5
     rgb_noise_sigmas: float = 4.0
     depth_outlier_margin: float = 0.5

@@ -314,7 +314,9 @@ class GoalLocalizer:
         config: the goals section of the configuration.
         camera: the RGB-D camera (RGB and depth share the pixel grid).
         frame: the map frame.
-        colours: the category colours on 0..255, indexed by category id.
+        colours: the colours to match on 0..255, indexed by category id (prototypes).
+        also: more colours a category may show, indexed alike (the primaries, where they differ
+            from the prototypes): matched too, with the same radius, as that category.
         rgb_noise: the track's Gaussian RGB noise intensity (0: none): the image is median
             filtered (goals.rgb_denoise_kernel) and matched within noisy_match_radius, and a
             region counts only if region_has_colour.
@@ -324,56 +326,73 @@ class GoalLocalizer:
     """
 
     def __init__(self, config: GoalConfig, camera: PinholeCamera, frame: MapFrame,
-                 colours: Sequence[Sequence[int]], rgb_noise: float = 0.0, depth_noise: float = 0.0):
+                 colours: Sequence[Sequence[int]], rgb_noise: float = 0.0, depth_noise: float = 0.0,
+                 also: Sequence[Sequence[int]] = ()):
         self.config = config
         self.camera = camera
-        epsilon = config.colour_epsilon or config.epsilon
-        self._colours = np.asarray(colours, np.float64).reshape(-1, 3)
-        self._epsilons = _per_colour(epsilon, len(self._colours), "epsilon")
+        count = len(np.asarray(colours).reshape(-1, 3))
+        self._epsilons = _per_colour(config.colour_epsilon or config.epsilon, count, "epsilon")
         self._rgb_noise = rgb_noise
-        if rgb_noise > 0:
-            epsilon = noisy_match_radius(self._epsilons, rgb_noise, config.rgb_denoise_kernel, config.rgb_noise_sigmas)
-            self._noise_moments = [colour_noise_moments(colour, rgb_noise) for colour in self._colours]
         self._depth_margin = config.depth_outlier_margin if depth_noise > 0 else 0.0
         self._shape_quantile = config.depth_noise_quantile if depth_noise > 0 else 0.0
-        self.matcher = ColourMatcher(colours, epsilon, config.colour_min_component or config.min_component)
-        self.goal_map = GoalMap(frame, len(colours), config.estimate)
+        # A matcher per colour set: (matcher, its colours' category ids, their noise moments).
+        self._matchers = [self._matcher(colours, list(range(count)))]
+        extra = [k for k in range(len(also)) if tuple(also[k]) != tuple(colours[k])]
+        if extra:  # also the other colours a category may show (the primaries besides prototypes)
+            self._matchers.append(self._matcher([also[k] for k in extra], extra))
+        self.goal_map = GoalMap(frame, count, config.estimate)
         self._right = camera.right_per_depth
         self._up = camera.up_per_depth
+
+    def _matcher(self, colours: Sequence[Sequence[int]], ids: list[int]) -> tuple[ColourMatcher, list[int], list]:
+        config, epsilon = self.config, self._epsilons[ids]
+        minimum = _per_colour(config.colour_min_component or config.min_component, len(self._epsilons),
+                              "min_component")[ids]
+        moments = []
+        if self._rgb_noise > 0:
+            epsilon = noisy_match_radius(epsilon, self._rgb_noise, config.rgb_denoise_kernel, config.rgb_noise_sigmas)
+            moments = [colour_noise_moments(colour, self._rgb_noise) for colour in colours]
+        return ColourMatcher(colours, epsilon, minimum), ids, moments
 
     def observe(self, rgb: np.ndarray, depth: np.ndarray, pose: Pose, current_goal: int) -> None:
         """Adds one RGB-D frame taken at pose; maps every colour, or only current_goal."""
         config = self.config
-        only = None if config.cache_all_colours else (current_goal,)
         noisy = self._rgb_noise > 0
         filtered = cv2.medianBlur(np.ascontiguousarray(rgb), config.rgb_denoise_kernel) if noisy else rgb
-        for category, regions in self.matcher.detect_components(filtered, only).items():
-            for rows, cols in regions:
-                if noisy and not region_has_colour(rgb.reshape(-1, 3).take(rows * rgb.shape[1] + cols, axis=0),
-                                                   self._noise_moments[category], self._epsilons[category],
-                                                   config.rgb_noise_sigmas):
+        for matcher, ids, moments in self._matchers:
+            only = None if config.cache_all_colours else [ids.index(current_goal)] if current_goal in ids else []
+            for index, regions in matcher.detect_components(filtered, only).items():
+                self._add_regions(ids[index], regions, rgb, depth, pose, moments[index] if noisy else None)
+
+    def _add_regions(self, category: int, regions: list[tuple[np.ndarray, np.ndarray]], rgb: np.ndarray,
+                     depth: np.ndarray, pose: Pose, moments: np.ndarray | None) -> None:
+        config = self.config
+        for rows, cols in regions:
+            if moments is not None and not region_has_colour(
+                    rgb.reshape(-1, 3).take(rows * rgb.shape[1] + cols, axis=0), moments,
+                    self._epsilons[category], config.rgb_noise_sigmas):
+                continue
+            z = depth[rows, cols]
+            # No return or no depth: the pixel's colour is real but its place is not.
+            valid = self.camera.valid(z)
+            if self._depth_margin and valid.any():
+                valid[valid] = depth_inliers(z[valid], self._depth_margin)
+            if not valid.any():
+                continue
+            rows, cols, z = rows[valid], cols[valid], z[valid].astype(np.float64)
+            height = self.camera.camera_height + self._up[rows] * z
+            forward, left = z, -self._right[cols] * z
+            in_band = (height >= config.min_height) & (height <= config.max_height)
+            if config.max_range > 0:  # the entry's egocentric window: a square round the agent
+                in_band &= (forward < config.max_range) & (np.abs(left) < config.max_range)
+            if config.shape_check:
+                verdict = shape_verdict(config, height, forward, left, rows.min() > 0, self._shape_quantile)
+                if verdict == "veto":
+                    self.goal_map.veto(category, *pose.to_start_frame(forward, left))
+                if verdict != "goal":
                     continue
-                z = depth[rows, cols]
-                # No return or no depth: the pixel's colour is real but its place is not.
-                valid = self.camera.valid(z)
-                if self._depth_margin and valid.any():
-                    valid[valid] = depth_inliers(z[valid], self._depth_margin)
-                if not valid.any():
-                    continue
-                rows, cols, z = rows[valid], cols[valid], z[valid].astype(np.float64)
-                height = self.camera.camera_height + self._up[rows] * z
-                forward, left = z, -self._right[cols] * z
-                in_band = (height >= config.min_height) & (height <= config.max_height)
-                if config.max_range > 0:  # the entry's egocentric window: a square round the agent
-                    in_band &= (forward < config.max_range) & (np.abs(left) < config.max_range)
-                if config.shape_check:
-                    verdict = shape_verdict(config, height, forward, left, rows.min() > 0, self._shape_quantile)
-                    if verdict == "veto":
-                        self.goal_map.veto(category, *pose.to_start_frame(forward, left))
-                    if verdict != "goal":
-                        continue
-                if in_band.any():
-                    self.goal_map.add(category, *pose.to_start_frame(forward[in_band], left[in_band]))
+            if in_band.any():
+                self.goal_map.add(category, *pose.to_start_frame(forward[in_band], left[in_band]))
 
 
 def shape_verdict(config: GoalConfig, height: np.ndarray, forward: np.ndarray, left: np.ndarray,
