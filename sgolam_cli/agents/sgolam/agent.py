@@ -4,11 +4,11 @@ Kim, Lee, Kim, Yoon, Park and Kim, "SGoLAM: Simultaneous Goal Localization and M
 Multi-Object Goal Navigation" (2021), with the details of the authors' CVPR 2021 challenge
 entry (spec/sgolam.md). Each step the depth is registered into the occupancy map, the colours
 into the goal map, and the planning grid is refreshed; then the first rule that applies acts:
+  0. the entry's own rules, each a switch: FOUND on every step past hover_steps, and one
+     TURN_LEFT on the step after a FOUND (turn_after_found), before anything else;
   1. FOUND when the current goal's estimate is within the FOUND distance of the agent
      (found_distance, or found_margin inside the track's success distance; optionally
      only with a clear line of sight to it, or a short way round over open cells);
-  0. the entry's own rules, each a switch: FOUND on every step past hover_steps, and one
-     TURN_LEFT on the step after a FOUND (turn_after_found), before anything else;
   2. the start-up sweep: startup_turns turns to startup_side (the entry's full turn) to seed
      the maps, after a left and a right turn with startup_halt;
   3. after a collision, the recovery actions, to a side drawn per episode or per run of
