@@ -25,6 +25,8 @@ OCCUPANCY_UPDATES = ("sticky", "logodds")
 PLANNERS = ("dstar_lite", "astar", "dijkstra")
 FRONTIER_RULES = ("largest", "nearest", "utility")
 GOAL_ESTIMATES = ("mean", "cluster")
+TURN_SIDES = ("left", "right")
+RECOVERY_SIDES = ("episode", "streak")
 
 
 @dataclass(frozen=True)
@@ -88,6 +90,13 @@ class GoalConfig:
         min_top_height: with shape_check, a region whose top is in the image (below its first
             row) must reach this high, or it is left out [m] (a goal's top is at 1 m).
         estimate: "mean" of a colour's cells (the paper) or of its largest "cluster" of cells.
+        max_range: goal points farther than this ahead or to either side are not mapped [m]
+            (0: no limit; the entry mapped through a 10 m square window round the agent).
+        colour_prototypes: per colour, the RGB on [0, 1] that its pixels are matched against
+            (to 8 bits), in the order of COLOURS; empty: the category colours themselves. The
+            entry matched Habitat's typical goal pixels (fill_features), not the primaries.
+        match_category_colours: with colour_prototypes, match the category colours as well
+            (two worlds: exact primaries in the clean style, Habitat's pixels in the realistic).
         rgb_denoise_kernel: on a track with RGB noise (TaskInfo.rgb_noise_intensity > 0), the
             image is median filtered over this many pixels square before matching [px, odd];
             without RGB noise the image is matched as it is (not in the entry).
@@ -117,6 +126,9 @@ class GoalConfig:
     min_width: float = 0.0
     min_top_height: float = 0.0
     estimate: str = "mean"
+    max_range: float = 0.0
+    colour_prototypes: tuple[tuple[float, float, float], ...] = ()
+    match_category_colours: bool = False
     rgb_denoise_kernel: int = 5
     rgb_noise_sigmas: float = 4.0
     depth_outlier_margin: float = 0.5
@@ -173,11 +185,20 @@ class PolicyConfig:
             (not in the entry; smooths the grid path's zig-zags).
         line_of_sight_horizon: path points farther than this are not considered [m].
         heading_tolerance_deg: move forward when the heading error is within this [deg].
-        startup_turns: TURN_LEFT actions before anything else (12 x 30 deg = a full turn).
+        startup_turns: turns before anything else (12 x 30 deg = a full turn).
+        startup_side: "left" or "right", the side of those turns (the entry turned right).
+        startup_halt: a TURN_LEFT and a TURN_RIGHT before the sweep, as the entry did against
+            a bad first observation in MultiON.
+        turn_after_found: one TURN_LEFT on the step after every FOUND (the entry did, before
+            anything else).
+        hover_steps: call FOUND on every step after this many steps (0 = never; the entry's
+            hover_steps 1000, a gamble once the search has gone on too long).
         sweep_interval: while the current goal is not localized, turn a full circle in place
             after every this many metres travelled (0 = never; not in the entry).
         collision_distance: a MOVE_FORWARD that moved less than this is a collision [m].
-        recovery_turns: turns (to a random side drawn once per episode) after a collision.
+        recovery_turns: turns (to a random side, see recovery_side) after a collision.
+        recovery_side: "episode" (a side drawn once per episode) or "streak" (drawn again at the
+            first collision of every run of collisions, as the entry's collision_turn was).
         recovery_forwards: MOVE_FORWARD actions after those turns.
         collision_marks_obstacle: mark the map cell just ahead as occupied after a collision
             (catches obstacles outside the height band).
@@ -200,9 +221,14 @@ class PolicyConfig:
     line_of_sight_horizon: float = 3.0
     heading_tolerance_deg: float = 20.0
     startup_turns: int = 12
+    startup_side: str = "left"
+    startup_halt: bool = False
+    turn_after_found: bool = False
+    hover_steps: int = 0
     sweep_interval: float = 0.0
     collision_distance: float = 0.03
     recovery_turns: int = 1
+    recovery_side: str = "episode"
     recovery_forwards: int = 1
     collision_marks_obstacle: bool = False
     collision_memory: bool = False
@@ -245,6 +271,7 @@ _RANGES: dict[str, tuple[float | None, float | None, bool]] = {
     "goals.min_height": (-1.0, None, True),  # below 0: a margin for noisy depth at the floor
     "goals.max_height": (0.0, None, False),
     "goals.max_width": (0.0, None, False),
+    "goals.max_range": (0.0, None, True),
     "goals.min_width": (0.0, None, True),
     "goals.min_top_height": (0.0, None, True),
     "goals.rgb_denoise_kernel": (1, 99, True),
@@ -264,6 +291,7 @@ _RANGES: dict[str, tuple[float | None, float | None, bool]] = {
     "policy.line_of_sight_horizon": (0.0, None, False),
     "policy.heading_tolerance_deg": (0.0, 180.0, False),
     "policy.startup_turns": (0, None, True),
+    "policy.hover_steps": (0, None, True),
     "policy.sweep_interval": (0.0, None, True),
     "policy.collision_distance": (0.0, None, True),
     "policy.recovery_turns": (0, None, True),
@@ -277,6 +305,8 @@ _CHOICES: dict[str, tuple[str, ...]] = {
     "planner.planner": PLANNERS,
     "policy.frontier_rule": FRONTIER_RULES,
     "goals.estimate": GOAL_ESTIMATES,
+    "policy.startup_side": TURN_SIDES,
+    "policy.recovery_side": RECOVERY_SIDES,
 }
 
 
@@ -315,7 +345,9 @@ def _section_from_table(cls: type, section: str, table: dict[str, Any], source: 
             raise InputError(source, f"unknown key '{key}'", field=dotted,
                              fix=f"use one of: {', '.join(fields)}")
         default = getattr(defaults, key)
-        if isinstance(default, tuple):
+        if key == "colour_prototypes":
+            values[key] = _checked_prototypes(dotted, value, source)
+        elif isinstance(default, tuple):
             # A per-colour list refines its scalar key (colour_epsilon: epsilon): its type and range.
             scalar = key.removeprefix("colour_")
             values[key] = _checked_per_colour(dotted, value, type(getattr(defaults, scalar)), f"{section}.{scalar}",
@@ -331,6 +363,22 @@ def _checked_per_colour(dotted: str, value: Any, kind: type, rule: str, source: 
     if not isinstance(value, (list, tuple)) or len(value) not in (0, len(COLOURS)):
         raise InputError(source, f"expected a list of {len(COLOURS)} values, got {value!r}", field=dotted, fix=fix)
     return tuple(_checked_value(f"{dotted}[{i}]", item, kind, source, rule=rule) for i, item in enumerate(value))
+
+
+def _checked_prototypes(dotted: str, value: Any, source: str) -> tuple:
+    """A list of one RGB triple on [0, 1] per colour (or empty)."""
+    fix = f"give {len(COLOURS)} [r, g, b] lists on [0, 1] in the order {', '.join(COLOURS)}, or []"
+    if not isinstance(value, (list, tuple)) or len(value) not in (0, len(COLOURS)):
+        raise InputError(source, f"expected a list of {len(COLOURS)} RGB triples, got {value!r}", field=dotted, fix=fix)
+    triples = []
+    for i, rgb in enumerate(value):
+        ok = (isinstance(rgb, (list, tuple)) and len(rgb) == 3
+              and all(isinstance(c, (int, float)) and not isinstance(c, bool) and 0 <= c <= 1 for c in rgb))
+        if not ok:
+            raise InputError(source, f"{COLOURS[i]}: expected [r, g, b] on [0, 1], got {rgb!r}", field=f"{dotted}[{i}]",
+                             fix=fix)
+        triples.append(tuple(float(c) for c in rgb))
+    return tuple(triples)
 
 
 def _checked_value(dotted: str, value: Any, kind: type, source: str, rule: str | None = None) -> Any:
