@@ -72,7 +72,7 @@ def leaderboard_table(run_dirs: list[Path], sort: str = "ppl", failures: bool = 
 
 def _episodes_cells(df: pd.DataFrame) -> list[str]:
     """A run's episodes, as "scored/all" where some ended in an error (the means leave them out)."""
-    scored = df["scored"] if "scored" in df else df["episodes"]  # an older sgolam's run: all of them
+    scored = df["scored"].fillna(df["episodes"]) if "scored" in df else df["episodes"]  # an older run: all
     return [str(int(n)) if s == n else f"{int(s)}/{int(n)}" for s, n in zip(scored, df["episodes"])]
 
 

@@ -208,7 +208,12 @@ def _check_tables(run_dir: Path, rows: list[dict[str, Any]], result: Verificatio
             result.mismatches.append(f"{SUMMARY_FILE}: no row for {k}-ON")
             continue
         result.mismatches += [f"{SUMMARY_FILE} {k}-ON {d}" for d in
-                              _cell_differences(stored_summary.loc[k], row, SUMMARY_COLUMNS[1:])]
+                              _cell_differences(stored_summary.loc[k], row, _summary_columns(stored_summary))]
+
+
+def _summary_columns(stored: pd.DataFrame) -> tuple[str, ...]:
+    """The summary columns to compare: a run of an older sgolam has no ``scored`` column."""
+    return tuple(c for c in SUMMARY_COLUMNS[1:] if c != "scored" or c in stored.columns)
 
 
 def _cell_differences(stored: pd.Series, replayed: dict[str, Any], columns: tuple[str, ...]) -> list[str]:

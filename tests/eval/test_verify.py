@@ -104,3 +104,14 @@ def test_a_line_cut_by_a_killed_run_is_a_note_not_a_mismatch(run):
 def test_a_stamp_that_is_not_json_is_not_verified(run):
     (run / VERIFIED_FILE).write_text("[")
     assert not is_verified(run)
+
+
+def test_a_run_written_before_the_scored_column_still_verifies_and_ranks_beside_a_new_one(run, tmp_path):
+    older = tmp_path / "older"
+    shutil.copytree(run, older)
+    summary = pd.read_csv(older / "summary.csv").drop(columns=["scored"])
+    summary.to_csv(older / "summary.csv", index=False)
+    assert verify_run(older).mismatches == []
+    table = leaderboard([older, run])
+    rows = table.splitlines()[1:]
+    assert len(rows) == 2 and all(" 2 " in r for r in rows)  # both ranked, the older one's 2 episodes as scored
