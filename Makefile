@@ -3,7 +3,10 @@ PYTHON ?= python3
 GL_PACKAGES := libegl1 libgl1-mesa-dri libopengl0 libosmesa6
 SANDBOX_PACKAGES := bubblewrap  # the sandbox of plug-in agents (eval/sandbox.py)
 TEST_PACKAGES := chromium  # the browser test of `sgolam report` (headless; only `make test` needs it)
-PACKAGES ?= $(GL_PACKAGES) $(SANDBOX_PACKAGES)
+# Debian's own python3 comes without pip and venv (python3-pip, python3-venv): installed when missing.
+PYTHON_PACKAGES := $(shell $(PYTHON) -m pip --version >/dev/null 2>&1 || echo python3-pip) \
+                   $(shell $(PYTHON) -c "import ensurepip" >/dev/null 2>&1 || echo python3-venv)
+PACKAGES ?= $(GL_PACKAGES) $(SANDBOX_PACKAGES) $(PYTHON_PACKAGES)
 
 .PHONY: setup system-packages eval test bench
 
@@ -20,18 +23,21 @@ system-packages:
 LOCK := requirements.lock
 UV_VERSION := 0.13.15
 UV := $(PYTHON) -m uv
+# An interpreter of the system's own (Debian 12's /usr/bin/python3 is marked EXTERNALLY-MANAGED)
+# takes packages only with this flag, which the README's as-root set-up means; a venv needs none.
+SYSTEM_FLAG := $(shell $(PYTHON) -c "import os, sys, sysconfig; print('--break-system-packages' if sys.prefix == sys.base_prefix and os.path.exists(os.path.join(sysconfig.get_path('stdlib'), 'EXTERNALLY-MANAGED')) else '')" 2>/dev/null)
 SGOLAM := $(PYTHON) -m sgolam_cli.cli  # the `sgolam` command of $(PYTHON)'s environment, on the PATH or not
 
 setup: system-packages
-	$(PYTHON) -m pip install -q --disable-pip-version-check "uv==$(UV_VERSION)"
-	$(UV) pip install -q --python $(PYTHON) --require-hashes -r $(LOCK)
-	$(UV) pip install -q --python $(PYTHON) --no-deps -e .
+	$(PYTHON) -m pip install -q --disable-pip-version-check $(SYSTEM_FLAG) "uv==$(UV_VERSION)"
+	$(UV) pip install -q --python $(PYTHON) $(SYSTEM_FLAG) --require-hashes -r $(LOCK)
+	$(UV) pip install -q --python $(PYTHON) $(SYSTEM_FLAG) --no-deps -e .
 	@if command -v pyenv >/dev/null 2>&1; then pyenv rehash; fi  # pyenv's shims (pip's hook does it; uv has none)
 
 eval: setup
 	$(SGOLAM) eval episodes/val.json
 
-test: PACKAGES = $(GL_PACKAGES) $(SANDBOX_PACKAGES) $(TEST_PACKAGES)
+test: PACKAGES = $(GL_PACKAGES) $(SANDBOX_PACKAGES) $(PYTHON_PACKAGES) $(TEST_PACKAGES)
 test: setup
 	$(PYTHON) -m pytest -q
 
@@ -46,7 +52,7 @@ lock:
 # The canary: the suite in a fresh virtual environment with the newest releases pyproject.toml
 # allows (no lock), so a release that breaks sgolam shows here before a lock refresh takes it.
 LATEST_VENV ?= /tmp/sgolam-latest
-test-latest: PACKAGES = $(GL_PACKAGES) $(TEST_PACKAGES)
+test-latest: PACKAGES = $(GL_PACKAGES) $(SANDBOX_PACKAGES) $(PYTHON_PACKAGES) $(TEST_PACKAGES)
 test-latest: system-packages
 	rm -rf $(LATEST_VENV) && $(PYTHON) -m venv $(LATEST_VENV)
 	$(LATEST_VENV)/bin/python -m pip install -q --disable-pip-version-check "uv==$(UV_VERSION)"
