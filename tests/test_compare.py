@@ -320,6 +320,21 @@ def test_compare_says_in_one_line_when_the_frames_were_drawn_differently(tmp_pat
         assert "drawn differently" not in render_text(quiet) + render_markdown(quiet)
 
 
+def test_compare_says_that_errored_episodes_count_as_failures(tmp_path):
+    eps = base_episodes(10)
+    base = write_run(tmp_path / "base", eps)
+    new = tmp_path / "new"
+    new.mkdir()
+    rows = [episode_row(i, k, found, eff) for i, (k, found, eff) in enumerate(eps)]
+    rows[3] = {**rows[3], "success": 0, "progress": 0.0, "spl": 0.0, "ppl": 0.0, "end_reason": "error", "failure": ""}
+    write_tables(new, *run_tables(rows))
+    (new / "run.json").write_text((base / "run.json").read_text())
+    c = compare_runs(base, new, resamples=200)
+    assert c.errored == (0, 1)
+    assert "note: 0 base and 1 new episodes ended in an error: compare counts them as failures" in render_text(c)
+    assert "ended in an error" not in render_text(compare_runs(base, base, resamples=200))
+
+
 # ---- the command line -------------------------------------------------------------------------
 
 def sgolam_concurrently(*commands: list[str]) -> list[subprocess.CompletedProcess]:

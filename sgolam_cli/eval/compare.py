@@ -83,6 +83,7 @@ class Comparison:
     new_episodes_file: str = ""  # with same_seeds: the new run's other file of the same episodes
     track_change: tuple[str, ...] = ()  # the rules that differ between the runs' tracks ('rule: base -> new')
     renderer_change: tuple[str, ...] = ()  # what drew the frames differently ('mujoco 3.17.0 -> 4.2.0')
+    errored: tuple[int, int] = (0, 0)  # matched episodes that ended in an error, in the base and new run
 
     @property
     def regressions(self) -> tuple[MetricDiff, ...]:
@@ -257,7 +258,8 @@ def compare_runs(base_dir: Path, new_dir: Path, metrics: Iterable[str] | None = 
         tuple(map(str, ids[(success_base >= 1) & (success_new < 1)])),
         max_drop, resamples, seed, is_privileged_run(base_meta), is_privileged_run(new_meta),
         str(new_meta.get("episodes_file", "")) if other_file else "", track_change,
-        renderer_differences(base_meta, new_meta))
+        renderer_differences(base_meta, new_meta),
+        tuple(int((merged.get(f"end_reason_{run}", pd.Series(dtype=str)) == "error").sum()) for run in ("base", "new")))
 
 
 def drawn_by(meta: dict) -> dict[str, str]:
@@ -335,6 +337,9 @@ def _notes(c: Comparison, show: Callable[[object], str] = one_line) -> list[str]
     PyOpenGL versions or GL renderers, when either run is privileged, and when the new run's
     episodes are in another file (names from run.json as ``show`` writes them)."""
     notes = [f"note: the tracks differ: {show('; '.join(c.track_change))}"] if c.track_change else []
+    if any(c.errored):
+        notes.append(f"note: {c.errored[0]} base and {c.errored[1]} new episodes ended in an error: compare "
+                     "counts them as failures (zeros), as a regression should, while summary.csv leaves them out")
     if c.renderer_change:
         notes.append(f"note: the runs' frames were drawn differently ({show('; '.join(c.renderer_change))}): "
                      "a difference may be the renderer's, not the agent's")
