@@ -44,6 +44,7 @@ from sgolam_cli.agents.registry import BUILTIN, load_agent, plugin_location
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.agent_host import SHARED
 from sgolam_cli.eval.agent_protocol import IMAGE_KEYS, SharedImages, pack, receive, send, unpack
+from sgolam_cli.eval.process_cap import joined, open_cap, remove_cap
 from sgolam_cli.eval.sandbox import Limits, agent_environment, python_paths, sandboxed
 from sgolam_cli.task.spec import GroundTruthView, TaskInfo
 
@@ -172,6 +173,7 @@ class AgentProxy:
     def __init__(self, agent: str, config: Path | None, isolation: Isolation):
         self.agent, self.isolation = agent, isolation
         self._truth: GroundTruthView | None = None
+        self._cap: Path | None = None  # the sandboxed process's pids cgroup (process_cap), where made
         self._steps, self._episode_end = 0, math.inf
         config = Path(config).absolute() if config is not None else None  # the same path in the sandbox
         self._start(isolation.python or sys.executable, config)
@@ -202,7 +204,12 @@ class AgentProxy:
         code = located[1] if located else []
         visible = [*python_paths(python), package, *code, *([config] if config is not None else [])]
         workdir = code[0].parent if code else Path("/tmp")  # where the module imports from, as from the cwd
-        return sandboxed(command, visible, workdir), agent_environment(environ)
+        wrapped = sandboxed(command, visible, workdir)
+        if shutil.which(wrapped[0]) is None:  # said here: behind the cap's shell it would say it less clearly
+            raise InputError("--no-sandbox", f"cannot run {wrapped[0]} (no such program)",
+                             fix="install bubblewrap there, or pass --no-sandbox")
+        self._cap = open_cap(self.isolation.limits.processes)
+        return joined(wrapped, self._cap), agent_environment(environ)
 
     def _start(self, python: str, config: Path | None) -> None:
         if shutil.which(python) is None:  # said here: in the sandbox, bwrap would say it less clearly
@@ -210,7 +217,13 @@ class AgentProxy:
                              fix="give the path of a Python interpreter")
         ours, theirs = socket.socketpair()
         self._images = SharedImages.create()
-        command, environ = self._command(python, config, (theirs.fileno(), self._images.fd))
+        try:
+            command, environ = self._command(python, config, (theirs.fileno(), self._images.fd))
+        except InputError:
+            for end in (ours, theirs, self._images):
+                end.close()
+            self._images = None
+            raise
         try:
             self._proc = subprocess.Popen(
                 command, pass_fds=(theirs.fileno(), self._images.fd), stdin=subprocess.DEVNULL, env=environ,
@@ -218,6 +231,7 @@ class AgentProxy:
         except OSError as e:
             ours.close()
             self._images.close()
+            remove_cap(self._cap, wait_s=0)
             option, fix = (("--no-sandbox", "install bubblewrap there, or pass --no-sandbox") if command[0] != python
                            else ("--agent-python", "give the path of a Python interpreter"))  # bwrap missing on a worker
             raise InputError(option, f"cannot run {command[0]} ({e.strerror or e})", fix=fix) from None
@@ -362,6 +376,8 @@ class AgentProxy:
         except (ProcessLookupError, PermissionError):  # nothing of its group is left
             pass
         self._proc.wait()
+        remove_cap(self._cap)
+        self._cap = None
         if self._images is not None:
             self._images.close()
             self._images = None  # closed once: close() runs again after a fault

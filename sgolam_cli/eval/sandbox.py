@@ -17,7 +17,8 @@ file. The sandbox takes away what it could still reach as the user's own process
   push input to a terminal).
 
 ``Limits`` (memory, processes, file size) are set by the agent's process on itself before it
-imports the plug-in (``agent_proxy.BOOTSTRAP``), sandboxed or not. A GPU (``/dev/nvidia*``,
+imports the plug-in (``agent_proxy.BOOTSTRAP``), sandboxed or not. The process limit, an rlimit,
+does not hold for root: there a ``pids`` cgroup holds it (``process_cap``), where one can be made. A GPU (``/dev/nvidia*``,
 ``/dev/dri``) stays usable.
 """
 

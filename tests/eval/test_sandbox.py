@@ -17,6 +17,7 @@ from pathlib import Path
 import pytest
 
 from sgolam_cli.eval.agent_proxy import AgentFailed, AgentProxy, Isolation
+from sgolam_cli.eval.process_cap import open_cap, remove_cap
 from sgolam_cli.eval.sandbox import Limits, sandbox_problem
 from sgolam_cli.task.spec import TaskInfo
 from tests.eval.sandbox_probes import holders
@@ -94,12 +95,18 @@ def test_50_gb_of_memory_are_refused(monkeypatch):
     assert probe(monkeypatch, "allocate", 0.5, limits=Limits(memory_bytes=2**30)).startswith("allocated")
 
 
+def caps_processes_here() -> bool:
+    group = open_cap(1)
+    remove_cap(group, wait_s=0)
+    return group is not None
+
+
 def test_a_fork_bombs_processes_are_limited_and_end_with_the_agent(monkeypatch):
     token = uuid.uuid4().hex
     monkeypatch.setenv("SGOLAM_AGENT_TOKEN", token)
     found = probe(monkeypatch, "fork", 300)
     assert found.endswith("RLIMIT_NPROC (256, 256)")  # per user: enforced where the user is not root
-    if os.geteuid() != 0:
+    if os.geteuid() != 0 or caps_processes_here():  # root: the pids cgroup caps it
         assert "then Resource temporarily unavailable" in found
     deadline = time.monotonic() + 10  # the kernel ends the namespace's processes once its first one is gone
     while holders(token, "environ") and time.monotonic() < deadline:
