@@ -45,7 +45,7 @@ test: setup
 # Commit it only once `make test` passes with it.
 .PHONY: lock test-latest
 lock:
-	$(PYTHON) -m pip install -q --disable-pip-version-check "uv==$(UV_VERSION)"
+	$(PYTHON) -m pip install -q --disable-pip-version-check $(SYSTEM_FLAG) "uv==$(UV_VERSION)"
 	$(UV) pip compile pyproject.toml --extra test --python-version 3.11 \
 	  --python-platform x86_64-manylinux_2_28 --generate-hashes --no-header -q -o $(LOCK)
 
