@@ -25,6 +25,7 @@ def open_cap(processes: int, root: Path = PIDS_ROOT) -> Path | None:
     """A new cgroup allowing at most ``processes`` tasks, or None where none can be made."""
     if not (root / "cgroup.procs").exists() or not os.access(root, os.W_OK):
         return None
+    _remove_orphans(root)
     group = root / f"sgolam-agent-{os.getpid()}-{next(_names)}"
     try:
         group.mkdir()
@@ -57,3 +58,18 @@ def remove_cap(group: Path | None, wait_s: float = REMOVE_WAIT_S) -> None:
             if time.monotonic() >= deadline:
                 return
             time.sleep(0.05)
+
+
+def _remove_orphans(root: Path) -> None:
+    """Removes the empty cgroups of evaluator processes that are gone (killed before their
+    agents' cgroups could be removed)."""
+    for group in root.glob("sgolam-agent-*-*"):
+        try:
+            maker = int(group.name.split("-")[2])
+            os.kill(maker, 0)
+        except ValueError:
+            continue
+        except ProcessLookupError:
+            remove_cap(group, wait_s=0)
+        except PermissionError:  # alive, another user's
+            continue

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 
@@ -27,3 +28,15 @@ def test_a_cap_holds_what_its_launcher_starts_and_goes_once_they_end():
     assert done.stdout.startswith("stopped ") and int(done.stdout.split()[1]) < 5, done.stdout + done.stderr
     remove_cap(group, wait_s=10)
     assert not group.exists()
+
+
+def test_the_empty_cgroups_of_gone_evaluators_are_removed(tmp_path):
+    root = tmp_path / "pids"
+    root.mkdir()
+    (root / "cgroup.procs").write_text("")
+    gone, alive = root / "sgolam-agent-999999999-0", root / f"sgolam-agent-{os.getpid()}-7"
+    gone.mkdir()
+    alive.mkdir()
+    group = open_cap(5, root=root)  # a plain folder here: pids.max is just a file in it
+    assert group is not None and group.exists()
+    assert not gone.exists() and alive.exists()
