@@ -26,6 +26,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from sgolam_cli.eval.run_folder import PIXEL_VERSIONS, drawn_by
+
 REPO = Path(__file__).resolve().parents[1]
 GOLDEN = REPO / "tests" / "golden"
 DRAWN_WITH = GOLDEN / "drawn_with.json"
@@ -77,14 +79,12 @@ def test_minival_metrics_equal_the_golden_values(tmp_path, world, agent, workers
 
 
 def drawn_with(run: Path) -> dict[str, str]:
-    """The mujoco and PyOpenGL versions and GL renderer(s) a run's run.json records."""
-    meta = json.loads((run / "run.json").read_text())
-    return {"mujoco": meta["versions"]["mujoco"], "PyOpenGL": meta["versions"]["PyOpenGL"],
-            "gl_renderer": " + ".join(sorted({g["renderer"] for g in meta["gl"]}))}
+    """What drew a run's frames, as its run.json records it (``run_folder.drawn_by``)."""
+    return drawn_by(json.loads((run / "run.json").read_text()))
 
 
 def test_the_golden_files_name_what_drew_them():
-    assert set(json.loads(DRAWN_WITH.read_text())) == {"mujoco", "PyOpenGL", "gl_renderer"}
+    assert set(json.loads(DRAWN_WITH.read_text())) == {*PIXEL_VERSIONS, "GL renderer"}
 
 
 def sgolam(*args: str) -> subprocess.CompletedProcess:

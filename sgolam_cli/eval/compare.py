@@ -24,7 +24,7 @@ import pandas as pd
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.bounds import MAX_RESAMPLES
 from sgolam_cli.eval.leaderboard import PRIVILEGED_NOTE
-from sgolam_cli.eval.run_folder import is_privileged_run, read_episodes, read_meta, recorded_track
+from sgolam_cli.eval.run_folder import drawn_by, is_privileged_run, read_episodes, read_meta, recorded_track
 from sgolam_cli.shown_text import markdown_code, markdown_literal, one_line
 from sgolam_cli.task.tracks import rule_differences
 from sgolam_cli.task.metrics import METRIC_NAMES, METRICS, metric_key
@@ -260,16 +260,6 @@ def compare_runs(base_dir: Path, new_dir: Path, metrics: Iterable[str] | None = 
         str(new_meta.get("episodes_file", "")) if other_file else "", track_change,
         renderer_differences(base_meta, new_meta),
         tuple(int((merged.get(f"end_reason_{run}", pd.Series(dtype=str)) == "error").sum()) for run in ("base", "new")))
-
-
-def drawn_by(meta: dict) -> dict[str, str]:
-    """What drew a run's frames, as run.json records it: the mujoco and PyOpenGL versions and the
-    GL renderers ('' where the run does not say, as older runs do not)."""
-    versions = meta.get("versions") if isinstance(meta.get("versions"), dict) else {}
-    gl = meta.get("gl") if isinstance(meta.get("gl"), list) else []
-    renderers = sorted({str(g.get("renderer", "")) for g in gl if isinstance(g, dict)} - {""})
-    return {"mujoco": str(versions.get("mujoco", "")), "PyOpenGL": str(versions.get("PyOpenGL", "")),
-            "GL renderer": " + ".join(renderers)}
 
 
 def renderer_differences(base_meta: dict, new_meta: dict) -> tuple[str, ...]:

@@ -346,14 +346,21 @@ def check_resumable(out_dir: Path, meta: dict[str, Any]) -> None:
 PIXEL_VERSIONS = ("mujoco", "PyOpenGL")  # of run.json's versions: they draw the frames the agent acts on
 
 
+def drawn_by(meta: dict[str, Any]) -> dict[str, str]:
+    """What drew a run's frames, as its run.json records it: the PIXEL_VERSIONS and the GL
+    renderers ('' where the run does not say, as runs of an older sgolam do not)."""
+    versions = meta.get("versions") if isinstance(meta.get("versions"), dict) else {}
+    gl = meta.get("gl") if isinstance(meta.get("gl"), list) else []
+    renderers = sorted({str(g.get("renderer", "")) for g in gl if isinstance(g, dict)} - {""})
+    return {**{name: str(versions.get(name, "")) for name in PIXEL_VERSIONS}, "GL renderer": " + ".join(renderers)}
+
+
 def _drawing_changes(old: dict[str, Any], meta: dict[str, Any]) -> list[str]:
     """The versions that draw the pixels and differ between a run and its resume (a run of an
     older sgolam that did not record one is not refused for it)."""
-    before, now = old.get("versions"), meta.get("versions", {})
-    if not isinstance(before, dict):
-        return []
-    return [f"{name} version ({before[name]} -> {now.get(name)})" for name in PIXEL_VERSIONS
-            if name in before and before[name] != now.get(name)]
+    before, now = drawn_by(old), drawn_by(meta)
+    return [f"{name} version ({before[name]} -> {now[name]})" for name in PIXEL_VERSIONS
+            if before[name] and before[name] != now[name]]
 
 
 def check_resumable_rows(log: LogRead) -> None:
