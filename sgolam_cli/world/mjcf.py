@@ -64,7 +64,7 @@ from shapely.geometry.polygon import orient
 
 from sgolam_cli.categories import CATEGORIES, CATEGORY_RGB, COLOURS, CYLINDER_HEIGHT, CYLINDER_RADIUS
 from sgolam_cli.embodiment import MULTION_CAMERA
-from sgolam_cli.world import fixtures, textures
+from sgolam_cli.world import fixtures, highlights, textures
 from sgolam_cli.world.furniture_parts import MAIN_MATERIAL
 from sgolam_cli.world.layout import Layout, polygonal_part
 from sgolam_cli.world.materials import layout_rng, room_looks
@@ -268,6 +268,7 @@ class _SceneBuilder:
         self.windows = fixtures.windows(layout) if self.style.on("depth_holes") else []
         self.wall_rng = layout_rng(layout, "walls")
         self.periods: dict[str, float] = {}  # material: metres per texture tile, for meshes
+        self.texture_peaks: dict[str, float] = {}  # texture: its brightest texel, for world.highlights
         self.assets: dict[str, bytes] = {}
         self.root = ET.Element("mujoco", model=f"sgolam_{layout.id}")
         self.asset = None
@@ -310,6 +311,8 @@ class _SceneBuilder:
         self._fixtures()
         self._cylinders()
         self._agent()
+        if self.style.on("photo_surfaces"):
+            self._roll_off_highlights()
         ET.indent(root, space=" ")
         return ET.tostring(root, encoding="unicode") + "\n", self.assets
 
@@ -329,6 +332,7 @@ class _SceneBuilder:
                        dict(rgb1=_vec(*rgb1), mark="random", random="0.04", markrgb=_vec(*rgb2)))
             ET.SubElement(a, "texture", name=f"tex_{name}", type="2d", builtin=builtin,
                           width="64", height="64", **colours)
+            self.texture_peaks[f"tex_{name}"] = max(*rgb1, *rgb2)
             if name != "furniture":
                 ET.SubElement(a, "material", name=f"mat_{name}", texture=f"tex_{name}",
                               texuniform="true", texrepeat=_vec(repeat, repeat), **lit)
@@ -354,9 +358,11 @@ class _SceneBuilder:
                   "tiles": textures.floor_tiles(rng), "fabric": textures.woven_fabric(rng)}
         for kind, image in images.items():
             self.assets[f"tex_{kind}.png"] = textures.png_bytes(image)
+            self.texture_peaks[f"tex_{kind}"] = float(image.max()) / 255
             ET.SubElement(self.asset, "texture", name=f"tex_{kind}", type="2d", file=f"tex_{kind}.png")
         for made_of, kind in _FURNITURE_TEXTURES.items():
             ET.SubElement(self.asset, "texture", name=f"tex_furniture_{made_of}", type="2d", file=f"tex_{kind}.png")
+            self.texture_peaks[f"tex_furniture_{made_of}"] = self.texture_peaks[f"tex_{kind}"]
 
     def _room_materials(self) -> None:
         """Per room: a floor, a ceiling and its wall paint (``mat_floor_<i>``, ``mat_ceiling_<i>``),
@@ -408,6 +414,19 @@ class _SceneBuilder:
                               pos=_vec(x, y, h - 2 * _LAMP_HALF_HEIGHT), dir="0 0 -1", cutoff=_num(_LAMP_CUTOFF),
                               attenuation=_vec(*_LAMP_ATTENUATION), ambient="0 0 0",
                               diffuse=_vec(*(look.lamp * c for c in _LAMP_RGB)), specular="0 0 0")
+
+    def _roll_off_highlights(self) -> None:
+        """Scale each ordinary material's colour so that its brightest possible pixel sits on the
+        camera-like shoulder of world.highlights, under full scale; lamps, windows and the goals
+        (calibrated apart) keep theirs."""
+        goals = frozenset(f"mat_goal_{colour}" for colour in GOAL_COLORS)
+        peaks = highlights.material_peaks(self.root, self.assets, self.texture_peaks, MULTION_CAMERA.height_m, goals)
+        for name, peak in peaks.items():
+            if peak > highlights.KNEE:
+                material = self.asset.find(f"material[@name='{name}']")
+                *rgb, alpha = (float(v) for v in material.get("rgba", "1 1 1 1").split())
+                scale = highlights.shoulder(peak) / peak
+                material.set("rgba", _vec(*(c * scale for c in rgb), alpha))
 
     # --- static geometry ---
 
