@@ -1,7 +1,7 @@
 # Set-up and the two jobs of the README. Runs as root on a fresh Debian machine (apt for GL).
 PYTHON ?= python3
 GL_PACKAGES := libegl1 libgl1-mesa-dri libopengl0 libosmesa6
-SANDBOX_PACKAGES := bubblewrap  # the sandbox of plug-in agents (eval/sandbox.py)
+SANDBOX_PACKAGES := bubblewrap  # the sandbox of plug-in agents (eval/isolation/sandbox.py)
 TEST_PACKAGES := chromium  # the browser test of `sgolam report` (headless; only `make test` needs it)
 # Debian's own python3 comes without pip and venv (python3-pip, python3-venv): installed when missing.
 PYTHON_PACKAGES := $(shell $(PYTHON) -m pip --version >/dev/null 2>&1 || echo python3-pip) \

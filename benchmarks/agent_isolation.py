@@ -1,4 +1,4 @@
-"""Per-step overhead of an isolated plug-in agent (eval/agent_proxy.py) against the same agent in
+"""Per-step overhead of an isolated plug-in agent (eval/isolation/agent_proxy.py) against the same agent in
 the worker's process, on the same episode in the same run.
 
 usage: python benchmarks/agent_isolation.py [STEPS=500] [EPISODE=0]   (from the checkout's root)
@@ -71,11 +71,11 @@ def main(steps: int = 500, index: int = 0) -> None:
     import numpy as np
 
     from sgolam_cli.agents.registry import load_agent
-    from sgolam_cli.eval.agent_proxy import AgentProxy, Isolation
+    from sgolam_cli.eval.isolation.agent_proxy import AgentProxy, Isolation
     from sgolam_cli.eval.runner import run_episode
     from sgolam_cli.task.multion import MultiONTask, TaskConfig
     from sgolam_cli.task.scene import LoadedScene
-    from sgolam_cli.world.episodes import load_episodes
+    from sgolam_cli.world.dataset.episodes import load_episodes
 
     episode = load_episodes(Path("episodes/minival.json"), Path("scenes")).episodes[index]
     task = MultiONTask(LoadedScene.from_disk(Path("scenes"), episode.scene_id), TaskConfig(max_steps=steps))

@@ -1,4 +1,4 @@
-"""What the sandbox (eval/sandbox.py) costs a plug-in agent: per episode, the start of its process
+"""What the sandbox (eval/isolation/sandbox.py) costs a plug-in agent: per episode, the start of its process
 (the proxy made, the module imported, the agent built, its first reset()), and per step, act().
 
 usage: python benchmarks/agent_sandbox.py [STARTS=10] [STEPS=300]   (from the checkout's root)
@@ -23,12 +23,12 @@ def main(starts: int = 10, steps: int = 300) -> None:
 
     import numpy as np
 
-    from sgolam_cli.eval.agent_proxy import AgentProxy, Isolation
+    from sgolam_cli.eval.isolation.agent_proxy import AgentProxy, Isolation
     from sgolam_cli.eval.runner import run_episode
-    from sgolam_cli.eval.sandbox import sandbox_problem
+    from sgolam_cli.eval.isolation.sandbox import sandbox_problem
     from sgolam_cli.task.multion import MultiONTask, TaskConfig
     from sgolam_cli.task.scene import LoadedScene
-    from sgolam_cli.world.episodes import load_episodes
+    from sgolam_cli.world.dataset.episodes import load_episodes
     sys.path.insert(0, str(Path.cwd()))  # benchmarks.agent_isolation, which the agent's process imports too
     from benchmarks.agent_isolation import Timed
 

@@ -1,4 +1,4 @@
-"""Error of the reward's distance grid (world/distance_grid.py) against the exact geodesic query.
+"""Error of the reward's distance grid (world/nav/distance_grid.py) against the exact geodesic query.
 
 usage: python benchmarks/distance_grid_error.py [POINTS=40] [EPISODES=episodes/val.json,episodes/minival.json]
 
@@ -18,9 +18,9 @@ from pathlib import Path
 
 import numpy as np
 
-from sgolam_cli.world.distance_grid import FloorRaster
-from sgolam_cli.world.episodes import load_episodes
-from sgolam_cli.world.navigation import Disc, NavigationMap
+from sgolam_cli.world.nav.distance_grid import FloorRaster
+from sgolam_cli.world.dataset.episodes import load_episodes
+from sgolam_cli.world.nav.navigation import Disc, NavigationMap
 from sgolam_cli.world.scene_store import load_layout
 
 STEP = 0.25  # [m], a MOVE_FORWARD

@@ -11,8 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
-from sgolam_cli.world.episodes import load_episodes
-from sgolam_cli.world.navigation import Disc, NavigationMap
+from sgolam_cli.world.dataset.episodes import load_episodes
+from sgolam_cli.world.nav.navigation import Disc, NavigationMap
 from sgolam_cli.world.scene_store import load_layout
 
 

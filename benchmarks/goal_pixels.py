@@ -44,7 +44,7 @@ from sgolam_cli.embodiment import MULTION_CAMERA  # noqa: E402
 from sgolam_cli.sim.renderer import SceneRenderer  # noqa: E402
 from sgolam_cli.world.layout import Layout  # noqa: E402
 from sgolam_cli.world import mjcf  # noqa: E402
-from sgolam_cli.world.mjcf import CYLINDER_NAMES, HABITAT_GOAL_MEANS, write_scene  # noqa: E402
+from sgolam_cli.world.mjcf.builder import CYLINDER_NAMES, HABITAT_GOAL_MEANS, write_scene  # noqa: E402
 from sgolam_cli.world.style import CLEAN, REALISTIC  # noqa: E402
 
 # The SGoLAM entry's colour thresholds on [0, 1] RGB (spec/benchmark.md), around its prototypes

@@ -25,7 +25,7 @@ from sgolam_cli.agents.registry import load_agent
 from sgolam_cli.task.goal_tracking import GoalTracker
 from sgolam_cli.task.multion import MultiONTask
 from sgolam_cli.task.scene import LoadedScene
-from sgolam_cli.world.episodes import load_episodes
+from sgolam_cli.world.dataset.episodes import load_episodes
 
 
 def main(agent_name: str = "sgolam", count: int = 3, steps: int = 600) -> None:

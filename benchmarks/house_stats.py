@@ -1,5 +1,5 @@
 """House statistics of a scenes folder beside Matterport3D's published per-floor figures, as a
-Markdown table (world/house_stats.py defines each statistic, world/matterport_scale.py the figures).
+Markdown table (world/nav/house_stats.py defines each statistic, world/houses/matterport_scale.py the figures).
 
 usage: python benchmarks/house_stats.py [FOLDER=scenes/val]
 """
@@ -9,9 +9,9 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from sgolam_cli.world.house_stats import house_stats, summarize
+from sgolam_cli.world.nav.house_stats import house_stats, summarize
 from sgolam_cli.world.layout import Layout
-from sgolam_cli.world.matterport_scale import NAVIGABLE_PER_FLOOR, NAVIGABLE_PER_ROOM, ROOMS_PER_FLOOR
+from sgolam_cli.world.houses.matterport_scale import NAVIGABLE_PER_FLOOR, NAVIGABLE_PER_ROOM, ROOMS_PER_FLOOR
 
 # What each statistic is called in the table, and Matterport3D's figure for one floor.
 ROWS = {

@@ -27,7 +27,7 @@ from sgolam_cli.agents.registry import load_agent  # noqa: E402
 from sgolam_cli.task.multion import MultiONTask  # noqa: E402
 from sgolam_cli.task.scene import LoadedScene  # noqa: E402
 from sgolam_cli.task.spec import MULTION_RULES  # noqa: E402
-from sgolam_cli.world.episodes import load_episodes  # noqa: E402
+from sgolam_cli.world.dataset.episodes import load_episodes  # noqa: E402
 
 
 def record(name: str, episodes: str, root: str, steps: int) -> list[tuple[object, list[dict]]]:

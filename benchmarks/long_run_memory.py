@@ -20,7 +20,7 @@ configure()
 
 from sgolam_cli.eval.runner import EpisodeRunner, RunSpec  # noqa: E402
 from sgolam_cli.task.multion import TaskConfig  # noqa: E402
-from sgolam_cli.world.episodes import load_episodes  # noqa: E402
+from sgolam_cli.world.dataset.episodes import load_episodes  # noqa: E402
 
 REPORT = 50
 

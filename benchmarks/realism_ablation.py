@@ -22,7 +22,7 @@ import sys
 from pathlib import Path
 
 from sgolam_cli.eval.compare import compare_runs
-from sgolam_cli.eval.run_folder import read_summary
+from sgolam_cli.eval.runfolder.folder import read_summary
 from sgolam_cli.world.style import REALISTIC, SWITCHES
 
 VAL_SEED, VAL_SCENES, VAL_EPISODES = 200, 10, 110  # the Makefile's realistic-data

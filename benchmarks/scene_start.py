@@ -33,7 +33,7 @@ def time_parts(root: str, scene_ids: list[str], rounds: int) -> list[dict[str, f
 
     from sgolam_cli.sim.body import layout_body
     from sgolam_cli.sim.renderer import SceneRenderer
-    from sgolam_cli.world.navigation import NavigationMap
+    from sgolam_cli.world.nav.navigation import NavigationMap
     from sgolam_cli.world.scene_store import load_layout, scene_xml
 
     starts = []

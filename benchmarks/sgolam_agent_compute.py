@@ -43,7 +43,7 @@ from sgolam_cli.agents.base import TaskInfo  # noqa: E402
 from sgolam_cli.agents.sgolam import SGoLAMAgent, load_config  # noqa: E402
 from sgolam_cli.task.multion import MultiONTask  # noqa: E402
 from sgolam_cli.task.scene import LoadedScene  # noqa: E402
-from sgolam_cli.world.episodes import load_episodes  # noqa: E402
+from sgolam_cli.world.dataset.episodes import load_episodes  # noqa: E402
 
 _ARRAYS = ("rgb", "depth", "gps", "compass", "objectgoal", "collided")
 _PACKAGE = "sgolam_cli.agents.sgolam"

@@ -29,9 +29,9 @@ from sgolam_cli.agents.sgolam import SGoLAMAgent
 from sgolam_cli.categories import COLOURS
 from sgolam_cli.task.multion import MultiONTask
 from sgolam_cli.task.scene import LoadedScene
-from sgolam_cli.world.episode_generator import episode_leg_paths
-from sgolam_cli.world.episodes import load_episodes
-from sgolam_cli.eval.topdown import GOAL_BGR, draw_episode, draw_layout, legend
+from sgolam_cli.world.dataset.generator import episode_leg_paths
+from sgolam_cli.world.dataset.episodes import load_episodes
+from sgolam_cli.eval.pictures.topdown import GOAL_BGR, draw_episode, draw_layout, legend
 
 
 def start_to_world(episode, x: np.ndarray, y: np.ndarray) -> np.ndarray:

@@ -27,7 +27,7 @@ from sgolam_cli.eval.bench import mean_median_p95_ms  # noqa: E402
 from sgolam_cli.sim.body import layout_body  # noqa: E402
 from sgolam_cli.sim.renderer import SceneRenderer  # noqa: E402
 from sgolam_cli.world.layout import Layout  # noqa: E402
-from sgolam_cli.world.mjcf import AGENT_BODY, AGENT_CAMERA  # noqa: E402
+from sgolam_cli.world.mjcf.builder import AGENT_BODY, AGENT_CAMERA  # noqa: E402
 
 
 def bench_render(scene_xml: str | Path, frames: int = 200, width: int = 256, height: int = 256,

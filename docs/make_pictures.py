@@ -16,11 +16,11 @@ configure()
 import cv2  # noqa: E402
 import numpy as np  # noqa: E402
 
-from sgolam_cli.eval.topdown import draw_episode, draw_layout, legend  # noqa: E402
+from sgolam_cli.eval.pictures.topdown import draw_episode, draw_layout, legend  # noqa: E402
 from sgolam_cli.task.multion import MultiONTask  # noqa: E402
 from sgolam_cli.task.scene import LoadedScene  # noqa: E402
-from sgolam_cli.world.episode_generator import episode_leg_paths  # noqa: E402
-from sgolam_cli.world.episodes import load_episodes  # noqa: E402
+from sgolam_cli.world.dataset.generator import episode_leg_paths  # noqa: E402
+from sgolam_cli.world.dataset.episodes import load_episodes  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 OUT = REPO / "docs" / "images"

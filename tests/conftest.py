@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 from sgolam_cli.sim import gl_backend
-from sgolam_cli.world.array_cache import DIR_VAR, OFF_VAR
+from sgolam_cli.world.nav.array_cache import DIR_VAR, OFF_VAR
 
 gl_backend.configure()  # must precede `import mujoco` anywhere in the test session
 
@@ -24,7 +24,7 @@ os.environ.pop(OFF_VAR, None)
 atexit.register(shutil.rmtree, os.environ[DIR_VAR], True)
 
 from sgolam_cli.task.scene import LoadedScene  # noqa: E402
-from sgolam_cli.world.episodes import load_episodes  # noqa: E402
+from sgolam_cli.world.dataset.episodes import load_episodes  # noqa: E402
 from sgolam_cli.world.layout import Door, Furniture, Layout, Wall, rectangle  # noqa: E402
 
 

@@ -93,8 +93,33 @@ def test_no_import_cycles():
     assert not cycles, "import cycles:\n" + "\n".join(cycles)
 
 
+MAX_MODULES_PER_FOLDER = 15  # the plan's "about a dozen": past it, a folder shows its parts as sub-packages
+
+
+def crowded_folders(package: Path, limit: int = MAX_MODULES_PER_FOLDER) -> list[str]:
+    """Folders of the package that hold more than ``limit`` modules at their top."""
+    counts = {}
+    for p in package.rglob("*.py"):
+        if p.name != "__init__.py":
+            counts[p.parent] = counts.get(p.parent, 0) + 1
+    return sorted(f"{d.relative_to(package.parent)}: {n} modules" for d, n in counts.items() if n > limit)
+
+
+def test_folders_show_their_parts():
+    assert not crowded_folders(PACKAGE), "folders to split into sub-packages:\n" + "\n".join(crowded_folders(PACKAGE))
+
+
+def test_a_crowded_folder_is_found(tmp_path):
+    """The check above can fail: a folder of 16 modules is named, one of 15 is not."""
+    for name, n in (("crowded", 16), ("fine", 15)):
+        (tmp_path / "pkg" / name).mkdir(parents=True)
+        for i in range(n):
+            (tmp_path / "pkg" / name / f"m{i}.py").write_text("")
+    assert crowded_folders(tmp_path / "pkg") == ["pkg/crowded: 16 modules"]
+
+
 @pytest.mark.parametrize("importer, imported, ok", [
-    ("sgolam_cli.world.mjcf", "sgolam_cli.sim.renderer", False),
+    ("sgolam_cli.world.mjcf.builder", "sgolam_cli.sim.renderer", False),
     ("sgolam_cli.task.multion", "sgolam_cli.agents.base", False),
     ("sgolam_cli.agents.baselines", "sgolam_cli.task.multion", False),
     ("sgolam_cli.agents.baselines", "sgolam_cli.task.spec", True),

@@ -13,7 +13,7 @@ from sgolam_cli.errors import InputError
 from sgolam_cli.eval import bounds
 from sgolam_cli.eval.compare import compare_runs
 from sgolam_cli.eval.selection import Selection
-from sgolam_cli.world.episodes import load_episodes
+from sgolam_cli.world.dataset.episodes import load_episodes
 from tests.eval.helpers import sgolam_main as sgolam
 
 REPO = Path(__file__).resolve().parents[1]

@@ -9,8 +9,8 @@ import sys
 import pandas as pd
 import pytest
 
-from sgolam_cli.world.episode_generator import SceneSampler, generate_episodes
-from sgolam_cli.world.episodes import save_episodes
+from sgolam_cli.world.dataset.generator import SceneSampler, generate_episodes
+from sgolam_cli.world.dataset.episodes import save_episodes
 from sgolam_cli.world.scene_store import save_scene
 from tests.layouts import wide_two_rooms
 

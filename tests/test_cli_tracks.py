@@ -8,7 +8,7 @@ import json
 
 import pytest
 
-from sgolam_cli.world.episodes import load_episodes, save_episodes
+from sgolam_cli.world.dataset.episodes import load_episodes, save_episodes
 from tests.test_cli_eval import sgolam, world  # noqa: F401  (world: the fixture, a house and its episodes)
 
 

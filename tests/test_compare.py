@@ -23,7 +23,7 @@ from sgolam_cli.errors import InputError
 from sgolam_cli.eval.compare import compare_runs, paired_bootstrap_ci, parse_metrics, render_markdown, render_text
 from sgolam_cli.eval.leaderboard import leaderboard, read_run
 from sgolam_cli.eval.reports import run_tables
-from sgolam_cli.eval.run_folder import EPISODE_COLUMNS, write_tables
+from sgolam_cli.eval.runfolder.folder import EPISODE_COLUMNS, write_tables
 
 README = Path(__file__).resolve().parents[1] / "README.md"
 SHA = "ab" * 32

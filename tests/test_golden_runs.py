@@ -26,7 +26,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from sgolam_cli.eval.run_folder import PIXEL_VERSIONS, drawn_by
+from sgolam_cli.eval.runfolder.folder import PIXEL_VERSIONS, drawn_by
 
 REPO = Path(__file__).resolve().parents[1]
 GOLDEN = REPO / "tests" / "golden"

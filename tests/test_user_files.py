@@ -13,7 +13,7 @@ import pytest
 from sgolam_cli.errors import InputError
 from sgolam_cli.json_files import read_json, write_json
 from sgolam_cli.user_files import MAX_EXPANDED_BYTES, gunzip_capped, read_capped, read_text_capped
-from sgolam_cli.world.episodes import load_episodes
+from sgolam_cli.world.dataset.episodes import load_episodes
 
 
 def test_a_device_is_not_read():

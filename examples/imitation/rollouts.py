@@ -16,7 +16,7 @@ from sgolam_cli.agents.learned.networks import START_ACTION
 from sgolam_cli.task.multion import MultiONTask
 from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.task.spec import FOUND, MULTION_RULES
-from sgolam_cli.world.episodes import Episode
+from sgolam_cli.world.dataset.episodes import Episode
 
 
 @dataclass

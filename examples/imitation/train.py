@@ -38,7 +38,7 @@ from examples.imitation.rollouts import Roller, Trajectory, episodes_round_robin
 from sgolam_cli.agents.learned.agent import LearnedAgent, load_weights, weights_sha256  # noqa: E402
 from sgolam_cli.agents.learned.inputs import MapGeometry  # noqa: E402
 from sgolam_cli.eval.runner import run_episode  # noqa: E402
-from sgolam_cli.world.episodes import load_episodes  # noqa: E402
+from sgolam_cli.world.dataset.episodes import load_episodes  # noqa: E402
 
 
 def save_trajectory(path: Path, trajectory: Trajectory) -> None:

@@ -80,7 +80,7 @@ def bench_command(
 def _bench_eval(episodes: Path, root: Path, agent: str, workers: str, backends: str, limit: int | None,
                 address: str | None, rounds: int) -> None:
     from sgolam_cli.eval.bench import bench_eval, throughput_header, throughput_medians, throughput_row
-    from sgolam_cli.eval.backends import check_backend
+    from sgolam_cli.eval.workers.backends import check_backend
 
     try:
         counts = [int(w) for w in workers.split(",")]

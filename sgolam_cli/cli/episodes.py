@@ -36,8 +36,8 @@ def episodes_generate(
 
     Example: sgolam episodes generate --split val --goals 3 --count 100 --seed 3 --out episodes/val.json
     """
-    from sgolam_cli.world.episode_generator import SceneSampler, generate_episodes, scene_style
-    from sgolam_cli.world.episodes import save_episodes
+    from sgolam_cli.world.dataset.generator import SceneSampler, generate_episodes, scene_style
+    from sgolam_cli.world.dataset.episodes import save_episodes
     from sgolam_cli.world.scene_store import list_scenes, load_layout
 
     if track is not None:
@@ -78,7 +78,7 @@ def episodes_check(
 
     Example: sgolam episodes check episodes/val.json
     """
-    from sgolam_cli.world.episode_checks import check_episode_file
+    from sgolam_cli.world.dataset.checks import check_episode_file
 
     check = check_episode_file(path, root)
     for episode_id, problems in check.problems.items():
@@ -95,7 +95,7 @@ FORMAT_HELP = ("MultiON version: multion2021 (the 2021 challenge's loader: no di
 
 def multion_version(fmt: str) -> str:
     """The MultiON version a --format names; a usage error for any other name."""
-    from sgolam_cli.world.multion_format import FORMAT_ALIASES, MULTION_FORMATS
+    from sgolam_cli.world.dataset.multion_format import FORMAT_ALIASES, MULTION_FORMATS
 
     version = FORMAT_ALIASES.get(fmt, fmt)
     if version not in MULTION_FORMATS:
@@ -115,8 +115,8 @@ def episodes_export(
 
     Example: sgolam episodes export episodes/minival.json --format multion2021 --out minival_multion.json
     """
-    from sgolam_cli.world.episodes import load_episodes
-    from sgolam_cli.world.multion_format import save_multion
+    from sgolam_cli.world.dataset.episodes import load_episodes
+    from sgolam_cli.world.dataset.multion_format import save_multion
 
     version = multion_version(fmt)
     episodes = load_episodes(path).episodes
@@ -140,8 +140,8 @@ def episodes_import(
     Example: sgolam episodes import minival_multion.json --out minival_again.json
     Example: sgolam episodes import val_mp3d.json.gz --scene-map 2azQ1b91cZZ=val/house_0003 --out mine.json
     """
-    from sgolam_cli.world.episodes import save_episodes
-    from sgolam_cli.world.multion_format import import_multion
+    from sgolam_cli.world.dataset.episodes import save_episodes
+    from sgolam_cli.world.dataset.multion_format import import_multion
 
     multion_version(fmt)  # the reader takes either version's fields
     mapping = {}

@@ -64,8 +64,8 @@ def eval_command(
 
     configure()
     from sgolam_cli.cli.eval_progress import EvalProgress
-    from sgolam_cli.eval.agent_proxy import Isolation
-    from sgolam_cli.eval.sandbox import Limits
+    from sgolam_cli.eval.isolation.agent_proxy import Isolation
+    from sgolam_cli.eval.isolation.sandbox import Limits
     from sgolam_cli.eval.evaluate import EvalRequest, execute, prepare
     from sgolam_cli.eval.selection import Selection
 
@@ -169,7 +169,7 @@ def show_command(
     configure()
     from sgolam_cli.errors import InputError
     from sgolam_cli.eval.replay import ShownAgent, show_episode
-    from sgolam_cli.eval.run_folder import topdown_name
+    from sgolam_cli.eval.runfolder.folder import topdown_name
 
     topdown_name(episode_id)  # the file it would write: an id that is no plain name is refused here
     if agent_config is not None and agent is None:
@@ -211,7 +211,7 @@ def verify_command(
     import time
 
     from sgolam_cli.eval.verify import verify_run
-    from sgolam_cli.eval.verify_stamp import VERIFIED_FILE
+    from sgolam_cli.eval.runfolder.stamp import VERIFIED_FILE
 
     started = time.perf_counter()
     if rerun:
@@ -276,8 +276,8 @@ def report_command(
     Example: sgolam report runs/sgolam runs/oracle --out report.html
     """
     from sgolam_cli.errors import InputError
-    from sgolam_cli.eval.report_html import build_report
-    from sgolam_cli.eval.run_folder import write_file
+    from sgolam_cli.eval.report.html import build_report
+    from sgolam_cli.eval.runfolder.folder import write_file
 
     if out_path.is_dir():
         raise InputError(out_path, "is a folder", fix="give a file name for --out, e.g. report.html")

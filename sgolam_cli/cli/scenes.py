@@ -36,8 +36,8 @@ def scenes_generate(
 
     check_split(split)
     scene_style = style_named(style)
-    from sgolam_cli.world.episode_generator import episode_seed
-    from sgolam_cli.world.generate import generate_house
+    from sgolam_cli.world.dataset.generator import episode_seed
+    from sgolam_cli.world.houses.generate import generate_house
 
     for i in range(first, first + count):
         scene_id = f"{split}/house_{i:04d}"
@@ -63,7 +63,7 @@ def scenes_import(
 
     Example: sgolam scenes import house_expo_room_0000.json --format houseexpo --split val
     """
-    from sgolam_cli.world.houseexpo import import_houseexpo
+    from sgolam_cli.world.houses.houseexpo import import_houseexpo
     from sgolam_cli.world.scene_store import check_split, save_scene
     from sgolam_cli.world.style import style_named
 
@@ -90,10 +90,10 @@ def scenes_show(
 
     Example: sgolam scenes show val/house_0000 --episode episodes/val.json:val-0000 --out house.png
     """
-    from sgolam_cli.world.episode_generator import episode_leg_paths
-    from sgolam_cli.world.navigation import NavigationMap
+    from sgolam_cli.world.dataset.generator import episode_leg_paths
+    from sgolam_cli.world.nav.navigation import NavigationMap
     from sgolam_cli.world.scene_store import load_layout
-    from sgolam_cli.eval.topdown import draw_episode, draw_layout, legend, picture_size
+    from sgolam_cli.eval.pictures.topdown import draw_episode, draw_layout, legend, picture_size
 
     layout = load_layout(root, scene_id)
     picture_size(layout.bounds(), scale, scene_id)  # before the navigation of a scene too large to draw
@@ -112,7 +112,7 @@ def scenes_show(
 
 
 def _find_episode(spec: str, root: Path):
-    from sgolam_cli.world.episodes import load_episodes
+    from sgolam_cli.world.dataset.episodes import load_episodes
 
     path, sep, episode_id = spec.rpartition(":")
     if not sep or not path:

@@ -16,11 +16,11 @@ import numpy as np
 import pandas as pd
 
 from sgolam_cli.agents.registry import load_agent
-from sgolam_cli.eval.run_folder import EPISODES_FILE, TIMING_FILE
+from sgolam_cli.eval.runfolder.folder import EPISODES_FILE, TIMING_FILE
 from sgolam_cli.task.multion import MultiONTask
 from sgolam_cli.task.spec import TaskConfig
 from sgolam_cli.task.scene import LoadedScene
-from sgolam_cli.world.episodes import load_episodes
+from sgolam_cli.world.dataset.episodes import load_episodes
 
 
 def bench_loop(episodes_path: Path, root: Path, steps: int = 1000, agent_spec: str = "random",

@@ -24,7 +24,7 @@ import pandas as pd
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.bounds import MAX_RESAMPLES
 from sgolam_cli.eval.leaderboard import PRIVILEGED_NOTE
-from sgolam_cli.eval.run_folder import drawn_by, is_privileged_run, read_episodes, read_meta, recorded_track
+from sgolam_cli.eval.runfolder.folder import drawn_by, is_privileged_run, read_episodes, read_meta, recorded_track
 from sgolam_cli.shown_text import markdown_code, markdown_literal, one_line
 from sgolam_cli.task.tracks import rule_differences
 from sgolam_cli.task.metrics import METRIC_NAMES, METRICS, metric_key

@@ -29,24 +29,24 @@ import pandas as pd
 
 from sgolam_cli.agents.registry import config_text, plugin_code
 from sgolam_cli.errors import InputError
-from sgolam_cli.eval.agent_proxy import Isolation, check_agent, is_plugin
-from sgolam_cli.eval.backends import check_backend, run_all
+from sgolam_cli.eval.isolation.agent_proxy import Isolation, check_agent, is_plugin
+from sgolam_cli.eval.workers.backends import check_backend, run_all
 from sgolam_cli.eval.bounds import LOCAL_WORKERS_PER_CORE, MAX_WORKERS
 from sgolam_cli.eval.reports import outcome_row, run_tables
-from sgolam_cli.eval.process_pool import ignore_stop_signals
-from sgolam_cli.eval.run_files import write_in
-from sgolam_cli.eval.run_folder import (ResultsLog, RunLock, WriteFailed, check_free_space, check_resumable,
+from sgolam_cli.eval.workers.process_pool import ignore_stop_signals
+from sgolam_cli.eval.runfolder.files import write_in
+from sgolam_cli.eval.runfolder.folder import (ResultsLog, RunLock, WriteFailed, check_free_space, check_resumable,
                                         check_resumable_rows, prepare_out_dir, record_gl, remove_partial_files,
                                         write_meta, write_tables)
 from sgolam_cli.eval.runner import EpisodeOutcome, RunSpec
-from sgolam_cli.eval.sandbox import sandbox_problem
-from sgolam_cli.eval.scheduler import RunStopped
+from sgolam_cli.eval.isolation.sandbox import sandbox_problem
+from sgolam_cli.eval.workers.scheduler import RunStopped
 from sgolam_cli.eval.selection import Selection
 from sgolam_cli.sim.gl_backend import GLBackendError
 from sgolam_cli.task.noise_seeds import DEFAULT_NOISE_KEY, key_sha256
 from sgolam_cli.task.tracks import DEFAULT_TRACK, check_track_episodes, get_track
-from sgolam_cli.world.episode_checks import scene_problems
-from sgolam_cli.world.episodes import Episode, EpisodeSet, load_episodes
+from sgolam_cli.world.dataset.checks import scene_problems
+from sgolam_cli.world.dataset.episodes import Episode, EpisodeSet, load_episodes
 from sgolam_cli.world.scene_store import scene_sha256
 
 # Legs to check (each ~30 ms of geodesics) beyond which the check runs on several processes: a
@@ -230,7 +230,7 @@ def prepare(req: EvalRequest) -> PreparedRun:
     check_workers(req.workers, req.backend)
     track = get_track(req.track)
     if req.video:
-        from sgolam_cli.eval.video import check_video_writer
+        from sgolam_cli.eval.pictures.video import check_video_writer
 
         check_video_writer()
     episode_set = load_episodes(req.episodes, req.root)

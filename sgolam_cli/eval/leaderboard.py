@@ -16,9 +16,9 @@ from pathlib import Path
 import pandas as pd
 
 from sgolam_cli.errors import InputError
-from sgolam_cli.eval.run_folder import (ci_column, failure_column, is_privileged_run, is_unsandboxed_run, read_meta,
+from sgolam_cli.eval.runfolder.folder import (ci_column, failure_column, is_privileged_run, is_unsandboxed_run, read_meta,
                                         read_summary, recorded_track)
-from sgolam_cli.eval.verify_stamp import is_verified
+from sgolam_cli.eval.runfolder.stamp import is_verified
 from sgolam_cli.shown_text import markdown_literal, one_line
 from sgolam_cli.task.failures import FAILURE_REASONS
 from sgolam_cli.task.metrics import CHALLENGE_ORDER, METRIC_NAMES, metric_key

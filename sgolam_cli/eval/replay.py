@@ -30,16 +30,16 @@ from typing import Any
 
 from sgolam_cli.agents.base import is_privileged
 from sgolam_cli.errors import InputError
-from sgolam_cli.eval.agent_proxy import Isolation, close_agent, is_plugin, open_agent
+from sgolam_cli.eval.isolation.agent_proxy import Isolation, close_agent, is_plugin, open_agent
 from sgolam_cli.eval.reports import outcome_row
-from sgolam_cli.eval.sandbox import sandbox_problem
-from sgolam_cli.eval.run_files import write_in
-from sgolam_cli.eval.run_folder import (RESULTS_FILE, ResultsLog, check_noise_key, is_privileged_run, read_meta,
+from sgolam_cli.eval.isolation.sandbox import sandbox_problem
+from sgolam_cli.eval.runfolder.files import write_in
+from sgolam_cli.eval.runfolder.folder import (RESULTS_FILE, ResultsLog, check_noise_key, is_privileged_run, read_meta,
                                         recorded_path, run_track)
 from sgolam_cli.eval.runner import ACTION_DIGITS, EpisodeOutcome, EpisodeRunner, RunSpec
 from sgolam_cli.task.metrics import METRICS
 from sgolam_cli.task.noise_seeds import DEFAULT_NOISE_KEY
-from sgolam_cli.world.episodes import Episode, EpisodeSet, load_episodes
+from sgolam_cli.world.dataset.episodes import Episode, EpisodeSet, load_episodes
 
 CHECKED = ("steps", "path_length", "collisions", "goals_found", "end_reason", "failure", "goals", *METRICS)
 

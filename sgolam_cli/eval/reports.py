@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from sgolam_cli.eval.run_folder import EPISODE_COLUMNS, SUMMARY_COLUMNS, TIMING_COLUMNS, ci_column, failure_column
+from sgolam_cli.eval.runfolder.folder import EPISODE_COLUMNS, SUMMARY_COLUMNS, TIMING_COLUMNS, ci_column, failure_column
 from sgolam_cli.eval.runner import EpisodeOutcome
 from sgolam_cli.task.failures import FAILURE_REASONS, failure_reason
 from sgolam_cli.task.metrics import END_REASONS, METRICS

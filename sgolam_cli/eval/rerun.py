@@ -23,10 +23,10 @@ import numpy as np
 
 from sgolam_cli.agents.registry import plugin_code
 from sgolam_cli.errors import InputError
-from sgolam_cli.eval.agent_proxy import close_agent, is_plugin
+from sgolam_cli.eval.isolation.agent_proxy import close_agent, is_plugin
 from sgolam_cli.eval.replay import ReplayAgent, ShownAgent, decode_actions, load_run_agent
 from sgolam_cli.eval.runner import EpisodeRunner, RunSpec
-from sgolam_cli.world.episodes import Episode
+from sgolam_cli.world.dataset.episodes import Episode
 
 SAMPLE_SEED = 0  # which episodes are re-run: the same ones every time, for the same run
 

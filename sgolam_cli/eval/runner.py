@@ -26,13 +26,13 @@ from typing import Any
 
 from sgolam_cli.agents.base import is_action, is_privileged
 from sgolam_cli.errors import InvalidAction
-from sgolam_cli.eval.agent_proxy import AgentFailed, Isolation, close_agent, open_agent
+from sgolam_cli.eval.isolation.agent_proxy import AgentFailed, Isolation, close_agent, open_agent
 from sgolam_cli.sim.gl_backend import GLBackendError
 from sgolam_cli.task.goal_tracking import GoalTracker
 from sgolam_cli.task.multion import EpisodeRecord, MultiONTask, TaskConfig
 from sgolam_cli.task.noise_seeds import DEFAULT_NOISE_KEY
 from sgolam_cli.task.scene import LoadedScene
-from sgolam_cli.world.episodes import Episode
+from sgolam_cli.world.dataset.episodes import Episode
 
 ACTION_DIGITS = "0123"  # an episode's actions are stored as one digit per step
 
@@ -142,7 +142,7 @@ class EpisodeRunner:
         return self.task
 
     def _scene_pictures(self) -> Any:
-        from sgolam_cli.eval.pictures import ScenePictures
+        from sgolam_cli.eval.pictures.episode import ScenePictures
 
         if self._pictures is None:
             self._pictures = ScenePictures(self.scene.layout, self.scene.nav)
@@ -164,7 +164,7 @@ class EpisodeRunner:
                 agent = self.agent
             on_act = None
             if self.spec.video:
-                from sgolam_cli.eval.video import EpisodeVideo
+                from sgolam_cli.eval.pictures.video import EpisodeVideo
 
                 video = EpisodeVideo(self._scene_pictures(), episode, task, agent, self.spec.agent)
                 on_act = video.add

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.bounds import MAX_LIMIT
-from sgolam_cli.world.episodes import Episode
+from sgolam_cli.world.dataset.episodes import Episode
 
 
 def parse_ranges(text: str) -> tuple[tuple[int, int], ...]:

@@ -33,15 +33,15 @@ from sgolam_cli.user_files import refuse_link
 from sgolam_cli.eval.replay import ReplayAgent, decode_actions, run_episode_set, stored_seen
 from sgolam_cli.eval.rerun import check_rerunnable, rerun_differences, sampled
 from sgolam_cli.eval.reports import outcome_row, run_tables
-from sgolam_cli.eval.run_folder import (EPISODE_COLUMNS, EPISODES_FILE, RESULTS_FILE, SUMMARY_COLUMNS, SUMMARY_FILE,
+from sgolam_cli.eval.runfolder.folder import (EPISODE_COLUMNS, EPISODES_FILE, RESULTS_FILE, SUMMARY_COLUMNS, SUMMARY_FILE,
                                         ResultsLog, check_noise_key, parse_line, read_episodes, read_meta,
                                         read_summary, run_track, scene_changes)
-from sgolam_cli.eval.run_schema import row_problem
+from sgolam_cli.eval.runfolder.schema import row_problem
 from sgolam_cli.eval.runner import EpisodeRunner, RunSpec
-from sgolam_cli.eval.scheduler import scene_order
-from sgolam_cli.eval.verify_stamp import remove_stamp, write_stamp
+from sgolam_cli.eval.workers.scheduler import scene_order
+from sgolam_cli.eval.runfolder.stamp import remove_stamp, write_stamp
 from sgolam_cli.task.noise_seeds import DEFAULT_NOISE_KEY
-from sgolam_cli.world.episodes import Episode, EpisodeSet
+from sgolam_cli.world.dataset.episodes import Episode, EpisodeSet
 from sgolam_cli.world.scene_store import scene_sha256
 
 UNTIMED = ("wall_time_s", "cpu_time_s")  # differ from run to run: not recomputed

@@ -32,7 +32,7 @@ from sgolam_cli.embodiment import MULTION_CAMERA, CameraSpec
 from sgolam_cli.sim import gl_context
 from sgolam_cli.sim.gl_backend import GLBackendError, context_class
 from sgolam_cli.sim.hidden_geoms import HiddenGeoms
-from sgolam_cli.world.mjcf import AGENT_BODY, AGENT_CAMERA, CYLINDER_NAMES, DEPTH_HOLES_FLAG, PARK_Z, VISUAL_GROUP
+from sgolam_cli.world.mjcf.builder import AGENT_BODY, AGENT_CAMERA, CYLINDER_NAMES, DEPTH_HOLES_FLAG, PARK_Z, VISUAL_GROUP
 
 _SAME = 1e-6  # a camera value this close to the compiled one is left as compiled (bit-exact images)
 
@@ -41,7 +41,7 @@ class SceneRenderer:
     """Renders RGB and depth images of one compiled scene from the agent's camera.
 
     Args:
-        model: a model compiled from a scene.xml of ``sgolam_cli.world.mjcf``; its agent camera
+        model: a model compiled from a scene.xml of ``sgolam_cli.world.mjcf.builder``; its agent camera
             is set to the spec's field of view and height, so the renderer owns the model (give
             two renderers of different cameras a model each, as LoadedScene compiles one).
         camera: the sensor: image size [px] (at most the model's offscreen buffer), horizontal

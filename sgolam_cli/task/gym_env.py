@@ -27,8 +27,8 @@ from sgolam_cli.categories import CATEGORIES
 from sgolam_cli.embodiment import MULTION_CAMERA, CameraSpec
 from sgolam_cli.task.spec import ACTIONS, as_action, gym_observation
 from sgolam_cli.task.tracks import DEFAULT_TRACK, check_track_episodes, get_track
-from sgolam_cli.world.distance_grid import DistanceGrid, FloorRaster
-from sgolam_cli.world.episodes import Episode, load_episodes
+from sgolam_cli.world.nav.distance_grid import DistanceGrid, FloorRaster
+from sgolam_cli.world.dataset.episodes import Episode, load_episodes
 
 if TYPE_CHECKING:
     from sgolam_cli.task.multion import MultiONTask
@@ -88,7 +88,7 @@ class MultiONEnv(gymnasium.Env):
                + goal_found   if the step's FOUND was correct         (+3.0)
                - wrong_found  if the step's FOUND was out of range    (0.0 by default)
 
-    where d is the geodesic distance from a grid (``world/distance_grid.py``): filled by fast
+    where d is the geodesic distance from a grid (``world/nav/distance_grid.py``): filled by fast
     marching on 2.5 cm cells the first time the reward needs a goal of an episode (66 ms median,
     0.22 s at most in the shipped houses; the last 16 grids are kept, so a repeated episode
     reuses them), then read by bilinear interpolation in microseconds, where the exact query

@@ -21,8 +21,8 @@ from sgolam_cli.task.noise_seeds import (ACTUATION_STREAM, DEFAULT_NOISE_KEY, DE
                                          noise_seed)
 from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.task.spec import FOUND, MOVE_FORWARD, TURN_LEFT, TaskConfig, TaskInfo, is_action
-from sgolam_cli.world.episodes import Episode, Goal
-from sgolam_cli.world.navigation import Disc, GoalDistance
+from sgolam_cli.world.dataset.episodes import Episode, Goal
+from sgolam_cli.world.nav.navigation import Disc, GoalDistance
 
 
 @dataclass
@@ -242,7 +242,7 @@ class GroundTruth:
     It exposes five read-only functions of the task and no attribute of it. That narrows what an
     in-process agent (the built-in oracle) is handed, but is no wall: the functions' closures
     hold the task. Plug-in agents run in a process of their own, where each call is a request
-    the worker answers (eval/agent_proxy.py).
+    the worker answers (eval/isolation/agent_proxy.py).
     """
 
     __slots__ = ("pose", "goal_index", "goal_distance", "forward_from_here", "path_to_goal")

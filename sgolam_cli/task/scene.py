@@ -11,9 +11,9 @@ from sgolam_cli.embodiment import MULTION_CAMERA, CameraSpec
 from sgolam_cli.errors import InputError
 from sgolam_cli.sim.body import KinematicBody, layout_body
 from sgolam_cli.sim.renderer import SceneRenderer
-from sgolam_cli.world.episodes import CATEGORY_IDS, Goal
+from sgolam_cli.world.dataset.episodes import CATEGORY_IDS, Goal
 from sgolam_cli.world.layout import Layout
-from sgolam_cli.world.navigation import NavigationMap
+from sgolam_cli.world.nav.navigation import NavigationMap
 from sgolam_cli.world.scene_store import load_layout, scene_xml
 
 

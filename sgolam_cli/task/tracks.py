@@ -17,7 +17,7 @@ from dataclasses import asdict, dataclass
 
 from sgolam_cli.errors import InputError
 from sgolam_cli.task.spec import NoiseSpec, TaskConfig
-from sgolam_cli.world.episodes import EpisodeSet
+from sgolam_cli.world.dataset.episodes import EpisodeSet
 
 DEFAULT_TRACK = "multion2021"
 

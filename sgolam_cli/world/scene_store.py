@@ -10,7 +10,7 @@ from pathlib import Path, PurePosixPath
 
 from sgolam_cli.errors import InputError
 from sgolam_cli.user_files import read_capped
-from sgolam_cli.world.array_cache import digest
+from sgolam_cli.world.nav.array_cache import digest
 from sgolam_cli.world.layout import Layout
 
 SPLITS = ("train", "val", "test", "minival")
@@ -52,7 +52,7 @@ def check_split(split: str) -> str:
 
 def save_scene(layout: Layout, root: str | Path, scene_id: str, image_size: tuple[int, int] = (256, 256)) -> Path:
     """Write a layout and its compiled-ready MJCF under root/scene_id; returns the folder."""
-    from sgolam_cli.world.mjcf import write_scene  # shapely geometry and mesh writing: only when writing
+    from sgolam_cli.world.mjcf.builder import write_scene  # shapely geometry and mesh writing: only when writing
 
     check_scene_id(scene_id, "--scene-id", "scene_id")
     folder = scene_dir(root, scene_id)

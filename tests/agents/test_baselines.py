@@ -10,7 +10,7 @@ from sgolam_cli.errors import InputError
 from sgolam_cli.eval.runner import run_episode
 from sgolam_cli.task.multion import MultiONTask
 from sgolam_cli.task.scene import LoadedScene
-from sgolam_cli.world.episode_generator import SceneSampler, generate_episodes
+from sgolam_cli.world.dataset.generator import SceneSampler, generate_episodes
 from tests.layouts import wide_two_rooms
 
 

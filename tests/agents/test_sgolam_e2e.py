@@ -16,7 +16,7 @@ import pytest
 from sgolam_cli.eval.runner import EpisodeRunner, RunSpec
 from sgolam_cli.task.spec import NoiseSpec, TaskConfig
 from sgolam_cli.task.tracks import get_track
-from sgolam_cli.world.episodes import load_episodes
+from sgolam_cli.world.dataset.episodes import load_episodes
 
 ROOT = Path(__file__).resolve().parents[2]
 EPISODES = ROOT / "episodes" / "minival.json"

@@ -1,4 +1,4 @@
-"""Plug-in agents run isolated (eval/agent_proxy.py): hostile ones against the isolated runner.
+"""Plug-in agents run isolated (eval/isolation/agent_proxy.py): hostile ones against the isolated runner.
 
 The privileged channel only with --allow-privileged (and the run marked); no task to find
 through the stack or gc, nor down the agent's socket; forged rows caught by `sgolam verify`;
@@ -19,7 +19,7 @@ from sgolam_cli.agents.registry import load_agent
 from sgolam_cli.eval.runner import EpisodeRunner, RunSpec, run_episode
 from sgolam_cli.task.multion import MultiONTask, TaskConfig
 from sgolam_cli.task.scene import LoadedScene
-from sgolam_cli.world.episodes import load_episodes
+from sgolam_cli.world.dataset.episodes import load_episodes
 from tests.eval.hostile_agents import TaskHunter
 from tests.eval.test_eval_at_scale import FAILING_WALK, MINIVAL, REPO, SCENES, WALK, eval_args, seeds, sgolam
 

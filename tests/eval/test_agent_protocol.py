@@ -1,4 +1,4 @@
-"""The wire to an isolated agent (eval/agent_protocol.py): values arrive with the same types and
+"""The wire to an isolated agent (eval/isolation/agent_protocol.py): values arrive with the same types and
 bits, nothing but numbers unpacks as an array, and the images' shared file reads back whole."""
 
 from __future__ import annotations
@@ -11,7 +11,7 @@ import sys
 import numpy as np
 import pytest
 
-from sgolam_cli.eval.agent_protocol import SharedImages, pack, unpack
+from sgolam_cli.eval.isolation.agent_protocol import SharedImages, pack, unpack
 
 
 def test_observations_cross_the_wire_with_their_types_and_bits():
@@ -51,7 +51,7 @@ def test_another_process_reads_the_images_from_the_shared_file():
 
 
 MAP_AND_READ = """import json, sys
-from sgolam_cli.eval.agent_protocol import SharedImages
+from sgolam_cli.eval.isolation.agent_protocol import SharedImages
 images = SharedImages(int(sys.argv[1]))
 images.map(json.loads(sys.argv[2]))
 read = images.read()

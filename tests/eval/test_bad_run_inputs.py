@@ -16,11 +16,11 @@ from pathlib import Path
 import pytest
 
 from sgolam_cli.errors import InputError
-from sgolam_cli.eval import run_folder
+from sgolam_cli.eval.runfolder import folder as run_folder
 from sgolam_cli.eval import evaluate
 from sgolam_cli.eval.evaluate import EvalRequest, execute, prepare
-from sgolam_cli.world.episode_generator import SceneSampler
-from sgolam_cli.world.episodes import Episode, Goal, save_episodes, yaw_rotation
+from sgolam_cli.world.dataset.generator import SceneSampler
+from sgolam_cli.world.dataset.episodes import Episode, Goal, save_episodes, yaw_rotation
 from sgolam_cli.world.layout import Wall
 from sgolam_cli.world.scene_store import save_scene
 from tests.layouts import wide_two_rooms

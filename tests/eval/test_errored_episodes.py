@@ -11,7 +11,7 @@ from sgolam_cli.cli.runs import _print_summary
 from sgolam_cli.cli.terminal import out
 from sgolam_cli.eval.leaderboard import leaderboard_table
 from sgolam_cli.eval.reports import run_tables
-from sgolam_cli.eval.run_folder import read_summary, write_tables
+from sgolam_cli.eval.runfolder.folder import read_summary, write_tables
 from tests.test_compare import episode_row
 
 

@@ -18,11 +18,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from sgolam_cli.eval.pictures import TRAJECTORY_BGR
+from sgolam_cli.eval.pictures.episode import TRAJECTORY_BGR
 from sgolam_cli.eval.replay import show_episode
 from sgolam_cli.eval.selection import Selection
 from sgolam_cli.errors import InputError
-from sgolam_cli.world.episodes import load_episodes
+from sgolam_cli.world.dataset.episodes import load_episodes
 
 REPO = Path(__file__).resolve().parents[2]
 MINIVAL = REPO / "episodes" / "minival.json"

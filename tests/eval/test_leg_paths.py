@@ -6,10 +6,10 @@ from pathlib import Path
 
 import numpy as np
 
-from sgolam_cli.eval.topdown import dash_segments
-from sgolam_cli.world.episode_generator import episode_leg_paths
-from sgolam_cli.world.episodes import load_episodes
-from sgolam_cli.world.navigation import NavigationMap
+from sgolam_cli.eval.pictures.topdown import dash_segments
+from sgolam_cli.world.dataset.generator import episode_leg_paths
+from sgolam_cli.world.dataset.episodes import load_episodes
+from sgolam_cli.world.nav.navigation import NavigationMap
 from sgolam_cli.world.scene_store import load_layout
 
 REPO = Path(__file__).resolve().parents[2]

@@ -19,7 +19,7 @@ from sgolam_cli.task.noise_seeds import DEFAULT_NOISE_KEY, RGB_STREAM, key_sha25
 from sgolam_cli.task.noise_rgb import GaussianRGBNoise
 from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.task.tracks import get_track
-from sgolam_cli.world.episodes import load_episodes
+from sgolam_cli.world.dataset.episodes import load_episodes
 from tests.eval.helpers import two_rooms_world
 
 NOISY = get_track("multion2021-noisy")

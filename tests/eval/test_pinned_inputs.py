@@ -12,11 +12,11 @@ from pathlib import Path
 import pytest
 
 from sgolam_cli.errors import InputError
-from sgolam_cli.eval.agent_proxy import Isolation
+from sgolam_cli.eval.isolation.agent_proxy import Isolation
 from sgolam_cli.eval.evaluate import EvalRequest, execute, prepare
 from sgolam_cli.eval.selection import Selection
 from sgolam_cli.eval.verify import verify_run
-from sgolam_cli.eval.verify_stamp import VERIFIED_FILE
+from sgolam_cli.eval.runfolder.stamp import VERIFIED_FILE
 from sgolam_cli.world.scene_store import scene_sha256
 from tests.eval.helpers import two_rooms_world
 

@@ -8,7 +8,7 @@ import sys
 
 import pytest
 
-from sgolam_cli.eval.process_cap import PIDS_ROOT, joined, open_cap, remove_cap
+from sgolam_cli.eval.isolation.process_cap import PIDS_ROOT, joined, open_cap, remove_cap
 
 
 def test_no_pids_hierarchy_means_no_cap_and_the_command_as_it_is(tmp_path):

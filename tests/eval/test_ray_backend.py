@@ -52,8 +52,8 @@ def test_bad_backend_options_are_named():
 
 
 def test_actors_get_absolute_paths_and_an_agent_python_by_name_stays_a_name(tmp_path, monkeypatch):
-    from sgolam_cli.eval.agent_proxy import Isolation
-    from sgolam_cli.eval.ray_pool import absolute_spec
+    from sgolam_cli.eval.isolation.agent_proxy import Isolation
+    from sgolam_cli.eval.workers.ray_pool import absolute_spec
     from sgolam_cli.eval.runner import RunSpec
 
     monkeypatch.chdir(tmp_path)

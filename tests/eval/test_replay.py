@@ -10,7 +10,7 @@ from sgolam_cli.errors import InputError
 from sgolam_cli.eval.replay import ReplayAgent, ReplayEnded, decode_actions
 from sgolam_cli.eval.runner import EpisodeRunner, RunSpec, encode_actions
 from sgolam_cli.task.multion import TaskConfig
-from sgolam_cli.world.episodes import load_episodes
+from sgolam_cli.world.dataset.episodes import load_episodes
 
 REPO = Path(__file__).resolve().parents[2]
 SCENES = REPO / "scenes"

@@ -16,8 +16,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from sgolam_cli.eval.report_data import outcomes
-from sgolam_cli.eval.report_plots import difficulty_bins
+from sgolam_cli.eval.report.data import outcomes
+from sgolam_cli.eval.report.plots import difficulty_bins
 
 REPO = Path(__file__).resolve().parents[2]
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")

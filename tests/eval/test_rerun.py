@@ -13,7 +13,7 @@ import pytest
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.evaluate import EvalRequest, execute, prepare
 from sgolam_cli.eval.verify import verify_run
-from sgolam_cli.eval.verify_stamp import VERIFIED_FILE
+from sgolam_cli.eval.runfolder.stamp import VERIFIED_FILE
 from tests.eval.helpers import two_rooms_world
 
 

@@ -22,9 +22,9 @@ from sgolam_cli.eval.compare import compare_runs
 from sgolam_cli.eval.evaluate import EvalRequest, execute, prepare
 from sgolam_cli.eval.leaderboard import leaderboard
 from sgolam_cli.eval.reports import run_tables
-from sgolam_cli.eval.run_folder import ResultsLog, check_resumable, read_episodes, read_meta, read_summary
+from sgolam_cli.eval.runfolder.folder import ResultsLog, check_resumable, read_episodes, read_meta, read_summary
 from sgolam_cli.eval.selection import Selection
-from sgolam_cli.world.episodes import load_episodes
+from sgolam_cli.world.dataset.episodes import load_episodes
 from tests.eval.helpers import sgolam_main, two_rooms_world
 from tests.world.test_broken_files import JUNK, mutate
 

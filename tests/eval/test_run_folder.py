@@ -13,9 +13,10 @@ import pandas as pd
 import pytest
 
 from sgolam_cli.errors import InputError
-from sgolam_cli.eval import run_files, run_folder
+from sgolam_cli.eval.runfolder import files as run_files
+from sgolam_cli.eval.runfolder import folder as run_folder
 from sgolam_cli.eval.evaluate import EvalRequest, execute, prepare
-from sgolam_cli.eval.run_folder import RunLock, episode_file, topdown_name, video_name
+from sgolam_cli.eval.runfolder.folder import RunLock, episode_file, topdown_name, video_name
 from tests.eval.helpers import sgolam_main as sgolam
 from tests.eval.helpers import two_rooms_world
 

@@ -18,9 +18,9 @@ from sgolam_cli.errors import InputError
 from sgolam_cli.eval.evaluate import EvalRequest, execute, prepare
 from sgolam_cli.eval.leaderboard import leaderboard
 from sgolam_cli.eval.replay import show_episode
-from sgolam_cli.eval.report_data import thumbnail_uri
+from sgolam_cli.eval.report.data import thumbnail_uri
 from sgolam_cli.eval.verify import verify_run
-from sgolam_cli.eval.verify_stamp import VERIFIED_FILE, is_verified
+from sgolam_cli.eval.runfolder.stamp import VERIFIED_FILE, is_verified
 from tests.eval.helpers import two_rooms_world
 
 THREE_GB = 3 * 2**30

@@ -14,9 +14,9 @@ import pytest
 from sgolam_cli.agents.sgolam.config import CONFIG_DIR
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.evaluate import EvalRequest, execute, prepare
-from sgolam_cli.eval.run_folder import read_meta, record_gl
+from sgolam_cli.eval.runfolder.folder import read_meta, record_gl
 from sgolam_cli.eval.selection import Selection
-from sgolam_cli.world.episodes import load_episodes
+from sgolam_cli.world.dataset.episodes import load_episodes
 from tests.eval.helpers import two_rooms_world
 
 

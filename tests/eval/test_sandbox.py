@@ -1,4 +1,4 @@
-"""Each wall of a plug-in's sandbox (eval/sandbox.py), shown by a plug-in that tries to get past it
+"""Each wall of a plug-in's sandbox (eval/isolation/sandbox.py), shown by a plug-in that tries to get past it
 (tests/eval/sandbox_probes.py), and shown to be the sandbox's: without it, the same probe gets
 through. Skipped where bubblewrap cannot run (the sandbox is then off, and run.json says so)."""
 
@@ -16,9 +16,9 @@ from pathlib import Path
 
 import pytest
 
-from sgolam_cli.eval.agent_proxy import AgentFailed, AgentProxy, Isolation
-from sgolam_cli.eval.process_cap import open_cap, remove_cap
-from sgolam_cli.eval.sandbox import Limits, sandbox_problem
+from sgolam_cli.eval.isolation.agent_proxy import AgentFailed, AgentProxy, Isolation
+from sgolam_cli.eval.isolation.process_cap import open_cap, remove_cap
+from sgolam_cli.eval.isolation.sandbox import Limits, sandbox_problem
 from sgolam_cli.task.spec import TaskInfo
 from tests.eval.sandbox_probes import holders
 
@@ -117,7 +117,7 @@ def test_a_fork_bombs_processes_are_limited_and_end_with_the_agent(monkeypatch):
 STOPPER = """import sys
 sys.path.insert(0, sys.argv[1])
 from tests.eval.test_sandbox import INFO, PROBE
-from sgolam_cli.eval.agent_proxy import AgentProxy, Isolation
+from sgolam_cli.eval.isolation.agent_proxy import AgentProxy, Isolation
 agent = AgentProxy(PROBE, None, Isolation(sandbox=sys.argv[2] == "1"))
 agent.reset(INFO)
 agent.close()
@@ -148,7 +148,7 @@ def test_the_agent_cannot_stop_its_evaluator(monkeypatch, sandbox):
 def test_a_worker_without_bwrap_says_so_in_one_line(monkeypatch):
     """The head node found bwrap; a worker of a cluster may not have it."""
     from sgolam_cli.errors import InputError
-    from sgolam_cli.eval import sandbox
+    from sgolam_cli.eval.isolation import sandbox
 
     monkeypatch.setattr(sandbox, "BWRAP", "/no/such/bwrap")
     with pytest.raises(InputError, match=r"--no-sandbox: cannot run /no/such/bwrap .*install bubblewrap there"):

@@ -9,9 +9,9 @@ import cv2
 import numpy as np
 import pytest
 
-from sgolam_cli.eval.agent_map import AGENT_BGR, MAP_FRONTIER, agent_map_panel, map_window
-from sgolam_cli.eval.pictures import MAP_TITLE_PX, beside_agent_map
-from sgolam_cli.eval.scheduler import RunStopped, SceneScheduler, dispatch
+from sgolam_cli.eval.pictures.agent_map import AGENT_BGR, MAP_FRONTIER, agent_map_panel, map_window
+from sgolam_cli.eval.pictures.episode import MAP_TITLE_PX, beside_agent_map
+from sgolam_cli.eval.workers.scheduler import RunStopped, SceneScheduler, dispatch
 
 
 @dataclass(frozen=True)

@@ -14,7 +14,7 @@ from pathlib import Path
 import pytest
 
 from sgolam_cli.cli.exit_codes import HUNG_UP, TERMINATED
-from sgolam_cli.eval.run_folder import ResultsLog
+from sgolam_cli.eval.runfolder.folder import ResultsLog
 
 REPO = Path(__file__).resolve().parents[2]
 

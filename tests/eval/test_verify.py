@@ -12,7 +12,7 @@ import pytest
 
 from sgolam_cli.eval.leaderboard import leaderboard
 from sgolam_cli.eval.verify import verify_run
-from sgolam_cli.eval.verify_stamp import STAMPED, VERIFIED_FILE, is_verified
+from sgolam_cli.eval.runfolder.stamp import STAMPED, VERIFIED_FILE, is_verified
 from tests.eval.test_eval_at_scale import eval_args, sgolam
 
 

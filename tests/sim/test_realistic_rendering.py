@@ -13,7 +13,7 @@ import pytest
 from sgolam_cli.embodiment import CameraSpec
 from sgolam_cli.sim.renderer import SceneRenderer
 from sgolam_cli.world.layout import Layout, Room, rectangle
-from sgolam_cli.world.mjcf import GOAL_COLORS, GOAL_EMISSION, HABITAT_GOAL_MEANS, LIT_GOAL_ALBEDO, build_mjcf
+from sgolam_cli.world.mjcf.builder import GOAL_COLORS, GOAL_EMISSION, HABITAT_GOAL_MEANS, LIT_GOAL_ALBEDO, build_mjcf
 from sgolam_cli.world.style import REALISTIC
 from tests.layouts import wide_two_rooms
 

@@ -13,7 +13,7 @@ from sgolam_cli.sim.renderer import SceneRenderer
 from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.task.spec import TaskInfo
 from sgolam_cli.world.layout import Layout, rectangle
-from sgolam_cli.world.mjcf import CYLINDER_NAMES, GOAL_COLORS, build_mjcf
+from sgolam_cli.world.mjcf.builder import CYLINDER_NAMES, GOAL_COLORS, build_mjcf
 
 SIZE = 128  # small images keep the tests fast; the conventions do not depend on size
 CAMERA = CameraSpec(SIZE, SIZE)

@@ -14,7 +14,7 @@ from sgolam_cli.task.failures import (STUCK_COLLISIONS, STUCK_WINDOW, failure_re
                                       reached_new_ground)
 from sgolam_cli.task.multion import EpisodeRecord, MultiONTask, TaskConfig
 from sgolam_cli.task.scene import LoadedScene
-from sgolam_cli.world.episodes import Episode, Goal, yaw_rotation
+from sgolam_cli.world.dataset.episodes import Episode, Goal, yaw_rotation
 from tests.layouts import wide_two_rooms
 
 GOAL = (4.0, 3.0)  # in the first room of the two-room house (0..5 x 0..4 m)

@@ -19,7 +19,7 @@ from sgolam_cli.agents.gym_policy import GymPolicyAgent
 from sgolam_cli.eval.runner import run_episode
 from sgolam_cli.task.gym_env import ENV_ID, MultiONEnv, RewardConfig
 from sgolam_cli.task.multion import MultiONTask, TaskConfig
-from sgolam_cli.world.distance_grid import DistanceGrid, FloorRaster
+from sgolam_cli.world.nav.distance_grid import DistanceGrid, FloorRaster
 
 REPO = Path(__file__).resolve().parents[2]
 EPISODES, SCENES = REPO / "episodes" / "minival.json", REPO / "scenes"

@@ -10,7 +10,7 @@ import pytest
 from sgolam_cli.agents.base import FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT
 from sgolam_cli.task.multion import MultiONTask, TaskConfig, wrap_angle
 from sgolam_cli.task.scene import LoadedScene
-from sgolam_cli.world.episodes import Episode, Goal, yaw_rotation
+from sgolam_cli.world.dataset.episodes import Episode, Goal, yaw_rotation
 from tests.layouts import wide_two_rooms
 
 

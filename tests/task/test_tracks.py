@@ -17,7 +17,7 @@ from sgolam_cli.task.multion import MultiONTask
 from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.task.spec import FOUND, MOVE_FORWARD, TURN_LEFT, NoiseSpec, TaskConfig
 from sgolam_cli.task.tracks import DEFAULT_TRACK, TRACKS, check_track_episodes, get_track, rule_differences
-from sgolam_cli.world.episodes import EpisodeSet, load_episodes
+from sgolam_cli.world.dataset.episodes import EpisodeSet, load_episodes
 from tests.layouts import wide_two_rooms
 from tests.task.test_multion import episode
 
@@ -133,7 +133,7 @@ def test_the_gym_env_takes_the_track(tmp_path):
     from pathlib import Path
 
     from sgolam_cli.task.gym_env import MultiONEnv
-    from sgolam_cli.world.episodes import load_episodes, save_episodes
+    from sgolam_cli.world.dataset.episodes import load_episodes, save_episodes
 
     root = Path(__file__).resolve().parents[2]
     minival, scenes = root / "episodes" / "minival.json", root / "scenes"

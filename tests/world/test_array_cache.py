@@ -10,8 +10,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from sgolam_cli.world import array_cache
-from sgolam_cli.world.array_cache import ArrayCache, cache_root, digest
+from sgolam_cli.world.nav import array_cache
+from sgolam_cli.world.nav.array_cache import ArrayCache, cache_root, digest
 
 ARRAYS = {"nodes": np.arange(12.0).reshape(6, 2), "edge_i": np.arange(5, dtype=np.int64)}
 

@@ -11,7 +11,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from sgolam_cli.errors import InputError
-from sgolam_cli.world.episodes import load_episodes
+from sgolam_cli.world.dataset.episodes import load_episodes
 from sgolam_cli.world.layout import Layout
 from tests.layouts import wide_two_rooms
 

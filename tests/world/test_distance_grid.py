@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 from shapely.geometry import box
 
-from sgolam_cli.world.distance_grid import FloorRaster
-from sgolam_cli.world.navigation import Disc, NavigationMap
+from sgolam_cli.world.nav.distance_grid import FloorRaster
+from sgolam_cli.world.nav.navigation import Disc, NavigationMap
 
 
 def test_an_empty_room_gives_the_straight_line():

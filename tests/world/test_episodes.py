@@ -12,9 +12,9 @@ import pytest
 from shapely.geometry import Point
 
 from sgolam_cli.errors import InputError
-from sgolam_cli.world.episode_checks import episode_problems
-from sgolam_cli.world.episode_generator import SceneSampler, generate_episodes
-from sgolam_cli.world.episodes import CATEGORIES, load_episodes, save_episodes
+from sgolam_cli.world.dataset.checks import episode_problems
+from sgolam_cli.world.dataset.generator import SceneSampler, generate_episodes
+from sgolam_cli.world.dataset.episodes import CATEGORIES, load_episodes, save_episodes
 from tests.layouts import wide_two_rooms
 
 

@@ -11,9 +11,9 @@ import pytest
 import shapely
 from shapely.geometry import LineString, Point, Polygon, box
 
-from sgolam_cli.world.furnish import furnish, furniture_color, is_muted, passages
-from sgolam_cli.world.furniture_parts import KINDS
-from sgolam_cli.world.generate import generate_house
+from sgolam_cli.world.houses.furnish import furnish, furniture_color, is_muted, passages
+from sgolam_cli.world.houses.furniture_parts import KINDS
+from sgolam_cli.world.houses.generate import generate_house
 from sgolam_cli.world.layout import BAND, Door, Layout, Room, Wall, rectangle
 from sgolam_cli.world.scene_store import save_scene
 from sgolam_cli.world.style import REALISTIC

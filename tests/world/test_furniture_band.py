@@ -14,10 +14,10 @@ import pytest
 import shapely
 from shapely.geometry import Polygon, box
 
-from sgolam_cli.world.furnish import furnish
-from sgolam_cli.world.generate import generate_house
-from sgolam_cli.world.mjcf import write_scene
-from sgolam_cli.world.navigation import NavigationMap
+from sgolam_cli.world.houses.furnish import furnish
+from sgolam_cli.world.houses.generate import generate_house
+from sgolam_cli.world.mjcf.builder import write_scene
+from sgolam_cli.world.nav.navigation import NavigationMap
 from sgolam_cli.world.style import REALISTIC
 from tests.world.overhangs import hung_cabinet, table_on_legs
 

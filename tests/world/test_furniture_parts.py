@@ -10,7 +10,7 @@ import pytest
 from shapely import affinity
 from shapely.geometry import Polygon
 
-from sgolam_cli.world.furniture_parts import ABOVE_BAND, KINDS, MAIN_MATERIAL, WALL_MOUNT, Frame, parts_of
+from sgolam_cli.world.houses.furniture_parts import ABOVE_BAND, KINDS, MAIN_MATERIAL, WALL_MOUNT, Frame, parts_of
 from sgolam_cli.world.layout import BAND, PART_MATERIALS, Furniture
 
 HEIGHTS = {  # a height inside each kind's range (for hung pieces: the part's own height)

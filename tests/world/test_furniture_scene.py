@@ -12,11 +12,11 @@ import mujoco
 import numpy as np
 import pytest
 
-from sgolam_cli.world import mjcf
-from sgolam_cli.world.episode_generator import episode_seed
-from sgolam_cli.world.furnish import furnish
-from sgolam_cli.world.generate import generate_house
-from sgolam_cli.world.mjcf import build_mjcf, safe_surface_color, write_scene
+from sgolam_cli.world.mjcf import builder as mjcf
+from sgolam_cli.world.dataset.generator import episode_seed
+from sgolam_cli.world.houses.furnish import furnish
+from sgolam_cli.world.houses.generate import generate_house
+from sgolam_cli.world.mjcf.builder import build_mjcf, safe_surface_color, write_scene
 from sgolam_cli.world.style import REALISTIC
 from tests.world.overhangs import table_on_legs
 from tests.world.test_mjcf import geom_z_range

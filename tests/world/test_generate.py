@@ -13,11 +13,11 @@ import pytest
 import shapely
 from shapely.geometry import LineString, Point, Polygon
 
-from sgolam_cli.world.episode_generator import episode_seed
-from sgolam_cli.world.generate import generate_house
+from sgolam_cli.world.dataset.generator import episode_seed
+from sgolam_cli.world.houses.generate import generate_house
 from sgolam_cli.world.layout import ROOM_TYPES, Layout
-from sgolam_cli.world.matterport_scale import NAVIGABLE_RANGE, ROOMS_RANGE
-from sgolam_cli.world.navigation import navigable_region
+from sgolam_cli.world.houses.matterport_scale import NAVIGABLE_RANGE, ROOMS_RANGE
+from sgolam_cli.world.nav.navigation import navigable_region
 from sgolam_cli.world.style import CLEAN, REALISTIC, style_named
 
 SEEDS = range(20)
@@ -170,7 +170,7 @@ def test_the_layout_carries_its_style(realistic):
 
 
 def test_the_furnisher_gets_the_styled_layout(monkeypatch):
-    import sgolam_cli.world.generate as generate
+    import sgolam_cli.world.houses.generate as generate
 
     seen = []
     monkeypatch.setattr(generate, "furnish", lambda layout, rng: seen.append(layout.style) or [])

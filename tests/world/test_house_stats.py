@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from sgolam_cli.world.house_stats import house_stats, summarize
+from sgolam_cli.world.nav.house_stats import house_stats, summarize
 from sgolam_cli.world.layout import Furniture, Layout, Room, rectangle
 
 SIDE_REACH = math.sqrt(0.5**2 - 0.1**2)  # a side 0.1 m from the navigable floor is in reach this high

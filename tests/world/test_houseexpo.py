@@ -11,8 +11,8 @@ import pytest
 from shapely.geometry import LineString, Point, Polygon
 
 from sgolam_cli.errors import InputError
-from sgolam_cli.world.generate import generate_house
-from sgolam_cli.world.houseexpo import import_houseexpo
+from sgolam_cli.world.houses.generate import generate_house
+from sgolam_cli.world.houses.houseexpo import import_houseexpo
 from sgolam_cli.world.layout import Layout
 from sgolam_cli.world.style import CLEAN, REALISTIC
 
@@ -88,7 +88,7 @@ def test_sample_furnished_is_seeded_and_keeps_doors_clear(tmp_path):
 
 
 def test_style_is_recorded_and_the_plan_kept(monkeypatch, sample):
-    import sgolam_cli.world.houseexpo as houseexpo
+    import sgolam_cli.world.houses.houseexpo as houseexpo
 
     styled = import_houseexpo(SAMPLE, "houseexpo_0000", None, style=REALISTIC)
     assert sample.style == CLEAN and styled.style == REALISTIC

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from sgolam_cli.world.matterport_scale import (NAVIGABLE_PER_FLOOR, NAVIGABLE_PER_ROOM, NAVIGABLE_RANGE,
+from sgolam_cli.world.houses.matterport_scale import (NAVIGABLE_PER_FLOOR, NAVIGABLE_PER_ROOM, NAVIGABLE_RANGE,
                                                ROOMS_PER_FLOOR, ROOMS_RANGE, draw_floor)
 
 

@@ -12,7 +12,7 @@ import pytest
 import shapely
 
 from sgolam_cli.embodiment import MULTION_CAMERA, CameraSpec
-from sgolam_cli.world.mjcf import (AGENT_BODY, AGENT_CAMERA, CYLINDER_NAMES,
+from sgolam_cli.world.mjcf.builder import (AGENT_BODY, AGENT_CAMERA, CYLINDER_NAMES,
                                    GOAL_COLORS, LINTEL_BOTTOM, SURFACE_MAX, SURFACE_MIN,
                                    build_mjcf, safe_surface_color, write_scene)
 

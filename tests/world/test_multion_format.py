@@ -36,9 +36,9 @@ from pathlib import Path
 import pytest
 
 from sgolam_cli.errors import InputError
-from sgolam_cli.world.episode_generator import SceneSampler
-from sgolam_cli.world.episodes import load_episodes
-from sgolam_cli.world.multion_format import (
+from sgolam_cli.world.dataset.generator import SceneSampler
+from sgolam_cli.world.dataset.episodes import load_episodes
+from sgolam_cli.world.dataset.multion_format import (
     MULTION_CATEGORY_IDS, MULTION_FORMATS, from_habitat_position, from_habitat_rotation, from_multion,
     scene_map_lookup, to_habitat_position, to_habitat_rotation, to_multion)
 from sgolam_cli.world.scene_store import load_layout

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from shapely.geometry import box
 
-from sgolam_cli.world.navigation import Disc, NavigationMap
+from sgolam_cli.world.nav.navigation import Disc, NavigationMap
 
 R = 0.1
 

@@ -9,8 +9,8 @@ import itertools
 import numpy as np
 import pytest
 
-from sgolam_cli.world.array_cache import ArrayCache
-from sgolam_cli.world.navigation import NavigationMap
+from sgolam_cli.world.nav.array_cache import ArrayCache
+from sgolam_cli.world.nav.navigation import NavigationMap
 
 NO_CACHE = ArrayCache(None)
 

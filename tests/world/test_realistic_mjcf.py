@@ -14,10 +14,10 @@ import pytest
 import shapely
 
 from sgolam_cli.categories import COLOURS
-from sgolam_cli.world import fixtures
+from sgolam_cli.world.mjcf import fixtures
 from sgolam_cli.world.layout import Layout, Room, rectangle
-from sgolam_cli.world.materials import CEILING_WHITE, WALL_PAINTS, WHITE_CEILING_RATE, room_looks
-from sgolam_cli.world.mjcf import (DEPTH_HOLES_FLAG, GOAL_EMISSION, LIT_GOAL_ALBEDO, VISUAL_GROUP, ZFAR, build_mjcf,
+from sgolam_cli.world.mjcf.materials import CEILING_WHITE, WALL_PAINTS, WHITE_CEILING_RATE, room_looks
+from sgolam_cli.world.mjcf.builder import (DEPTH_HOLES_FLAG, GOAL_EMISSION, LIT_GOAL_ALBEDO, VISUAL_GROUP, ZFAR, build_mjcf,
                                    write_scene)
 from sgolam_cli.world.style import CLEAN, REALISTIC, SceneStyle
 from tests.layouts import wide_two_rooms

@@ -1,0 +1,145 @@
+"""What a results line and a run.json must hold, field by field.
+
+A run folder is the user's to edit (and a crash can cut its last line), so nothing read back from
+it is trusted: a resume, the tables and every command on finished runs read it through these
+checks. Each check says what is wrong in a few words, naming the field.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+from typing import Any
+
+from sgolam_cli.task.failures import FAILURE_REASONS
+from sgolam_cli.task.metrics import END_REASONS, METRICS
+from sgolam_cli.task.spec import ACTIONS
+from sgolam_cli.world.dataset.episodes import Episode, is_plain_id
+
+NUMBER_LIMIT = 1e9  # no count, length or time of an episode comes near it
+ACTION_CHARS = frozenset(str(a) for a in ACTIONS)  # one digit per step, as runner.encode_actions writes
+
+
+def _integer(v: Any) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool)
+
+
+def _number(v: Any) -> bool:
+    """A JSON number (not a boolean) that is finite and within NUMBER_LIMIT."""
+    return (_integer(v) or isinstance(v, float) and math.isfinite(v)) and -NUMBER_LIMIT <= v <= NUMBER_LIMIT
+
+
+def _count(v: Any) -> bool:
+    return _integer(v) and 0 <= v <= NUMBER_LIMIT
+
+
+Check = tuple[Callable[[Any], bool], str]
+FRACTION: Check = (lambda v: _number(v) and 0 <= v <= 1, "a number in [0, 1]")
+LENGTH: Check = (lambda v: _number(v) and v >= 0, "a number >= 0")
+COUNT: Check = (_count, "a whole number >= 0")
+TEXT: Check = (lambda v: isinstance(v, str), "a string")
+
+ROW_FIELDS: dict[str, Check] = {
+    "index": COUNT, "episode_id": (lambda v: isinstance(v, str) and is_plain_id(v), "a plain episode id"),
+    "scene_id": TEXT, "agent": TEXT, "num_goals": (lambda v: _count(v) and v >= 1, "a whole number >= 1"),
+    "success": (lambda v: _integer(v) and v in (0, 1), "0 or 1"),
+    **{m: FRACTION for m in METRICS if m != "success"},
+    "steps": COUNT, "path_length": LENGTH, "geodesic_distance": LENGTH, "goals_found": COUNT,
+    "end_reason": (lambda v: v in END_REASONS, "one of " + ", ".join(END_REASONS)),
+    "collisions": COUNT, "geodesic_euclidean_ratio": LENGTH, "wall_time_s": LENGTH,
+}
+GOAL_FIELDS: dict[str, Check] = {  # of each goal of a line's "goals" (reports.goal_facts); null where none
+    **{k: (lambda v: v is None or _count(v), "null or a whole number >= 0")
+       for k in ("first_seen_step", "first_near_step", "found_step")},
+    "wrong_found_distance": (lambda v: v is None or LENGTH[0](v), "null or a number >= 0"),
+}
+
+
+def _goal_list(v: Any) -> bool:
+    return isinstance(v, list) and all(isinstance(g, dict) and set(g) == set(GOAL_FIELDS) and
+                                       all(test(g[k]) for k, (test, _) in GOAL_FIELDS.items()) for g in v)
+
+
+# Lines of an older sgolam lack these; when present they are checked as the others.
+OPTIONAL_ROW_FIELDS: dict[str, Check] = {
+    "cpu_time_s": LENGTH,
+    "actions": (lambda v: isinstance(v, str) and set(v) <= ACTION_CHARS, "actions 0-3, one digit a step"),
+    "failure": (lambda v: v == "" or v in FAILURE_REASONS, "empty or one of " + ", ".join(FAILURE_REASONS)),
+    "goals": (_goal_list, "a list of goals, each with " + ", ".join(GOAL_FIELDS)),
+}
+FAILURE_FIELDS = ("failure", "goals")  # what lines of an sgolam before failure reasons lack
+
+
+def _field_problem(obj: Mapping[str, Any], key: str, check: Check) -> str | None:
+    test, expected = check
+    value = obj[key]
+    try:
+        ok = test(value)
+    except TypeError:  # an unhashable value tested for membership
+        ok = False
+    return None if ok else f"{key} is {value!r:.40}, not {expected}"
+
+
+def row_problem(row: Any, episodes: Mapping[int, Episode] | None = None) -> str | None:
+    """What is wrong with a results line (parsed), or None; with ``episodes`` (index -> episode
+    of the run's selection) also a line that is not of an episode at that index of the run."""
+    if not isinstance(row, dict):
+        return f"a {type(row).__name__}, not an object"
+    missing = [k for k in ROW_FIELDS if k not in row]
+    if missing:
+        return "no " + ", ".join(missing[:3]) + (" ..." if len(missing) > 3 else "")
+    for key, check in ROW_FIELDS.items():
+        problem = _field_problem(row, key, check)
+        if problem:
+            return problem
+    for key, check in OPTIONAL_ROW_FIELDS.items():
+        problem = key in row and _field_problem(row, key, check)
+        if problem:
+            return problem
+    if row["goals_found"] > row["num_goals"]:
+        return f"goals_found {row['goals_found']} is more than num_goals {row['num_goals']}"
+    if "goals" in row and len(row["goals"]) != row["num_goals"]:
+        return f"goals holds {len(row['goals'])} goals, not num_goals {row['num_goals']}"
+    if episodes is None:
+        return None
+    episode = episodes.get(row["index"])
+    if episode is None:
+        return f"index {row['index']} is not in the run's selection"
+    for key, value in (("episode_id", episode.episode_id), ("scene_id", episode.scene_id),
+                       ("num_goals", episode.num_goals)):
+        if row[key] != value:
+            return f"{key} {row[key]!r:.40} is not {value!r}, the episode at index {row['index']}"
+    return None
+
+
+OPTIONAL_TEXT: Check = (lambda v: v is None or isinstance(v, str), "a string or null")
+# The fields of run.json that commands read back; a run.json may hold others (they are not read).
+META_FIELDS: dict[str, Check] = {
+    **{k: TEXT for k in ("agent", "agent_config_text", "agent_config_sha256", "episodes_file",
+                         "episodes_file_resolved", "episodes_sha256", "scenes_root", "scenes_root_resolved",
+                         "backend", "noise_key_sha256")},
+    "agent_config": OPTIONAL_TEXT,
+    "privileged": (lambda v: isinstance(v, bool), "true or false"),
+    "sandbox": (lambda v: v is None or isinstance(v, bool), "true, false or null"),
+    "episodes_selected": COUNT,
+    "selection": (lambda v: isinstance(v, dict), "an object"),
+    "seeds": (lambda v: isinstance(v, list) and all(map(_integer, v)), "a list of whole numbers"),
+    "track": (lambda v: isinstance(v, dict) and isinstance(v.get("name"), str), "an object with a name"),
+    "scenes_sha256": (lambda v: isinstance(v, dict) and all(isinstance(k, str) and isinstance(h, str)
+                                                             for k, h in v.items()), "an object of scene id -> hash"),
+    "agent_code": (lambda v: v is None or isinstance(v, dict), "an object or null"),
+    "gl": (lambda v: isinstance(v, list) and all(isinstance(g, dict) and all(isinstance(x, str) for x in g.values())
+                                                 for g in v), "a list of objects of strings"),
+}
+
+
+def meta_problem(meta: Any) -> tuple[str, str] | None:
+    """(field, problem) of the first field of a parsed run.json that is not what this tool
+    writes, or None ("" as the field for a document that is not an object)."""
+    if not isinstance(meta, dict):
+        return "", f"expected a JSON object, got {type(meta).__name__}"
+    for key, check in META_FIELDS.items():
+        problem = key in meta and _field_problem(meta, key, check)
+        if problem:
+            return key, problem
+    return None

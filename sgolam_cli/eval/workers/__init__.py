@@ -1,0 +1,1 @@
+"""Where episodes run: the backend choice, the scheduler and the pools of workers (local processes, Ray)."""

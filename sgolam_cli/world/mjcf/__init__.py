@@ -1,0 +1,1 @@
+"""Layout -> MJCF: the scene's bodies, materials, textures and fixtures."""
