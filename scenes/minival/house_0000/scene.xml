@@ -40,70 +40,70 @@
   <material name="mat_screen" rgba="0.025 0.025 0.03 1" emission="0" specular="0" shininess="0" reflectance="0" />
   <material name="mat_shadow" rgba="0.05 0.04 0.03 0.55" emission="0" specular="0" shininess="0" reflectance="0" />
   <material name="mat_window" rgba="0.93 0.96 1 0.99" emission="1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_0" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.952923742 0.952923742 0.952923742 1" emission="0.193480021" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_0" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.85 0.78 0.65 1" emission="0.193480021" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_0" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.857279611 0.857279611 0.857279611 1" emission="0.193480021" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_0" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.749256388 0.687552921 0.572960767 1" emission="0.193480021" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_1" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.811861749 0.811861749 0.811861749 1" emission="0.200592341" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_1" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.200592341" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_2" texture="tex_fabric" texuniform="true" texrepeat="4 4" rgba="0.787300331 0.787300331 0.787300331 1" emission="0.228637581" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_2" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.228637581" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_3" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.893184493 0.893184493 0.893184493 1" emission="0.198909236" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_3" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.198909236" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.85 0.78 0.65 1" emission="0.193480021" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_3" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.625493847 0.625493847 0.625493847 1" emission="0.198909236" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_3" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.754958506 0.754958506 0.747011575 1" emission="0.198909236" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.584825321 0.536663236 0.447219363 1" emission="0.193480021" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_mesh" texture="tex_floor" texuniform="false" texrepeat="0.5 0.5" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor" file="mesh_floor.obj" inertia="shell" />
-  <material name="mat_floor_1_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.811861749 0.811861749 0.811861749 1" emission="0.200592341" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_1_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.649728852 0.649728852 0.649728852 1" emission="0.200592341" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_1" file="mesh_floor_1.obj" inertia="shell" />
-  <material name="mat_floor_2_mesh" texture="tex_fabric" texuniform="false" texrepeat="2 2" rgba="0.787300331 0.787300331 0.787300331 1" emission="0.228637581" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_2_mesh" texture="tex_fabric" texuniform="false" texrepeat="2 2" rgba="0.64013798 0.64013798 0.64013798 1" emission="0.228637581" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_2" file="mesh_floor_2.obj" inertia="shell" />
-  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" rgba="0.999999732 0.999999732 0.999999732 1" />
   <mesh name="mesh_ceiling" file="mesh_ceiling.obj" inertia="shell" />
-  <material name="mat_ceiling_1_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.200592341" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_1_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.754041539 0.754041539 0.746104259 1" emission="0.200592341" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_1" file="mesh_ceiling_1.obj" inertia="shell" />
-  <material name="mat_ceiling_2_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.228637581" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_2_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.738997463 0.738997463 0.731218543 1" emission="0.228637581" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_2" file="mesh_ceiling_2.obj" inertia="shell" />
-  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.85 0.78 0.65 1" emission="0.193480021" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.566574308 0.519915247 0.433262706 1" emission="0.193480021" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_outer_shell" file="mesh_outer_shell.obj" inertia="shell" />
-  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.839431379 0.770301736 0.641918114 1" emission="0.228637581" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_0_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.88285486 0.810149166 0.675124305 1" emission="0.228637581" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.913645404 0.903925772 0.874766877 1" emission="0.198909236" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.956281031 0.946107828 0.915588221 1" emission="0.198909236" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.875352759 0.866040496 0.838103705 1" emission="0.200592341" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_2_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.864687251 0.85548845 0.827892049 1" emission="0.200592341" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.585037461 0.536857905 0.447381588 1" emission="0.228637581" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_0_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.60526922 0.55542352 0.462852933 1" emission="0.228637581" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.581692867 0.575504645 0.556939979 1" emission="0.198909236" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.586526241 0.5802866 0.561567678 1" emission="0.198909236" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.638852998 0.63205669 0.611667764 1" emission="0.200592341" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_2_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.621274237 0.614664936 0.594837036 1" emission="0.200592341" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_0" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.086 0.499 0.121 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_0_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.245 0.3 0.395 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.545 0.778 0.771 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_1_5" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.051 0.051 0.046 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_2" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.889 0.866 0.866 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_2_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.687 0.69 0.695 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_2" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.888869262 0.865872644 0.865872644 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_2_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.686927028 0.68992671 0.694926179 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_3" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.53 0.444 0.706 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_4" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.952 0.964 0.948 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_4" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.764661834 0.774300429 0.761448969 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_4_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.468 0.218 0.307 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_5" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.705 0.606 0.528 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_6" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.554 0.499 0.47 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_6_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.713 0.715 0.717 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_6_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.679065811 0.680970624 0.682875437 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_7" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.279 0.187 0.414 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_8" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.111 0.112 0.105 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_8_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.069 0.065 0.067 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_9" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.583 0.458 0.408 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_9_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.657 0.666 0.681 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_9_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.655793551 0.664777025 0.67974948 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_10" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.001 0.568 0.635 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_10_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.502 0.596 0.69 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_11" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.316 0.263 0.148 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_11_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.841 0.89 0.853 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_12" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.674 0.684 0.698 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_11_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.68523037 0.725154613 0.695007736 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_12" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.658593244 0.668364657 0.682044635 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_13" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.618 0.532 0.444 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_14" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.486 0.399 0.337 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_15" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.756 0 0.681 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_15_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.893 0.877 0.841 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_15" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.680171838 0 0.612694473 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_15_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.856388375 0.84104435 0.806520295 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_16" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.244 0.339 0.177 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_17" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.7 0.035 0.669 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_18" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.613 0.14 0.078 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_17" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.693937474 0.0346968737 0.663205957 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_18" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.612998596 0.139999679 0.0779998214 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_19" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.168 0.308 0.286 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_19_0" file="mesh_furniture_19_0.obj" inertia="shell" />
   <material name="mat_furniture_20" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.555 0.456 0.732 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_20_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.988 0.966 0.979 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_21" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.909 0.891 0.926 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_22" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.966 0.943 0.956 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_20_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.693570027 0.67812616 0.687252082 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_21" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.71436208 0.700216296 0.727721987 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_22" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.711639108 0.69469532 0.704272244 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_23" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.083 0.07 0.077 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_contact_shadows" file="mesh_contact_shadows.obj" inertia="shell" />
  </asset>

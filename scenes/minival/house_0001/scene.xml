@@ -40,86 +40,86 @@
   <material name="mat_screen" rgba="0.025 0.025 0.03 1" emission="0" specular="0" shininess="0" reflectance="0" />
   <material name="mat_shadow" rgba="0.05 0.04 0.03 0.55" emission="0" specular="0" shininess="0" reflectance="0" />
   <material name="mat_window" rgba="0.93 0.96 1 0.99" emission="1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_0" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="1 1 1 1" emission="0.262077676" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_0" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.262077676" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_1" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.978128003 0.978128003 0.978128003 1" emission="0.254401282" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_1" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.94 0.93 0.9 1" emission="0.254401282" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_0" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.896576423 0.896576423 0.896576423 1" emission="0.262077676" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_0" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.721656132 0.721656132 0.714059752 1" emission="0.262077676" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_1" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.631821071 0.631821071 0.631821071 1" emission="0.254401282" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_1" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.725323153 0.717606949 0.694458338 1" emission="0.254401282" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_2" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="1 1 1 1" emission="0.195987401" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_2" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.195987401" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_3" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.975374341 0.975374341 0.975374341 1" emission="0.24437068" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_3" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.24437068" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.94 0.93 0.9 1" emission="0.262077676" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.608731644 0.602255775 0.582828169 1" emission="0.262077676" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_mesh" texture="tex_floor" texuniform="false" texrepeat="0.5 0.5" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor" file="mesh_floor.obj" inertia="shell" />
-  <material name="mat_floor_2_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="1 1 1 1" emission="0.195987401" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_2_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.862945992 0.862945992 0.862945992 1" emission="0.195987401" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_2" file="mesh_floor_2.obj" inertia="shell" />
-  <material name="mat_floor_3_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.975374341 0.975374341 0.975374341 1" emission="0.24437068" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_3_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.598549668 0.598549668 0.598549668 1" emission="0.24437068" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_3" file="mesh_floor_3.obj" inertia="shell" />
-  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" rgba="0.999999732 0.999999732 0.999999732 1" />
   <mesh name="mesh_ceiling" file="mesh_ceiling.obj" inertia="shell" />
-  <material name="mat_ceiling_2_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.195987401" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_2_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.756554054 0.756554054 0.748590328 1" emission="0.195987401" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_2" file="mesh_ceiling_2.obj" inertia="shell" />
-  <material name="mat_ceiling_3_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.24437068" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_3_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.730756656 0.730756656 0.72306448 1" emission="0.24437068" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_3" file="mesh_ceiling_3.obj" inertia="shell" />
-  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.94 0.93 0.9 1" emission="0.262077676" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.556171544 0.550254825 0.532504669 1" emission="0.262077676" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_outer_shell" file="mesh_outer_shell.obj" inertia="shell" />
-  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.932574086 0.922653085 0.892890083 1" emission="0.24437068" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_0_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.675650179 0.675650179 0.656345888 1" emission="0.195987401" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_0_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.681050437 0.681050437 0.661591853 1" emission="0.195987401" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.717951657 0.717951657 0.697438753 1" emission="0.195987401" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.887253399 0.877814533 0.849497935 1" emission="0.24437068" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.866063098 0.856849661 0.829209349 1" emission="0.24437068" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.860872221 0.851714006 0.82423936 1" emission="0.254401282" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_4_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.939875679 0.929877002 0.89988097 1" emission="0.254401282" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.621480172 0.614868681 0.595034208 1" emission="0.24437068" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_0_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.626102593 0.626102593 0.608213948 1" emission="0.195987401" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_0_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.648342788 0.648342788 0.629818708 1" emission="0.195987401" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.577826157 0.577826157 0.561316839 1" emission="0.195987401" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.568191918 0.562147323 0.544013538 1" emission="0.24437068" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.536813178 0.5311024 0.513970064 1" emission="0.24437068" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.662772798 0.655722024 0.6345697 1" emission="0.254401282" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_4_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.6088575 0.602380293 0.582948671 1" emission="0.254401282" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_0" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.587 0.381 0.687 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_0_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.896 0.916 0.931 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_0_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.895904497 0.915902365 0.930900767 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.582 0.482 0.426 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_1_5" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.065 0.065 0.059 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_2" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.904 0.934 0.934 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_3" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.985 0.985 0.994 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_2" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.903803173 0.933796642 0.933796642 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_3" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.818566494 0.818566494 0.826045782 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_3_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.726 0.605 0.543 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_4" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.919 0.892 0.881 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_4" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.838979041 0.814330038 0.804287851 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_4_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.656 0.436 0.326 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_5" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.064 0.046 0.527 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_6" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.251 0.376 0.064 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_6_0" file="mesh_furniture_6_0.obj" inertia="shell" />
-  <material name="mat_furniture_6_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.89 0.857 0.863 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_7" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.937 0.942 0.948 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_6_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.82070877 0.790277996 0.795810864 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_7" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.792279713 0.79650746 0.801580756 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_7_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.43 0.343 0.282 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_8" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.412 0.33 0.267 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_9" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.073 0.079 0.08 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_10" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.222 0.907 0.128 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_10" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.196083677 0.801116646 0.113057255 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_10_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.409 0.366 0.419 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_11" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.681 0.5 0.437 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_11" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.680907013 0.499931728 0.43694033 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_11_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.634 0.635 0.637 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_12" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.213 0.325 0.207 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_13" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.053 0.25 0.073 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_13_0" file="mesh_furniture_13_0.obj" inertia="shell" />
-  <material name="mat_furniture_13_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.967 0.927 0.967 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_14" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.978 0.98 0.977 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_13_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.803235014 0.77000916 0.803235014 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_14" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.84030558 0.842023996 0.839446372 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_14_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.835 0.727 0.568 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_15" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.777 0.674 0.561 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_15_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.933 0.974 0.926 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_16" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.929 0.983 0.966 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_15_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.780008482 0.814285382 0.774156328 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_16" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.71373273 0.755219885 0.742159114 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_17" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.598 0.543 0.434 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_17_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.256 0.317 0.272 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_18" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.972 0.944 0.978 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_18" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.963640268 0.935881083 0.969588664 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_18_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.647 0.652 0.659 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_19" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.467 0.383 0.351 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_20" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.556 0.481 0.444 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_21" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.319 0.272 0.234 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_22" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.711 0.479 0.357 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_22_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.778 0.599 0.501 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_23" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.973 0.962 0.972 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_23_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.953 0.92 0.944 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_24" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.794 0.652 0.518 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_25" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.925 0.935 0.966 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_22" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.679875639 0.458031549 0.341372156 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_22_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.777866382 0.598897125 0.500913956 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_23" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.702070451 0.694133375 0.701348899 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_23_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.899528799 0.868380373 0.891033774 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_24" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.793812925 0.651846382 0.517877954 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_25" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.728919624 0.736799836 0.761228494 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_25_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.037 0.041 0.039 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_26" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.053 0.114 0.793 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_26" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.0500795668 0.107718314 0.749303708 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_27" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.389 0.038 0.398 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_28" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.96 0.95 0.959 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_28_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.924 0.913 0.901 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_29" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.939 0.962 0.951 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_28" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.851300118 0.842432408 0.850413347 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_28_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.656243937 0.648431509 0.63990886 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_29" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.726390082 0.744182384 0.735673022 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_30" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.419 0.374 0.312 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_contact_shadows" file="mesh_contact_shadows.obj" inertia="shell" />
  </asset>

@@ -42,147 +42,147 @@
   <material name="mat_window" rgba="0.93 0.96 1 0.99" emission="1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_0" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.719178722 0.719178722 0.719178722 1" emission="0.243596543" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_0" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.243596543" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_1" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.905862233 0.905862233 0.905862233 1" emission="0.220392918" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_1" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.220392918" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_1" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.559984233 0.559984233 0.559984233 1" emission="0.220392918" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_1" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.743373453 0.743373453 0.735548469 1" emission="0.220392918" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_2" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.80325721 0.80325721 0.80325721 1" emission="0.223212597" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_2" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.223212597" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_3" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.855278782 0.855278782 0.855278782 1" emission="0.246504705" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_3" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.246504705" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_4" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="1 1 1 1" emission="0.193550484" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_4" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.193550484" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_5" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.941274519 0.941274519 0.941274519 1" emission="0.244327799" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_5" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.244327799" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_6" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="1 1 1 1" emission="0.23212473" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_6" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.23212473" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_3" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.582719921 0.582719921 0.582719921 1" emission="0.246504705" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_3" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.729650062 0.729650062 0.721969535 1" emission="0.246504705" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_4" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.802724383 0.802724383 0.802724383 1" emission="0.193550484" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_4" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.757888382 0.757888382 0.749910609 1" emission="0.193550484" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_5" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.605371809 0.605371809 0.605371809 1" emission="0.244327799" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_5" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.730778919 0.730778919 0.723086509 1" emission="0.244327799" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_6" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.839599715 0.839599715 0.839599715 1" emission="0.23212473" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_6" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.73715846 0.73715846 0.729398897 1" emission="0.23212473" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_7" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.554762091 0.554762091 0.554762091 1" emission="0.233792942" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_7" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.233792942" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_7" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.736281206 0.736281206 0.728530878 1" emission="0.233792942" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_8" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.572850972 0.572850972 0.572850972 1" emission="0.202198051" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_8" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.202198051" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.94 0.93 0.9 1" emission="0.243596543" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.528173547 0.522554679 0.505698077 1" emission="0.243596543" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_mesh" texture="tex_floor" texuniform="false" texrepeat="0.5 0.5" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor" file="mesh_floor.obj" inertia="shell" />
-  <material name="mat_floor_0_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.719178722 0.719178722 0.719178722 1" emission="0.243596543" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_0_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.694638888 0.694638888 0.694638888 1" emission="0.243596543" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_0" file="mesh_floor_0.obj" inertia="shell" />
-  <material name="mat_floor_2_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.80325721 0.80325721 0.80325721 1" emission="0.223212597" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_2_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.775216381 0.775216381 0.775216381 1" emission="0.223212597" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_2" file="mesh_floor_2.obj" inertia="shell" />
   <material name="mat_floor_8_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.572850972 0.572850972 0.572850972 1" emission="0.202198051" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_8" file="mesh_floor_8.obj" inertia="shell" />
-  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" rgba="0.999999732 0.999999732 0.999999732 1" />
   <mesh name="mesh_ceiling" file="mesh_ceiling.obj" inertia="shell" />
-  <material name="mat_ceiling_0_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.243596543" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_0_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.731158745 0.731158745 0.723462337 1" emission="0.243596543" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_0" file="mesh_ceiling_0.obj" inertia="shell" />
-  <material name="mat_ceiling_2_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.223212597" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_2_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.741872444 0.741872444 0.734063261 1" emission="0.223212597" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_2" file="mesh_ceiling_2.obj" inertia="shell" />
-  <material name="mat_ceiling_8_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.202198051" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_8_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.7531682 0.7531682 0.745240114 1" emission="0.202198051" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_8" file="mesh_ceiling_8.obj" inertia="shell" />
-  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.94 0.93 0.9 1" emission="0.243596543" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.486779666 0.481601159 0.466065638 1" emission="0.243596543" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_outer_shell" file="mesh_outer_shell.obj" inertia="shell" />
-  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.930392581 0.920494787 0.890801407 1" emission="0.243596543" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.687548534 0.791722555 0.604209318 1" emission="0.244327799" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.692882076 0.692882076 0.673085445 1" emission="0.220392918" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_2_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.727098513 0.727098513 0.70632427 1" emission="0.220392918" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.914010152 0.904286639 0.875116103 1" emission="0.223212597" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.850603168 0.841554198 0.814407288 1" emission="0.246504705" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_4_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.882606485 0.873217054 0.845048762 1" emission="0.223212597" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_5_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.761088407 0.698410538 0.582008782 1" emission="0.193550484" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_5_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.829036279 0.584093742 0.423939006 1" emission="0.202198051" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_5_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.869339188 0.612488973 0.444548449 1" emission="0.202198051" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_6_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.85812889 0.787459452 0.65621621 1" emission="0.193550484" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_7_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.920011599 0.910224241 0.880862169 1" emission="0.233792942" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_7_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.979352489 0.968933845 0.937677915 1" emission="0.233792942" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_8_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.851483377 0.842425043 0.815250042 1" emission="0.243596543" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_8_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.687197742 0.687197742 0.667563521 1" emission="0.220392918" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_8_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.645952187 0.645952187 0.627496411 1" emission="0.220392918" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_9_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.883661454 0.8742608 0.846058838 1" emission="0.246504705" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_10_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.649509263 0.747919758 0.570780868 1" emission="0.244327799" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_11_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.929929539 0.920036671 0.890358069 1" emission="0.243596543" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_11_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.852588817 0.843518723 0.816308442 1" emission="0.243596543" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_0" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.807 0.653 0.432 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_0_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.777 0.674 0.613 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.553754861 0.547863852 0.530190824 1" emission="0.243596543" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.503464249 0.579746711 0.44243828 1" emission="0.244327799" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.586469529 0.586469529 0.569713257 1" emission="0.220392918" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_2_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.586361088 0.586361088 0.569607914 1" emission="0.220392918" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.653987454 0.64703014 0.626158201 1" emission="0.223212597" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.559802793 0.553847444 0.535981397 1" emission="0.246504705" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_4_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.605446762 0.599005838 0.57968307 1" emission="0.223212597" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_5_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.630758636 0.578813807 0.48234484 1" emission="0.193550484" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_5_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.606762375 0.427491673 0.310276214 1" emission="0.202198051" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_5_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.594170547 0.418620158 0.303837212 1" emission="0.202198051" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_6_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.598117281 0.548860564 0.457383803 1" emission="0.193550484" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_7_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.529284903 0.523654212 0.506762141 1" emission="0.233792942" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_7_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.534302702 0.528618631 0.511566417 1" emission="0.233792942" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_8_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.5363736 0.530667498 0.513549192 1" emission="0.243596543" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_8_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.534909241 0.534909241 0.51962612 1" emission="0.220392918" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_8_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.56987378 0.56987378 0.553591673 1" emission="0.220392918" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_9_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.555295481 0.549388082 0.531665885 1" emission="0.246504705" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_10_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.507501259 0.584395389 0.445985955 1" emission="0.244327799" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_11_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.621900081 0.615284122 0.595436247 1" emission="0.243596543" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_11_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.595018903 0.588688914 0.569698949 1" emission="0.243596543" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_0" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.715777804 0.579185757 0.3831673 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_0_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.776664131 0.673708654 0.612735022 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.611 0.284 0.628 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_1_5" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.048 0.048 0.048 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_2" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.697 0.542 0.45 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_3" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.207 0.167 0.858 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_2" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.696997963 0.541998416 0.449998685 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_3" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.1808601 0.145911288 0.749652009 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_3_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.572 0.466 0.334 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_4" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.959 0.971 0.968 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_4_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.889 0.867 0.864 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.789 0.639 0.504 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_4" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.652287883 0.660449984 0.658409459 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_4_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.813046197 0.792925819 0.790182131 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.702098972 0.56862008 0.448489077 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_5_0" file="mesh_furniture_5_0.obj" inertia="shell" />
   <material name="mat_furniture_6" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.474 0.346 0.306 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_7" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.141 0.936 0.908 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_7" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.113507695 0.753497889 0.730957354 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_7_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.663 0.599 0.496 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_8" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.927 0.932 0.902 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_8" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.712372678 0.716215033 0.693160901 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_9" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.337 0.503 0.182 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_9_0" file="mesh_furniture_9_0.obj" inertia="shell" />
-  <material name="mat_furniture_9_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.887 0.849 0.886 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_9_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.724818404 0.693766431 0.724001246 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_10" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.233 0.211 0.381 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_10_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.882 0.87 0.88 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_11" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.652 0.661 0.676 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_10_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.658342749 0.649385705 0.656849908 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_11" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.61523396 0.623726454 0.637880609 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_12" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.312 0.256 0.237 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_12_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.986 0.932 0.974 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_12_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.642835889 0.607629867 0.635012329 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_13" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.502 0.517 0.592 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_14" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.947 0.966 0.963 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_14" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.8207457 0.837212615 0.834612576 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_15" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.535 0.398 0.546 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_16" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.999 0.994 0.988 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_16" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.675047406 0.67166879 0.667614452 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_16_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.072 0.073 0.072 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_17" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.108 0.378 0.144 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_17_0" file="mesh_furniture_17_0.obj" inertia="shell" />
-  <material name="mat_furniture_17_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.98 0.983 0.99 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_18" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.684 0.644 0.593 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_18_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.967 0.944 0.917 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_19" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.682 0.691 0.705 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_17_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.70486973 0.707027494 0.712062278 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_18" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.683828104 0.643838157 0.592850973 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_18_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.656715397 0.641095486 0.622759068 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_19" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.619600998 0.62777755 0.640496632 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_20" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.652 0.663 0.474 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_20_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.976 0.998 0.983 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_21" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.902 0.888 0.903 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_21_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.693 0.448 0.394 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_20_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.645667735 0.660221721 0.650298549 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_21" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.812630291 0.800017404 0.813531212 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_21_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.641117704 0.41445993 0.364502706 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_22" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.31 0.214 0.293 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_22_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.319 0.32 0.188 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_23" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.424 0.387 0.081 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_23_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.612 0.45 0.389 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_24" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.588 0.432 0.347 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_24" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.587987012 0.431990458 0.346992335 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_25" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.296 0.502 0.296 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_26" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.35 0.267 0.207 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_26_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.155 0.318 0.144 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_27" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.72 0.547 0.673 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_28" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.201 0.342 0.309 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_28_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.883 0.86 0.863 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_29" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.833 0.772 0.736 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_28_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.709046269 0.69057734 0.692986331 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_29" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.817773006 0.757888068 0.722546137 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_30" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.456 0.428 0.386 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_31" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.886 0.89 0.848 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_31_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.881 0.879 0.876 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_32" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.069 0.077 0.95 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_31" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.67408065 0.677123904 0.645169742 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_31_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.830808068 0.828922011 0.826092926 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_32" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.053433839 0.0596290667 0.735683291 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_32_0" file="mesh_furniture_32_0.obj" inertia="shell" />
   <material name="mat_furniture_33" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.602 0.518 0.449 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_33_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.93 0.925 0.971 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_33_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.699447257 0.695686788 0.730283104 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_34" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.415 0.348 0.281 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_35" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.367 0.318 0.227 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_36" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.87 0.875 0.912 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_36" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.857455718 0.862383624 0.898850132 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_37" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.389 0.308 0.258 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_38" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.583 0.529 0.451 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_38" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.582975595 0.528977856 0.450981121 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_39" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.025 0.026 0.024 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_40" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.334 0.364 0.199 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_41" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.35 0.315 0.287 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_42" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.034 0.035 0.034 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_43" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.507 0.539 0.721 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_44" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.874 0.853 0.883 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_43" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.506977306 0.538975874 0.720967727 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_44" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.810257787 0.79078935 0.818601403 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_45" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.516 0.556 0.428 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_46" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.563 0.509 0.431 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_46_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.922 0.957 0.946 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_46" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.562999761 0.508999784 0.430999817 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_46_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.850863407 0.883162994 0.873011695 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_47" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.544 0.641 0.747 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_48" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.998 0.961 0.988 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_49" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.957 0.937 0.955 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_48" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.948646732 0.913476463 0.939141254 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_49" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.763451835 0.747496729 0.761856324 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_49_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.518 0.321 0.518 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_50" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.025 0.026 0.027 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_51" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.121 0.009 0.788 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_52" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.649 0.728 0.713 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_51" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.113022304 0.00840661768 0.736046081 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_52" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.618083627 0.693320309 0.679034863 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_52_0" file="mesh_furniture_52_0.obj" inertia="shell" />
   <material name="mat_furniture_53" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.129 0.407 0.097 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_53_0" file="mesh_furniture_53_0.obj" inertia="shell" />
   <material name="mat_furniture_53_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.558 0.335 0.225 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_54" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.905 0.901 0.9 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_54_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.906 0.918 0.867 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_54" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.704788747 0.701673659 0.700894887 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_54_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.70152597 0.710817705 0.671327832 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_55" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.293 0.312 0.537 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_56" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.926 0.887 0.89 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_56" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.888240832 0.850831121 0.853708791 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_contact_shadows" file="mesh_contact_shadows.obj" inertia="shell" />
  </asset>
  <worldbody>

@@ -44,102 +44,102 @@
   <material name="mat_ceiling_0" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.238126394" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_1" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.944754837 0.944754837 0.944754837 1" emission="0.236357901" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_1" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.236357901" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_2" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.835423479 0.835423479 0.835423479 1" emission="0.199121743" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_2" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.199121743" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_3" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.879826689 0.879826689 0.879826689 1" emission="0.25513902" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_3" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.25513902" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_2" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.803956839 0.803956839 0.803956839 1" emission="0.199121743" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_2" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.754842644 0.754842644 0.746896932 1" emission="0.199121743" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_3" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.627117358 0.627117358 0.627117358 1" emission="0.25513902" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_3" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.725200178 0.725200178 0.717566492 1" emission="0.25513902" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_4" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.901717518 0.901717518 0.901717518 1" emission="0.263684414" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_4" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.263684414" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.94 0.93 0.9 1" emission="0.238126394" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.582115068 0.575922354 0.557344214 1" emission="0.238126394" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_mesh" texture="tex_floor" texuniform="false" texrepeat="0.5 0.5" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor" file="mesh_floor.obj" inertia="shell" />
-  <material name="mat_floor_0_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.666769785 0.666769785 0.666769785 1" emission="0.238126394" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_0_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.666757351 0.666757351 0.666757351 1" emission="0.238126394" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_0" file="mesh_floor_0.obj" inertia="shell" />
-  <material name="mat_floor_1_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.944754837 0.944754837 0.944754837 1" emission="0.236357901" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_1_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.619713983 0.619713983 0.619713983 1" emission="0.236357901" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_1" file="mesh_floor_1.obj" inertia="shell" />
-  <material name="mat_floor_4_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.901717518 0.901717518 0.901717518 1" emission="0.263684414" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_4_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.648204879 0.648204879 0.648204879 1" emission="0.263684414" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_4" file="mesh_floor_4.obj" inertia="shell" />
-  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" rgba="0.999999732 0.999999732 0.999999732 1" />
   <mesh name="mesh_ceiling" file="mesh_ceiling.obj" inertia="shell" />
-  <material name="mat_ceiling_0_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.238126394" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_0_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.734009996 0.734009996 0.726283575 1" emission="0.238126394" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_0" file="mesh_ceiling_0.obj" inertia="shell" />
-  <material name="mat_ceiling_1_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.236357901" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_1_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.734935556 0.734935556 0.727199392 1" emission="0.236357901" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_1" file="mesh_ceiling_1.obj" inertia="shell" />
-  <material name="mat_ceiling_4_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.263684414" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_4_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.720839527 0.720839527 0.713251742 1" emission="0.263684414" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_4" file="mesh_ceiling_4.obj" inertia="shell" />
-  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.94 0.93 0.9 1" emission="0.238126394" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.550926332 0.545065413 0.527482658 1" emission="0.238126394" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_outer_shell" file="mesh_outer_shell.obj" inertia="shell" />
-  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.861175973 0.852014527 0.824530187 1" emission="0.238126394" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_0_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.896488274 0.886951165 0.858339837 1" emission="0.238126394" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.610904689 0.712722138 0.834903076 1" emission="0.25513902" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.84904439 0.840012003 0.812914841 1" emission="0.238126394" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.792789479 0.727500934 0.606250778 1" emission="0.236357901" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.753319029 0.691280991 0.576067493 1" emission="0.236357901" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_4_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.814146872 0.747099483 0.622582902 1" emission="0.236357901" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_5_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.954427834 0.944274346 0.913813883 1" emission="0.199121743" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_5_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.933091575 0.923165069 0.89338555 1" emission="0.238126394" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_6_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.874132727 0.864833443 0.83693559 1" emission="0.238126394" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_6_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.92838036 0.918503973 0.888874813 1" emission="0.238126394" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.591763816 0.585468457 0.566582377 1" emission="0.238126394" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_0_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.605762868 0.599318582 0.579985725 1" emission="0.238126394" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.422985646 0.493483254 0.578080384 1" emission="0.25513902" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.638199702 0.631410343 0.611042267 1" emission="0.238126394" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.646731011 0.59347081 0.494559008 1" emission="0.236357901" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.582120717 0.534181364 0.445151137 1" emission="0.236357901" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_4_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.614100384 0.563527411 0.469606176 1" emission="0.236357901" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_5_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.599737284 0.5933571 0.574216548 1" emission="0.199121743" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_5_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.593774819 0.587458065 0.568507805 1" emission="0.238126394" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_6_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.586577714 0.580337526 0.561616961 1" emission="0.238126394" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_6_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.579332354 0.573169244 0.554679914 1" emission="0.238126394" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_0" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.577 0.522 0.445 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_0_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.689 0.592 0.558 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.615 0.797 0.574 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_1_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.043 0.042 0.042 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_2" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.311 0.459 0.368 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_2_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.087 0.08 0.089 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_3" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.853 0.906 0.903 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_3" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.742310743 0.788433215 0.785822509 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_3_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.306 0.244 0.191 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_4" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.897 0.897 0.893 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_4_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.948 0.948 0.925 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_5" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.922 0.92 0.921 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_4" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.734297485 0.734297485 0.731023026 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_4_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.736005572 0.736005572 0.718148896 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_5" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.897929219 0.895981433 0.896955326 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_6" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.049 0.569 0.592 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_6_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.682 0.687 0.694 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_6_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.670433404 0.675348605 0.682229886 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_7" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.614 0.031 0.554 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_8" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.391 0.307 0.657 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_8_5" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.022 0.022 0.022 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_9" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.031 0.031 0.031 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_10" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.423 0.339 0.268 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_11" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.435 0.299 0.23 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_12" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.733 0.641 0.558 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_12" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.697786417 0.61020613 0.53119348 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_12_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.272 0.161 0.348 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_13" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.448 0.254 0.459 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_13_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.916 0.942 0.934 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_13_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.751933056 0.773276134 0.766709033 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_14" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.676 0.471 0.422 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_14_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.92 0.904 0.921 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_15" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.725 0.726 0.727 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_14_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.771552038 0.758133742 0.772390681 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_15" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.706665572 0.707640283 0.708614994 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_16" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.091 0.104 0.098 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_17" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.296 0.309 0.495 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_18" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.688 0.409 0.512 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_18" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.685177128 0.407321868 0.509899258 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_18_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.446 0.61 0.568 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_19" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.137 0.288 0.092 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_19_0" file="mesh_furniture_19_0.obj" inertia="shell" />
   <material name="mat_furniture_19_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.117 0.117 0.116 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_20" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.947 0.996 0.965 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_20_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.898 0.891 0.886 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_21" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.896 0.92 0.886 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_20" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.673844091 0.708710364 0.68665211 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_20_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.878485655 0.871637772 0.866746426 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_21" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.882219269 0.905850142 0.872373072 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_22" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.556 0.517 0.492 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_23" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.651 0.541 0.329 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_23_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.786 0.791 0.799 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_23_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.711390548 0.715915933 0.723156549 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_24" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.061 0.064 0.071 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_24_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.328 0.279 0.208 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_25" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.08 0.079 0.08 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_26" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.145 0.096 0.891 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_26" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.120713699 0.0799207936 0.741764865 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_26_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.642 0.583 0.499 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_27" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.652 0.582 0.541 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_27" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.648751285 0.579100073 0.538304364 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_27_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.593 0.403 0.328 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_28" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.699 0.628 0.51 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_29" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.082 0.082 0.082 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_30" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.908 0.898 0.916 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_30" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.899802138 0.889892423 0.90772991 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_31" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.333 0.44 0.352 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_31_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.9 0.946 0.901 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_32" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.914 0.948 0.907 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_33" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.896 0.945 0.934 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_31_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.648334954 0.681472074 0.649055327 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_32" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.691300913 0.717016702 0.686006486 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_33" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.721719919 0.761188977 0.752328576 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_34" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.417 0.531 0.474 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_35" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.403 0.508 0.8 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_36" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.684 0.526 0.47 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_37" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.482 0.286 0.287 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_38" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.626 0.456 0.469 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_38_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.978 1 0.96 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_39" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.734 0.718 0.592 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_38_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.720246081 0.736447936 0.706990019 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_39" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.733714302 0.71772053 0.591769573 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_contact_shadows" file="mesh_contact_shadows.obj" inertia="shell" />
  </asset>
  <worldbody>

@@ -52,170 +52,170 @@
   <material name="mat_ceiling_4" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.225713154" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_5" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.859334173 0.859334173 0.859334173 1" emission="0.193055634" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_5" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.193055634" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_6" texture="tex_fabric" texuniform="true" texrepeat="4 4" rgba="0.744107821 0.744107821 0.744107821 1" emission="0.22495982" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_6" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.22495982" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_7" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.928184175 0.928184175 0.928184175 1" emission="0.220844234" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_7" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.220844234" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_6" texture="tex_fabric" texuniform="true" texrepeat="4 4" rgba="0.533345976 0.533345976 0.533345976 1" emission="0.22495982" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_6" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.740944641 0.740944641 0.733145223 1" emission="0.22495982" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_7" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.721026171 0.721026171 0.721026171 1" emission="0.220844234" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_7" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.743132895 0.743132895 0.735310443 1" emission="0.220844234" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_8" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.647192244 0.647192244 0.647192244 1" emission="0.222255615" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_8" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.222255615" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_9" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.874640402 0.874640402 0.874640402 1" emission="0.243280498" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_9" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.243280498" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.7 0.7 0.68 1" emission="0.22495982" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_9" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.625950374 0.625950374 0.625950374 1" emission="0.243280498" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_9" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.731323001 0.731323001 0.723624865 1" emission="0.243280498" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.473660341 0.473660341 0.460127188 1" emission="0.22495982" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_mesh" texture="tex_floor" texuniform="false" texrepeat="0.5 0.5" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor" file="mesh_floor.obj" inertia="shell" />
-  <material name="mat_floor_0_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="1 1 1 1" emission="0.26603914" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_0_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.772146597 0.772146597 0.772146597 1" emission="0.26603914" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_0" file="mesh_floor_0.obj" inertia="shell" />
-  <material name="mat_floor_1_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.878999105 0.878999105 0.878999105 1" emission="0.19169675" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_1_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.567638565 0.567638565 0.567638565 1" emission="0.19169675" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_1" file="mesh_floor_1.obj" inertia="shell" />
   <material name="mat_floor_2_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.626290904 0.626290904 0.626290904 1" emission="0.214262049" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_2" file="mesh_floor_2.obj" inertia="shell" />
-  <material name="mat_floor_3_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.897197379 0.897197379 0.897197379 1" emission="0.262349449" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_3_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.581345289 0.581345289 0.581345289 1" emission="0.262349449" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_3" file="mesh_floor_3.obj" inertia="shell" />
-  <material name="mat_floor_4_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="1 1 1 1" emission="0.225713154" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_4_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.684995414 0.684995414 0.684995414 1" emission="0.225713154" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_4" file="mesh_floor_4.obj" inertia="shell" />
-  <material name="mat_floor_5_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.859334173 0.859334173 0.859334173 1" emission="0.193055634" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_5_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.688928285 0.688928285 0.688928285 1" emission="0.193055634" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_5" file="mesh_floor_5.obj" inertia="shell" />
-  <material name="mat_floor_8_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.647192244 0.647192244 0.647192244 1" emission="0.222255615" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_8_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.644566299 0.644566299 0.644566299 1" emission="0.222255615" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_8" file="mesh_floor_8.obj" inertia="shell" />
-  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" rgba="0.999999732 0.999999732 0.999999732 1" />
   <mesh name="mesh_ceiling" file="mesh_ceiling.obj" inertia="shell" />
-  <material name="mat_ceiling_0_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.26603914" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_0_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.719645529 0.719645529 0.712070313 1" emission="0.26603914" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_0" file="mesh_ceiling_0.obj" inertia="shell" />
-  <material name="mat_ceiling_1_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.19169675" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_1_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.758905556 0.758905556 0.750917077 1" emission="0.19169675" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_1" file="mesh_ceiling_1.obj" inertia="shell" />
-  <material name="mat_ceiling_2_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.214262049" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_2_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.746652866 0.746652866 0.738793362 1" emission="0.214262049" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_2" file="mesh_ceiling_2.obj" inertia="shell" />
-  <material name="mat_ceiling_3_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.262349449" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_3_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.721517899 0.721517899 0.713922974 1" emission="0.262349449" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_3" file="mesh_ceiling_3.obj" inertia="shell" />
-  <material name="mat_ceiling_4_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.225713154" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_4_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.740545152 0.740545152 0.73274994 1" emission="0.225713154" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_4" file="mesh_ceiling_4.obj" inertia="shell" />
-  <material name="mat_ceiling_5_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.193055634" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_5_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.758159731 0.758159731 0.750179103 1" emission="0.193055634" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_5" file="mesh_ceiling_5.obj" inertia="shell" />
-  <material name="mat_ceiling_8_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.222255615" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_8_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.742381364 0.742381364 0.734566823 1" emission="0.222255615" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_8" file="mesh_ceiling_8.obj" inertia="shell" />
-  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.7 0.7 0.68 1" emission="0.22495982" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.542343844 0.542343844 0.526848305 1" emission="0.22495982" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_outer_shell" file="mesh_outer_shell.obj" inertia="shell" />
-  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.661939702 0.661939702 0.643027139 1" emission="0.193055634" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_0_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.689257313 0.689257313 0.669564247 1" emission="0.193055634" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.879504249 0.807074487 0.672562073 1" emission="0.220844234" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.855634813 0.846532315 0.819224821 1" emission="0.214262049" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.663374559 0.663374559 0.644421 1" emission="0.243280498" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.853072351 0.843997113 0.816771399 1" emission="0.19169675" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_5_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.635075548 0.635075548 0.616930532 1" emission="0.193055634" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_6_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.983479248 0.973016703 0.941629067 1" emission="0.19169675" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_7_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.646747312 0.646747312 0.628268818 1" emission="0.26603914" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_7_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.713433561 0.713433561 0.693049745 1" emission="0.26603914" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_8_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.62305915 0.62305915 0.60525746 1" emission="0.22495982" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_9_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.662878162 0.662878162 0.643938786 1" emission="0.26603914" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_9_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.644849621 0.644849621 0.626425346 1" emission="0.26603914" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_10_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.809706189 0.743024502 0.619187085 1" emission="0.220844234" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_10_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.887459866 0.814374936 0.67864578 1" emission="0.220844234" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_11_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.715550754 0.715550754 0.695106447 1" emission="0.222255615" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_11_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.728692129 0.728692129 0.707872354 1" emission="0.222255615" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_12_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.87579011 0.866473194 0.838522446 1" emission="0.225713154" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_13_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.652928466 0.652928466 0.634273367 1" emission="0.193055634" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_13_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.637102516 0.637102516 0.618899587 1" emission="0.22495982" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_13_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.725278264 0.725278264 0.704556027 1" emission="0.22495982" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_14_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.951769749 0.941644539 0.911268908 1" emission="0.225713154" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_14_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.641794504 0.641794504 0.623457518 1" emission="0.193055634" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_15_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.887439992 0.877999141 0.849676588 1" emission="0.19169675" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_15_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.893659107 0.884152096 0.85563106 1" emission="0.19169675" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_16_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.711598294 0.711598294 0.691266914 1" emission="0.262349449" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_17_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.92962839 0.919738726 0.890069735 1" emission="0.214262049" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.485874837 0.485874837 0.471992698 1" emission="0.193055634" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_0_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.49588294 0.49588294 0.481714856 1" emission="0.193055634" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.534729904 0.490693323 0.408911103 1" emission="0.220844234" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.579556318 0.573390825 0.554894347 1" emission="0.214262049" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.573228731 0.573228731 0.556850767 1" emission="0.243280498" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.535368765 0.529673353 0.512587115 1" emission="0.19169675" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_5_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.487692155 0.487692155 0.473758093 1" emission="0.193055634" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_6_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.498559969 0.49325614 0.477344651 1" emission="0.19169675" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_7_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.555894667 0.555894667 0.540011962 1" emission="0.26603914" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_7_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.577958882 0.577958882 0.561445771 1" emission="0.26603914" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_8_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.472168927 0.472168927 0.458678387 1" emission="0.22495982" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_9_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.604487317 0.604487317 0.587216251 1" emission="0.26603914" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_9_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.617190098 0.617190098 0.599556096 1" emission="0.26603914" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_10_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.550399508 0.505072489 0.420893741 1" emission="0.220844234" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_10_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.514428255 0.472063575 0.393386313 1" emission="0.220844234" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_11_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.583602295 0.583602295 0.566927944 1" emission="0.222255615" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_11_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.519257692 0.519257692 0.504421758 1" emission="0.222255615" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_12_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.454782729 0.449944615 0.435430273 1" emission="0.225713154" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_13_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.484636823 0.484636823 0.470790057 1" emission="0.193055634" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_13_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.472154975 0.472154975 0.458664833 1" emission="0.22495982" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_13_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.529678973 0.529678973 0.514545287 1" emission="0.22495982" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_14_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.55353276 0.547644114 0.529978174 1" emission="0.225713154" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_14_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.506742031 0.506742031 0.492263688 1" emission="0.193055634" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_15_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.53941603 0.533677561 0.516462156 1" emission="0.19169675" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_15_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.590187212 0.583908625 0.565072863 1" emission="0.19169675" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_16_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.551644547 0.551644547 0.535883274 1" emission="0.262349449" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_17_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.56055712 0.554593746 0.536703625 1" emission="0.214262049" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_0" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.081 0.08 0.09 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_0_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.45 0.335 0.273 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.625 0.786 0.648 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_2" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.033 0.46 0.031 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_2_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.595 0.449 0.332 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_3" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.129 0.725 0.726 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_3" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.125669593 0.706282596 0.707256778 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_3_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.114 0.101 0.116 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_4" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.5 0.473 0.02 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_4_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.773 0.445 0.761 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_5" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.266 0.54 0.267 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_5_0" file="mesh_furniture_5_0.obj" inertia="shell" />
-  <material name="mat_furniture_5_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.93 0.951 0.938 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_6" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.891 0.858 0.884 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_6_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.761 0.664 0.614 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_5_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.791395239 0.809265454 0.79820294 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_6" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.679877914 0.654697251 0.674536562 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_6_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.759295044 0.662512364 0.612624385 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_7" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.322 0.247 0.206 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_7_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.756 0.838 0.566 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_8" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.829 0.436 0.66 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_7_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.749695837 0.831012052 0.561280217 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_8" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.82826783 0.435614926 0.65941709 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_8_5" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.044 0.042 0.041 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_9" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.602 0.463 0.415 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_10" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.925 0.884 0.112 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_10" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.782124531 0.74745739 0.0947004838 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_11" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.351 0.255 0.215 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_12" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.047 0.051 0.047 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_12_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.098 0.086 0.096 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_13" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.613 0.285 0.515 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_13_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.947 0.914 0.901 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_13_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.640536232 0.618215539 0.609422539 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_14" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.4 0.35 0.237 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_15" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.063 0.07 0.061 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_15_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.927 0.936 0.941 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_15_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.664395595 0.670846038 0.674429617 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_16" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.347 0.317 0.308 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_16_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.634 0.639 0.647 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_16_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.590974128 0.595634808 0.603091894 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_17" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.33 0.383 0.349 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_17_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.643 0.509 0.371 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_17_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.595959621 0.471762749 0.343858506 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_18" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.436 0.437 0.392 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_19" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.98 0.991 0.979 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_19" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.720530046 0.728617628 0.719794811 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_19_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.508 0.416 0.387 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_20" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.892 0.897 0.894 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_20" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.882454379 0.887400872 0.884432977 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_21" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.097 0.093 0.101 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_22" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.433 0.397 0.381 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_23" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.361 0.639 0.601 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_24" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.339 0.314 0.388 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_25" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.844 0.596 0.399 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_25" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.821718037 0.580265344 0.388466228 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_26" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.582 0.491 0.316 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_27" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.471 0.399 0.355 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_28" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.567 0.145 0.1 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_28" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.566999351 0.144999834 0.0999998856 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_29" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.469 0.436 0.378 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_29_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.862 0.906 0.914 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_30" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.953 0.919 0.954 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_31" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.851 0.865 0.887 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_29_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.687035374 0.722104465 0.728480663 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_30" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.694332158 0.669560602 0.695060733 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_31" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.660245969 0.671107829 0.688176468 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_32" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.598 0.421 0.567 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_33" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.346 0.284 0.187 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_34" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.05 0.413 0.413 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_35" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.796 0.715 0.591 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_36" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.068 0.647 0.033 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_35" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.709339186 0.637157686 0.526657612 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_36" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.0651967945 0.620328324 0.0316396209 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_36_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.592 0.406 0.611 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_37" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.032 0.036 0.036 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_38" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.352 0.538 0.668 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_39" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.651 0.46 0.357 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_39" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.650430774 0.459597782 0.356687844 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_40" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.268 0.568 0.421 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_41" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.389 0.311 0.269 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_41_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.919 0.902 0.915 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_41_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.620818183 0.60933406 0.618116036 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_42" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.339 0.606 0.354 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_43" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.815 0.785 0.243 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_43_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.887 0.91 0.864 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_43" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.658515623 0.634275784 0.196342695 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_43_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.652801873 0.669729092 0.635874654 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_44" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.049 0.046 0.048 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_45" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.979 0.98 0.978 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_45_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.948 0.964 0.952 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_46" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.724 0.549 0.485 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_45" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.859138733 0.8600163 0.858261165 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_45_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.67552589 0.686927171 0.678376211 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_46" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.723746038 0.548807424 0.484829873 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_47" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.347 0.296 0.256 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_48" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.06 0.058 0.054 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_48_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.635 0.639 0.644 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_48_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.628070753 0.632027104 0.636972543 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_49" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.543 0.624 0.512 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_50" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.522 0.61 0.739 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_50" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.521750865 0.609708865 0.738647297 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_51" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.205 0.274 0.343 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_52" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.44 0.206 0.251 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_53" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.092 0.096 0.098 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_53_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.931 0.935 0.931 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_53_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.757600609 0.760855606 0.757600609 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_54" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.538 0.459 0.407 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_55" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.563 0.588 0.47 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_55_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.377 0.324 0.294 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_56" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.599 0.527 0.427 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_57" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.823 0.203 0.253 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_57_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.878 0.872 0.901 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_58" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.163 0.711 0.632 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_58_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.924 0.944 0.953 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_57" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.693001787 0.170934827 0.213037001 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_57_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.858479147 0.852612547 0.880967781 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_58" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.147464508 0.643234757 0.571764228 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_58_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.817109706 0.834796063 0.842754924 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_59" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.1 0.577 0.166 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_59_0" file="mesh_furniture_59_0.obj" inertia="shell" />
   <material name="mat_furniture_59_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.432 0.382 0.28 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_60" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.327 0.248 0.171 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_60_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.991 0.992 0.954 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_61" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.939 0.969 0.994 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_60_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.702500037 0.703208917 0.676271478 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_61" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.701965319 0.724392326 0.743081498 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_62" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.548 0.467 0.334 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_63" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.241 0.495 0.266 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_63_0" file="mesh_furniture_63_0.obj" inertia="shell" />
-  <material name="mat_furniture_63_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.58 0.335 0.217 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_63_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.579930782 0.334960021 0.216974103 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_contact_shadows" file="mesh_contact_shadows.obj" inertia="shell" />
  </asset>
  <worldbody>

@@ -44,128 +44,128 @@
   <material name="mat_ceiling_0" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_1" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.870439485 0.870439485 0.870439485 1" emission="0.242970392" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_1" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.242970392" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_2" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.971295392 0.971295392 0.971295392 1" emission="0.256862495" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_2" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.85 0.78 0.65 1" emission="0.256862495" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_3" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.861959879 0.861959879 0.861959879 1" emission="0.24235312" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_3" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.24235312" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_2" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.682680257 0.682680257 0.682680257 1" emission="0.256862495" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_2" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.719328833 0.660089988 0.55007499 1" emission="0.256862495" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_3" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.507623586 0.507623586 0.507623586 1" emission="0.24235312" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_3" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.731805321 0.731805321 0.724102107 1" emission="0.24235312" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_4" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.610227199 0.610227199 0.610227199 1" emission="0.197304558" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_4" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.197304558" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_5" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.912784502 0.912784502 0.912784502 1" emission="0.215044906" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_5" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.215044906" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_4" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.755834203 0.755834203 0.747878054 1" emission="0.197304558" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_5" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.535432837 0.535432837 0.535432837 1" emission="0.215044906" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_5" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.746232917 0.746232917 0.738377834 1" emission="0.215044906" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_6" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.631312154 0.631312154 0.631312154 1" emission="0.239201634" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_6" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.239201634" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_7" texture="tex_fabric" texuniform="true" texrepeat="4 4" rgba="0.981530278 0.981530278 0.981530278 1" emission="0.223248675" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_7" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.223248675" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_8" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="1 1 1 1" emission="0.197326787" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_8" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.7 0.7 0.68 1" emission="0.197326787" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.85 0.78 0.65 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_mesh" texture="tex_floor" texuniform="false" texrepeat="0.5 0.5" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_7" texture="tex_fabric" texuniform="true" texrepeat="4 4" rgba="0.553174285 0.553174285 0.553174285 1" emission="0.223248675" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_7" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.741853268 0.741853268 0.734044287 1" emission="0.223248675" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_8" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.892562164 0.892562164 0.892562164 1" emission="0.197326787" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_8" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.690352677 0.690352677 0.670628315 1" emission="0.197326787" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.512441038 0.470240011 0.391866676 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_mesh" texture="tex_floor" texuniform="false" texrepeat="0.5 0.5" specular="0" shininess="0" reflectance="0" rgba="0.999929105 0.999929105 0.999929105 1" />
   <mesh name="mesh_floor" file="mesh_floor.obj" inertia="shell" />
-  <material name="mat_floor_0_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.925507217 0.925507217 0.925507217 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_0_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.543383193 0.543383193 0.543383193 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_0" file="mesh_floor_0.obj" inertia="shell" />
-  <material name="mat_floor_1_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.870439485 0.870439485 0.870439485 1" emission="0.242970392" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_1_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.572273722 0.572273722 0.572273722 1" emission="0.242970392" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_1" file="mesh_floor_1.obj" inertia="shell" />
-  <material name="mat_floor_6_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.631312154 0.631312154 0.631312154 1" emission="0.239201634" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_6_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.631294486 0.631294486 0.631294486 1" emission="0.239201634" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_6" file="mesh_floor_6.obj" inertia="shell" />
-  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" rgba="0.999999732 0.999999732 0.999999732 1" />
   <mesh name="mesh_ceiling" file="mesh_ceiling.obj" inertia="shell" />
-  <material name="mat_ceiling_0_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_0_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.752657428 0.752657428 0.744734719 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_0" file="mesh_ceiling_0.obj" inertia="shell" />
-  <material name="mat_ceiling_1_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.242970392" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_1_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.731484228 0.731484228 0.723784394 1" emission="0.242970392" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_1" file="mesh_ceiling_1.obj" inertia="shell" />
-  <material name="mat_ceiling_6_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.239201634" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_6_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.733448153 0.733448153 0.725727646 1" emission="0.239201634" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_6" file="mesh_ceiling_6.obj" inertia="shell" />
-  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.85 0.78 0.65 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.515948382 0.473458515 0.394548763 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_outer_shell" file="mesh_outer_shell.obj" inertia="shell" />
-  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.767168266 0.703989702 0.586658085 1" emission="0.256862495" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.626316231 0.626316231 0.608421482 1" emission="0.239201634" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.619648962 0.619648962 0.601944706 1" emission="0.239201634" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.870292818 0.798621645 0.665518037 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_2_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.885500741 0.812577151 0.677147626 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_2_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.805268587 0.73895235 0.615793625 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.622976632 0.622976632 0.6051773 1" emission="0.215044906" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.856603057 0.786059276 0.655049396 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_5_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.702228334 0.702228334 0.682164668 1" emission="0.197304558" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_6_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.723293605 0.723293605 0.702628073 1" emission="0.197326787" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_6_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.721542479 0.721542479 0.70092698 1" emission="0.197326787" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_7_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.772083577 0.708500224 0.590416853 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_7_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.759796323 0.697224861 0.581020717 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_8_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.85361026 0.783312945 0.652760787 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_8_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.663220738 0.663220738 0.644271574 1" emission="0.197326787" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_9_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.856885527 0.786318484 0.655265403 1" emission="0.256862495" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_10_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.684504033 0.788216766 0.601533848 1" emission="0.223248675" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_10_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.606787448 0.69872494 0.533237454 1" emission="0.223248675" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_11_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.819378929 0.751900664 0.626583887 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_11_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.832678451 0.764104932 0.63675411 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_12_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.637688596 0.637688596 0.619468922 1" emission="0.239201634" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_0" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.548 0.142 0.604 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.469758716 0.431072704 0.359227253 1" emission="0.256862495" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.540275289 0.540275289 0.524838853 1" emission="0.239201634" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.566786923 0.566786923 0.550593011 1" emission="0.239201634" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.524647893 0.481441596 0.40120133 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_2_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.509289701 0.467348196 0.38945683 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_2_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.514053854 0.471720007 0.393100006 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.484321177 0.484321177 0.470483429 1" emission="0.215044906" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.541927476 0.497298155 0.414415129 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_5_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.592955665 0.592955665 0.576014075 1" emission="0.197304558" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_6_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.673706828 0.673706828 0.654458061 1" emission="0.197326787" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_6_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.653580073 0.653580073 0.634906357 1" emission="0.197326787" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_7_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.497147364 0.456205817 0.380171514 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_7_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.534686947 0.490653904 0.408878253 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_8_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.60365525 0.553942465 0.461618721 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_8_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.622959199 0.622959199 0.605160365 1" emission="0.197326787" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_9_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.447519398 0.410664859 0.342220716 1" emission="0.256862495" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_10_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.517836718 0.596296827 0.455068632 1" emission="0.223248675" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_10_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.457988368 0.527380545 0.402474626 1" emission="0.223248675" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_11_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.539069956 0.494675959 0.412229966 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_11_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.578748193 0.531086577 0.442572148 1" emission="0.203138375" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_12_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.424554982 0.424554982 0.41242484 1" emission="0.239201634" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_0" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.546075517 0.14150132 0.601878855 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_0_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.071 0.082 0.077 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.975 0.951 0.958 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_2" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.685 0.506 0.614 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.940152734 0.917010513 0.923760328 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_2" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.664861654 0.491124083 0.595948986 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_2_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.402 0.335 0.305 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_3" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.887 0.838 0.834 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_3" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.642804925 0.607294844 0.604396062 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_3_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.496 0.355 0.265 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_4" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.958 0.907 0.948 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_4_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.753 0.754 0.756 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_4" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.555749604 0.526163769 0.54994846 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_4_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.554375517 0.555111739 0.556584184 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_5" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.162 0.305 0.085 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_5_0" file="mesh_furniture_5_0.obj" inertia="shell" />
   <material name="mat_furniture_5_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.527 0.289 0.16 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_6" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.729 0.453 0.333 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_6_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.652 0.663 0.678 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_6" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.628960892 0.390835781 0.287303124 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_6_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.615544789 0.625929747 0.640091053 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_7" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.502 0.433 0.376 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_8" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.535 0.421 0.331 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_8_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.684 0.676 0.546 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_9" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.717 0.49 0.481 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_9" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.698047048 0.477047494 0.468285398 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_9_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.306 0.379 0.222 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_10" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.636 0.604 0.546 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_11" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.974 0.979 0.97 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_12" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.747 0.691 0.666 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_12_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.913 0.869 0.872 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_13" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.94 0.898 0.916 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_10" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.629871208 0.598179575 0.54073849 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_11" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.664075523 0.667484534 0.661348313 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_12" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.719721353 0.665766338 0.641679278 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_12_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.587286693 0.55898372 0.560913468 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_13" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.64768057 0.618741651 0.631144045 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_14" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.6 0.441 0.275 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_15" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.918 0.936 0.941 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_15" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.582613131 0.594036918 0.597210192 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_15_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.564 0.437 0.319 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_16" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.707 0.445 0.345 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_16" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.694277527 0.43699222 0.338791721 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_17" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.532 0.652 0.562 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_17_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.629 0.63 0.631 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_17_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.608294185 0.609261267 0.610228348 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_18" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.341 0.255 0.37 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_18_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.106 0.378 0.111 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_19" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.51 0.39 0.335 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_20" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.386 0.096 0.344 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_20_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.6 0.541 0.404 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_21" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.88 0.197 0.246 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_21" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.632813171 0.141663858 0.176900045 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_22" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.531 0.458 0.405 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_22_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.977 0.976 0.98 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_22_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.579183702 0.578590883 0.580962157 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_23" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.082 0.092 0.093 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_24" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.994 0.981 0.938 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_25" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.981 0.962 0.962 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_24" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.768177747 0.758131157 0.724900128 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_25" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.739528533 0.725205351 0.725205351 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_25_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.534 0.4 0.308 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_26" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.706 0.471 0.39 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_27" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.374 0.245 0.18 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_27_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.915 0.954 0.917 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_27_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.72023767 0.750936325 0.72181196 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_28" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.348 0.221 0.17 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_28_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.585 0.601 0.676 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_28_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.583957142 0.59992862 0.67479492 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_29" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.313 0.498 0.466 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_29_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.003 0.394 0.432 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_30" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.716 0.593 0.532 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_30_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.943 0.951 0.95 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_31" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.979 0.981 0.98 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_31_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.783 0.724 0.655 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_32" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.978 0.979 0.978 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_30" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.707927129 0.586313949 0.526001721 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_30_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.569479027 0.574310238 0.573706337 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_31" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.644313102 0.645629369 0.644971236 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_31_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.774085361 0.71575709 0.647542671 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_32" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.843440863 0.844303277 0.843440863 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_33" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.335 0.455 0.408 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_34" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.53 0.455 0.026 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_34_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.952 0.962 0.954 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_35" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.189 0.837 0.84 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_36" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.523 0.447 0.392 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_37" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.988 0.983 0.986 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_34" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.529033782 0.454170511 0.0259526006 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_34_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.832763692 0.84151121 0.834513196 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_35" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.147772811 0.654422447 0.656768048 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_36" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.522648907 0.446699927 0.391736848 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_37" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.618249488 0.615120695 0.616997971 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_37_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.266 0.458 0.216 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_38" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.923 0.95 0.922 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_38" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.780872907 0.803715343 0.780026891 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_39" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.467 0.383 0.341 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_40" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.772 0.19 0.191 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_41" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.935 0.915 0.908 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_40" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.647522764 0.159364411 0.160203171 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_41" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.789792782 0.772898818 0.766985931 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_42" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.073 0.075 0.064 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_43" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.305 0.282 0.272 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_44" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.875 0.918 0.926 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_44" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.871499709 0.914327695 0.922295692 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_45" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.247 0.398 0.177 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_45_0" file="mesh_furniture_45_0.obj" inertia="shell" />
   <material name="mat_furniture_45_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.028 0.028 0.028 1" specular="0" shininess="0" reflectance="0" />

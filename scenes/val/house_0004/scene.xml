@@ -44,128 +44,128 @@
   <material name="mat_ceiling_0" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.192524161" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_1" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.925804403 0.925804403 0.925804403 1" emission="0.231151547" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_1" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.231151547" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_2" texture="tex_fabric" texuniform="true" texrepeat="4 4" rgba="0.717333243 0.717333243 0.717333243 1" emission="0.188580794" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_2" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.188580794" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_2" texture="tex_fabric" texuniform="true" texrepeat="4 4" rgba="0.606513461 0.606513461 0.606513461 1" emission="0.188580794" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_2" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.760619526 0.760619526 0.752613004 1" emission="0.188580794" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_3" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.834877887 0.834877887 0.834877887 1" emission="0.231404546" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_3" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.231404546" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_4" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.587116327 0.587116327 0.587116327 1" emission="0.268253292" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_4" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.268253292" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_4" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.718525809 0.718525809 0.710962379 1" emission="0.268253292" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_5" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.615346144 0.615346144 0.615346144 1" emission="0.202202791" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_5" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.202202791" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_6" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.695380172 0.695380172 0.695380172 1" emission="0.260199584" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_6" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.260199584" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_7" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.807946466 0.807946466 0.807946466 1" emission="0.18761633" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_7" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.6 0.7 0.82 1" emission="0.18761633" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_8" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="1 1 1 1" emission="0.247547739" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_8" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.66 0.76 0.58 1" emission="0.247547739" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_9" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.717041675 0.717041675 0.717041675 1" emission="0.249594005" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_9" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.249594005" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_6" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.722612589 0.722612589 0.71500614 1" emission="0.260199584" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_7" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.670038108 0.670038108 0.670038108 1" emission="0.18761633" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_7" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.5460438 0.6370511 0.74625986 1" emission="0.18761633" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_8" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.768359191 0.768359191 0.768359191 1" emission="0.247547739" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_8" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.614060162 0.707099581 0.539628627 1" emission="0.247547739" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_9" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.716662168 0.716662168 0.716662168 1" emission="0.249594005" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_9" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.728052867 0.728052867 0.720389153 1" emission="0.249594005" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_10" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.980961041 0.980961041 0.980961041 1" emission="0.225945805" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_10" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.225945805" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.7 0.7 0.68 1" emission="0.260199584" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.532250365 0.532250365 0.517043211 1" emission="0.260199584" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_mesh" texture="tex_floor" texuniform="false" texrepeat="0.5 0.5" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor" file="mesh_floor.obj" inertia="shell" />
-  <material name="mat_floor_0_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="1 1 1 1" emission="0.192524161" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_0_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.771508116 0.771508116 0.771508116 1" emission="0.192524161" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_0" file="mesh_floor_0.obj" inertia="shell" />
-  <material name="mat_floor_1_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.925804403 0.925804403 0.925804403 1" emission="0.231151547" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_1_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.620565085 0.620565085 0.620565085 1" emission="0.231151547" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_1" file="mesh_floor_1.obj" inertia="shell" />
-  <material name="mat_floor_3_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.834877887 0.834877887 0.834877887 1" emission="0.231404546" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_3_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.59578381 0.59578381 0.59578381 1" emission="0.231404546" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_3" file="mesh_floor_3.obj" inertia="shell" />
-  <material name="mat_floor_5_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.615346144 0.615346144 0.615346144 1" emission="0.202202791" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_5_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.615270838 0.615270838 0.615270838 1" emission="0.202202791" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_5" file="mesh_floor_5.obj" inertia="shell" />
-  <material name="mat_floor_10_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.980961041 0.980961041 0.980961041 1" emission="0.225945805" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_10_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.776063255 0.776063255 0.776063255 1" emission="0.225945805" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_10" file="mesh_floor_10.obj" inertia="shell" />
-  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" rgba="0.999999732 0.999999732 0.999999732 1" />
   <mesh name="mesh_ceiling" file="mesh_ceiling.obj" inertia="shell" />
-  <material name="mat_ceiling_0_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.192524161" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_0_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.758451311 0.758451311 0.750467613 1" emission="0.192524161" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_0" file="mesh_ceiling_0.obj" inertia="shell" />
-  <material name="mat_ceiling_1_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.231151547" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_1_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.737670971 0.737670971 0.729906014 1" emission="0.231151547" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_1" file="mesh_ceiling_1.obj" inertia="shell" />
-  <material name="mat_ceiling_3_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.231404546" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_3_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.73753768 0.73753768 0.729774126 1" emission="0.231404546" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_3" file="mesh_ceiling_3.obj" inertia="shell" />
-  <material name="mat_ceiling_5_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.202202791" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_5_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.753165624 0.753165624 0.745237565 1" emission="0.202202791" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_5" file="mesh_ceiling_5.obj" inertia="shell" />
-  <material name="mat_ceiling_10_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.225945805" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_10_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.740421846 0.740421846 0.732627931 1" emission="0.225945805" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_10" file="mesh_ceiling_10.obj" inertia="shell" />
-  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.7 0.7 0.68 1" emission="0.260199584" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.532921696 0.532921696 0.517695362 1" emission="0.260199584" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_outer_shell" file="mesh_outer_shell.obj" inertia="shell" />
-  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.722763579 0.722763579 0.702113191 1" emission="0.231404546" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.63659193 0.63659193 0.618403589 1" emission="0.202202791" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.718118531 0.718118531 0.697600859 1" emission="0.202202791" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.655194822 0.754466765 0.575777268 1" emission="0.247547739" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_3" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.904148532 0.894529931 0.865674127 1" emission="0.225945805" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.627708609 0.627708609 0.609774077 1" emission="0.249594005" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.85228363 0.843216783 0.816016241 1" emission="0.188580794" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.583410656 0.680645766 0.797327897 1" emission="0.18761633" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_4_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.550143219 0.641833756 0.7518624 1" emission="0.18761633" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_5_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.666593325 0.666593325 0.647547802 1" emission="0.268253292" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_5_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.627870813 0.627870813 0.609931647 1" emission="0.268253292" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_6_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.61970764 0.61970764 0.602001708 1" emission="0.202202791" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_7_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.619651118 0.619651118 0.601946801 1" emission="0.202202791" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_7_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.597158401 0.696684801 0.816116482 1" emission="0.18761633" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_8_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.886177323 0.876749904 0.848467649 1" emission="0.192524161" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_8_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.949250656 0.939152245 0.908857011 1" emission="0.192524161" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_9_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.870529349 0.861268399 0.833485547 1" emission="0.192524161" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_10_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.617205735 0.617205735 0.599571286 1" emission="0.231404546" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_11_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.639760306 0.736693686 0.562213602 1" emission="0.247547739" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_11_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.692232313 0.797115997 0.608325366 1" emission="0.247547739" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_12_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.866974141 0.857751012 0.830081624 1" emission="0.188580794" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_13_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.868892569 0.859649032 0.831918418 1" emission="0.225945805" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_14_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.878546882 0.869200638 0.841161908 1" emission="0.231151547" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_14_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.695433847 0.695433847 0.675564309 1" emission="0.249594005" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_14_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.698019825 0.698019825 0.678076401 1" emission="0.249594005" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_0" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.627 0.686 0.796 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.607169615 0.607169615 0.589821912 1" emission="0.231404546" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.561420738 0.561420738 0.545380145 1" emission="0.202202791" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.549061509 0.549061509 0.533374037 1" emission="0.202202791" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.463225197 0.533410833 0.407076688 1" emission="0.247547739" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_3" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.566052822 0.560030984 0.541965468 1" emission="0.225945805" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.593808969 0.593808969 0.576842998 1" emission="0.249594005" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.543802086 0.538016957 0.520661571 1" emission="0.188580794" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.487446341 0.568687398 0.666176666 1" emission="0.18761633" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_4_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.485208231 0.566076269 0.663117916 1" emission="0.18761633" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_5_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.634018598 0.634018598 0.615903782 1" emission="0.268253292" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_5_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.618684491 0.618684491 0.601007792 1" emission="0.268253292" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_6_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.494614844 0.494614844 0.480482991 1" emission="0.202202791" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_7_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.550920515 0.550920515 0.535179929 1" emission="0.202202791" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_7_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.503157677 0.58701729 0.687648826 1" emission="0.18761633" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_8_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.571106844 0.565031239 0.546804425 1" emission="0.192524161" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_8_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.544998683 0.539200824 0.521807249 1" emission="0.192524161" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_9_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.626498775 0.619833894 0.599839252 1" emission="0.192524161" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_10_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.550177342 0.550177342 0.53445799 1" emission="0.231404546" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_11_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.488866427 0.562937098 0.42960989 1" emission="0.247547739" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_11_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.484672593 0.558107835 0.4259244 1" emission="0.247547739" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_12_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.652841531 0.645896408 0.62506104 1" emission="0.188580794" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_13_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.630965766 0.624253365 0.60411616 1" emission="0.225945805" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_14_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.64696699 0.640084362 0.619436479 1" emission="0.231151547" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_14_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.610465305 0.610465305 0.593023439 1" emission="0.249594005" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_14_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.659237354 0.659237354 0.640402001 1" emission="0.249594005" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_0" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.562760588 0.615715731 0.714445658 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_0_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.335 0.262 0.185 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.408 0.681 0.536 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_2" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.321 0.261 0.189 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_3" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.656 0.534 0.332 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_3" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.630037331 0.512865754 0.318860356 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_3_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.53 0.458 0.761 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.64 0.54 0.387 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_5" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.042 0.497 0.53 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_5_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.895 0.905 0.921 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_6" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.963 0.985 0.988 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_5_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.706100679 0.713990072 0.7266131 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_6" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.672644057 0.688010795 0.69010626 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_7" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.224 0.324 0.035 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_7_0" file="mesh_furniture_7_0.obj" inertia="shell" />
-  <material name="mat_furniture_7_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.623 0.282 0.196 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_8" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.121 0.618 0.628 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_8_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.64 0.646 0.656 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_7_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.6201131 0.280693249 0.195091762 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_8" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.120805944 0.61700887 0.626992832 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_8_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.635187972 0.641142859 0.651067671 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_9" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.327 0.308 0.261 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_10" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.553 0.404 0.326 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_10" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.552999884 0.403999915 0.325999932 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_10_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.526 0.477 0.456 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_11" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.385 0.323 0.29 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_12" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.962 0.961 0.906 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_12" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.739760776 0.738991794 0.696697778 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_13" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.508 0.32 0.258 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_14" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.893 0.217 0.113 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_14_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.965 0.976 0.978 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_14" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.696174392 0.169171157 0.088093736 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_14_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.695391911 0.703318658 0.704759885 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_15" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.545 0.523 0.481 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_15_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.446 0.337 0.353 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_16" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.888 0.85 0.882 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_16_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.881 0.864 0.861 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_17" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.854 0.881 0.844 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_18" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.25 0.159 0.898 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_16" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.791024257 0.75717412 0.785679499 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_16_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.789589932 0.774353804 0.771665075 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_17" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.761860078 0.785946989 0.752939 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_18" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.222560259 0.141548325 0.79943645 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_18_0" file="mesh_furniture_18_0.obj" inertia="shell" />
   <material name="mat_furniture_19" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.239 0.465 0.109 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_19_0" file="mesh_furniture_19_0.obj" inertia="shell" />
-  <material name="mat_furniture_19_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.911 0.877 0.889 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_20" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.974 0.944 0.954 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_19_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.806237015 0.77614694 0.786766967 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_20" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.88043489 0.853316773 0.862356145 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_21" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.113 0.335 0.16 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_21_0" file="mesh_furniture_21_0.obj" inertia="shell" />
   <material name="mat_furniture_21_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.563 0.257 0.181 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_22" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.752 0.618 0.493 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_22_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.893 0.877 0.853 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_23" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.919 0.965 0.917 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_22_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.722540853 0.709594992 0.690176201 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_23" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.65930692 0.692308137 0.657872085 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_24" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.382 0.308 0.234 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_25" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.091 0.715 0.773 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_25_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.985 0.981 0.974 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_26" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.693 0.473 0.829 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_25" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.089564361 0.703719979 0.760804957 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_25_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.816595202 0.81327908 0.807475865 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_26" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.601234818 0.410366622 0.719226066 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_26_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.578 0.492 0.405 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_27" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.272 0.556 0.504 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_28" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.641 0.563 0.496 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_29" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.885 0.9 0.858 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_30" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.487 0.549 0.072 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_29" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.775727935 0.788875867 0.752061659 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_30" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.486999981 0.548999978 0.0719999972 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_31" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.597 0.544 0.497 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_32" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.092 0.084 0.087 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_33" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.076 0.636 0.016 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_33" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.0751131279 0.628578281 0.0158132901 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_33_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.557 0.46 0.422 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_34" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.667 0.599 0.512 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_35" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.621 0.678 0.442 1" specular="0" shininess="0" reflectance="0" />
@@ -181,37 +181,37 @@
   <material name="mat_furniture_42" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.733 0.657 0.49 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_43" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.054 0.055 0.051 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_44" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.704 0.828 0.54 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_45" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.852 0.847 0.893 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_46" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.779 0.649 0.591 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_45" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.85140265 0.846406156 0.892373904 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_46" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.77678274 0.647152758 0.589317842 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_47" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.384 0.456 0.325 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_47_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.892 0.912 0.927 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_48" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.827 0.739 0.741 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_47_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.649727704 0.66429559 0.675221504 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_48" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.797375507 0.712527811 0.714456168 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_48_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.401 0.379 0.52 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_49" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.922 0.94 0.953 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_49" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.807651469 0.823419068 0.834806779 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_50" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.452 0.392 0.332 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_50_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.316 0.308 0.245 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_51" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.278 0.524 0.143 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_51_0" file="mesh_furniture_51_0.obj" inertia="shell" />
-  <material name="mat_furniture_51_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.944 0.957 0.951 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_51_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.679605408 0.688964381 0.684644855 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_52" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.441 0.418 0.378 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_52_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.804 0.653 0.639 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_53" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.981 0.959 0.959 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_53" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.951296316 0.929962454 0.929962454 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_54" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.306 0.286 0.236 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_55" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.589 0.626 0.509 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_56" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.957 0.943 0.98 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_56" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.807463093 0.795650676 0.826869207 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_56_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.654 0.54 0.808 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_57" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.521 0.578 0.81 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_57" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.498604687 0.553154528 0.775181951 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_58" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.363 0.275 0.229 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_59" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.92 0.908 0.89 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_59_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.836 0.635 0.681 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_59" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.743739628 0.734038677 0.719487249 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_59_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.83535677 0.634511422 0.680476029 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_60" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.757 0.601 0.403 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_61" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.84 0.804 0.722 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_62" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.975 0.984 0.956 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_61" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.838012834 0.802097998 0.720291983 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_62" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.738029769 0.744842351 0.72364765 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_62_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.535 0.785 0.444 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_63" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.394 0.272 0.4 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_64" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.917 0.928 0.931 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_65" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.901 0.924 0.938 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_65_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.728 0.74 0.757 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_64" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.905270079 0.916129371 0.919090997 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_65" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.656546608 0.6733064 0.683508012 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_65_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.650746557 0.661473149 0.676669154 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_contact_shadows" file="mesh_contact_shadows.obj" inertia="shell" />
  </asset>
  <worldbody>

@@ -46,149 +46,149 @@
   <material name="mat_ceiling_1" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.237076793" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_2" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.773030992 0.773030992 0.773030992 1" emission="0.218477165" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_2" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.218477165" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_3" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.969639323 0.969639323 0.969639323 1" emission="0.204449776" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_3" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.204449776" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_3" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.653785885 0.653785885 0.653785885 1" emission="0.204449776" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_3" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.751945916 0.751945916 0.744030695 1" emission="0.204449776" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_4" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.83789134 0.83789134 0.83789134 1" emission="0.228786521" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_4" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.228786521" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_5" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.999337526 0.999337526 0.999337526 1" emission="0.256524517" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_5" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.256524517" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_6" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="1 1 1 1" emission="0.218862912" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_6" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.218862912" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.6 0.7 0.82 1" emission="0.193887492" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.407498622 0.475415059 0.556914783 1" emission="0.193887492" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_mesh" texture="tex_floor" texuniform="false" texrepeat="0.5 0.5" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor" file="mesh_floor.obj" inertia="shell" />
-  <material name="mat_floor_0_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.71060079 0.71060079 0.71060079 1" emission="0.193887492" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_0_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.703618512 0.703618512 0.703618512 1" emission="0.193887492" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_0" file="mesh_floor_0.obj" inertia="shell" />
-  <material name="mat_floor_1_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.853161329 0.853161329 0.853161329 1" emission="0.237076793" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_1_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.565939072 0.565939072 0.565939072 1" emission="0.237076793" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_1" file="mesh_floor_1.obj" inertia="shell" />
-  <material name="mat_floor_2_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.773030992 0.773030992 0.773030992 1" emission="0.218477165" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_2_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.674746546 0.674746546 0.674746546 1" emission="0.218477165" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_2" file="mesh_floor_2.obj" inertia="shell" />
-  <material name="mat_floor_4_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.83789134 0.83789134 0.83789134 1" emission="0.228786521" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_4_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.594529634 0.594529634 0.594529634 1" emission="0.228786521" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_4" file="mesh_floor_4.obj" inertia="shell" />
-  <material name="mat_floor_5_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.999337526 0.999337526 0.999337526 1" emission="0.256524517" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_5_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.682713222 0.682713222 0.682713222 1" emission="0.256524517" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_5" file="mesh_floor_5.obj" inertia="shell" />
-  <material name="mat_floor_6_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="1 1 1 1" emission="0.218862912" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_6_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.699682203 0.699682203 0.699682203 1" emission="0.218862912" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_6" file="mesh_floor_6.obj" inertia="shell" />
-  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" rgba="0.999999732 0.999999732 0.999999732 1" />
   <mesh name="mesh_ceiling" file="mesh_ceiling.obj" inertia="shell" />
-  <material name="mat_ceiling_0_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.193887492" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_0_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.757703661 0.757703661 0.749727833 1" emission="0.193887492" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_0" file="mesh_ceiling_0.obj" inertia="shell" />
-  <material name="mat_ceiling_1_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.237076793" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_1_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.734559095 0.734559095 0.726826894 1" emission="0.237076793" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_1" file="mesh_ceiling_1.obj" inertia="shell" />
-  <material name="mat_ceiling_2_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.218477165" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_2_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.744395881 0.744395881 0.736560135 1" emission="0.218477165" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_2" file="mesh_ceiling_2.obj" inertia="shell" />
-  <material name="mat_ceiling_4_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.228786521" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_4_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.738918773 0.738918773 0.731140681 1" emission="0.228786521" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_4" file="mesh_ceiling_4.obj" inertia="shell" />
-  <material name="mat_ceiling_5_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.256524517" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_5_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.724490233 0.724490233 0.71686402 1" emission="0.256524517" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_5" file="mesh_ceiling_5.obj" inertia="shell" />
-  <material name="mat_ceiling_6_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.218862912" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_6_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.74418984 0.74418984 0.736356263 1" emission="0.218862912" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_6" file="mesh_ceiling_6.obj" inertia="shell" />
-  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.6 0.7 0.82 1" emission="0.193887492" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.420492233 0.490574272 0.574672719 1" emission="0.193887492" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_outer_shell" file="mesh_outer_shell.obj" inertia="shell" />
-  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.721521123 0.721521123 0.700906233 1" emission="0.218477165" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.783202461 0.718703435 0.598919529 1" emission="0.204449776" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.804088224 0.737869194 0.614890995 1" emission="0.204449776" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.871272583 0.799520723 0.666267269 1" emission="0.237076793" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_2_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.825319255 0.757351787 0.631126489 1" emission="0.237076793" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.843775287 0.774287911 0.645239925 1" emission="0.237076793" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.641833278 0.641833278 0.623495185 1" emission="0.228786521" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_4_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.667748112 0.667748112 0.648669595 1" emission="0.228786521" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_5_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.885293246 0.812386743 0.676988953 1" emission="0.237076793" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_6_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.668731496 0.668731496 0.649624882 1" emission="0.218477165" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_7_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.645587452 0.645587452 0.627142096 1" emission="0.218477165" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_8_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.668272823 0.668272823 0.649179313 1" emission="0.228786521" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_8_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.714724755 0.714724755 0.694304048 1" emission="0.228786521" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_9_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.680717795 0.680717795 0.661268715 1" emission="0.228786521" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_10_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.78235715 0.717927738 0.598273115 1" emission="0.218862912" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_10_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.686989582 0.686989582 0.667361309 1" emission="0.218477165" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_11_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.83986349 0.770698261 0.642248551 1" emission="0.237076793" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_12_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.835047951 0.766279296 0.63856608 1" emission="0.256524517" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_12_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.765234541 0.702215226 0.585179355 1" emission="0.256524517" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_13_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.56332728 0.65721516 0.769880616 1" emission="0.193887492" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_0" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.552 0.305 0.65 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_0_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.993 0.961 0.945 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.509108323 0.509108323 0.49456237 1" emission="0.218477165" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.623887033 0.572508101 0.477090084 1" emission="0.204449776" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.649229025 0.595763105 0.496469254 1" emission="0.204449776" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.529659989 0.486040931 0.405034109 1" emission="0.237076793" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_2_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.561674374 0.515418838 0.429515698 1" emission="0.237076793" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.527234095 0.483814817 0.403179014 1" emission="0.237076793" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.59200332 0.59200332 0.57508894 1" emission="0.228786521" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_4_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.55032931 0.55032931 0.534605616 1" emission="0.228786521" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_5_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.58559394 0.537368556 0.447807131 1" emission="0.237076793" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_6_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.532775782 0.532775782 0.517553617 1" emission="0.218477165" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_7_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.497670038 0.497670038 0.483450894 1" emission="0.218477165" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_8_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.587113679 0.587113679 0.570339002 1" emission="0.228786521" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_8_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.62417075 0.62417075 0.6063373 1" emission="0.228786521" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_9_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.551081239 0.551081239 0.53533606 1" emission="0.228786521" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_10_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.535441734 0.491346533 0.409455444 1" emission="0.218862912" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_10_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.483950739 0.483950739 0.470123575 1" emission="0.218477165" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_11_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.555924655 0.510142624 0.425118854 1" emission="0.237076793" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_12_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.51152962 0.469403651 0.391169709 1" emission="0.256524517" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_12_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.525676614 0.482385599 0.401987999 1" emission="0.256524517" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_13_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.449255134 0.52413099 0.613982017 1" emission="0.193887492" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_0" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.547727266 0.302639159 0.6449687 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_0_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.884609533 0.856102479 0.841848952 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.521 0.548 0.477 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_2" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.676 0.573 0.45 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_2" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.671281257 0.569000237 0.446858825 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_3" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.11 0.113 0.111 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_3_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.926 0.879 0.923 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_3_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.83855477 0.795993135 0.83583807 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.311 0.225 0.172 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_5" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.297 0.611 0.358 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_5" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.296956596 0.610910708 0.357947682 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_5_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.285 0.318 0.26 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_6" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.891 0.181 0.799 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_6" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.671611308 0.136432825 0.602264237 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_7" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.175 0.544 0.242 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_7_0" file="mesh_furniture_7_0.obj" inertia="shell" />
   <material name="mat_furniture_7_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.057 0.058 0.064 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_8" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.793 0.261 0.231 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_8_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.995 0.993 1 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_8" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.709574481 0.233542168 0.206698241 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_8_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.72255815 0.721105772 0.726189095 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_9" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.118 0.112 0.114 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_10" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.561 0.594 0.35 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_10" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.560945213 0.59394199 0.349965819 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_10_0" file="mesh_furniture_10_0.obj" inertia="shell" />
   <material name="mat_furniture_11" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.139 0.122 0.582 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_12" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.58 0.553 0.377 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_12_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.23 0.306 0.24 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_13" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.585 0.602 0.486 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_13_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.949 0.939 0.986 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_14" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.031 0.043 0.797 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_14_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.934 0.884 0.886 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_15" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.05 0.677 0.757 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_13_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.648738869 0.641902843 0.674032165 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_14" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.0253459379 0.0351572686 0.651635886 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_14_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.814930694 0.771304854 0.773049888 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_15" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.0473229448 0.640752672 0.716469384 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_16" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.429 0.364 0.339 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_16_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.93 0.915 0.893 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_17" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.693 0.702 0.716 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_18" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.71 0.634 0.494 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_18_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.882 0.833 0.837 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_16_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.637294322 0.627015381 0.611939602 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_17" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.650651326 0.659101343 0.672245814 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_18" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.699366863 0.624505058 0.486601733 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_18_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.628361133 0.593452181 0.596301892 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_19" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.46 0.442 0.343 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_20" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.45 0.711 0.558 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_20_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.717 0.479 0.366 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_20" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.410555427 0.648677575 0.50908873 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_20_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.715312008 0.477872318 0.365138347 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_21" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.133 0.48 0.123 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_21_0" file="mesh_furniture_21_0.obj" inertia="shell" />
-  <material name="mat_furniture_21_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.904 0.941 0.948 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_21_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.620591279 0.645991585 0.650797049 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_22" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.644 0.609 0.555 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_22_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.345 0.287 0.208 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_23" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.563 0.719 0.666 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_24" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.939 0.917 0.952 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_24_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.903 0.925 0.911 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_25" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.922 0.949 0.947 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_25_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.902 0.874 0.902 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_26" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.92 0.886 0.892 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_23" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.560476422 0.715777171 0.663014737 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_24" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.785065128 0.766671696 0.795933974 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_24_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.637495162 0.653026606 0.64314296 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_25" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.60282349 0.620476672 0.619169029 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_25_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.747159315 0.723965899 0.747159315 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_26" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.833122354 0.80233305 0.807766457 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_27" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.51 0.417 0.336 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_28" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.467 0.54 0.479 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_29" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.779 0.226 0.184 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_30" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.929 0.949 0.938 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_29" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.69561649 0.201809149 0.164304793 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_30" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.61309631 0.62629537 0.619035887 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_30_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.438 0.492 0.566 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_31" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.057 0.05 0.049 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_32" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.541 0.445 0.4 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_33" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.448 0.134 0.444 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_33_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.419 0.341 0.284 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_34" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.559 0.784 0.828 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_34" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.549715595 0.77097858 0.814247787 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_35" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.541 0.42 0.262 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_35_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.087 0.085 0.089 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_36" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.902 0.905 0.902 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_36" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.701379133 0.70371188 0.701379133 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_37" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.674 0.57 0.533 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_38" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.444 0.383 0.366 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_39" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.799 0.214 0.208 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_39" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.73892053 0.197908628 0.192359788 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_39_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.075 0.085 0.076 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_40" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.515 0.445 0.326 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_41" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.37 0.518 0.174 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_41_0" file="mesh_furniture_41_0.obj" inertia="shell" />
-  <material name="mat_furniture_41_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.893 0.906 0.926 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_42" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.826 0.673 0.552 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_43" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.95 0.973 0.94 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_44" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.996 0.975 0.981 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_45" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.786 0.667 0.569 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_46" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.456 0.456 0.553 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_41_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.765682966 0.776829527 0.793978081 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_42" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.803680156 0.654814461 0.537084075 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_43" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.812938588 0.832620259 0.804381339 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_44" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.828882695 0.811406252 0.816399522 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_45" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.751358106 0.637602871 0.543922089 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_46" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.45589123 0.45589123 0.552868092 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_47" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.037 0.036 0.036 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_48" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.38 0.306 0.271 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_48_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.665 0.676 0.692 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_49" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.14 0.134 0.61 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_48_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.596736826 0.60660766 0.620965238 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_49" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.138729337 0.132783794 0.604463538 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_49_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.364 0.249 0.165 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_50" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.784 0.73 0.671 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_50" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.768138497 0.715230998 0.657424657 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_51" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.44 0.336 0.226 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_52" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.661 0.58 0.544 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_53" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.5 0.003 0.555 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_53_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.694 0.7 0.708 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_52" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.658188019 0.577532604 0.541685752 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_53" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.498288593 0.00298973156 0.553100338 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_53_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.596566183 0.601723816 0.60860066 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_54" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.433 0.398 0.378 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_55" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.032 0.035 0.029 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_56" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.899 0.949 0.924 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_56" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.620476344 0.654985596 0.63773097 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_57" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.249 0.317 0.231 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_contact_shadows" file="mesh_contact_shadows.obj" inertia="shell" />
  </asset>

@@ -40,137 +40,137 @@
   <material name="mat_screen" rgba="0.025 0.025 0.03 1" emission="0" specular="0" shininess="0" reflectance="0" />
   <material name="mat_shadow" rgba="0.05 0.04 0.03 0.55" emission="0" specular="0" shininess="0" reflectance="0" />
   <material name="mat_window" rgba="0.93 0.96 1 0.99" emission="1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_0" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="1 1 1 1" emission="0.249753779" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_0" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.249753779" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_1" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.981476196 0.981476196 0.981476196 1" emission="0.209286848" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_1" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.209286848" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_0" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.806605591 0.806605591 0.806605591 1" emission="0.249753779" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_0" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.727970416 0.727970416 0.720307569 1" emission="0.249753779" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_1" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.661317137 0.661317137 0.661317137 1" emission="0.209286848" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_1" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.749329853 0.749329853 0.74144217 1" emission="0.209286848" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_2" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.633400631 0.633400631 0.633400631 1" emission="0.237134286" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_2" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.237134286" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_3" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.933579165 0.933579165 0.933579165 1" emission="0.247229668" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_3" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.247229668" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_3" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.57009257 0.57009257 0.57009257 1" emission="0.247229668" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_3" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.729274744 0.729274744 0.721598168 1" emission="0.247229668" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_4" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.702575034 0.702575034 0.702575034 1" emission="0.205665082" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_4" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.205665082" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_5" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.653695541 0.653695541 0.653695541 1" emission="0.244976575" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_5" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.244976575" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_6" texture="tex_fabric" texuniform="true" texrepeat="4 4" rgba="0.681456456 0.681456456 0.681456456 1" emission="0.23801601" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_6" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.23801601" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.7 0.7 0.68 1" emission="0.237134286" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_5" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.650968773 0.650968773 0.650968773 1" emission="0.244976575" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_5" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.730442198 0.730442198 0.722753332 1" emission="0.244976575" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_6" texture="tex_fabric" texuniform="true" texrepeat="4 4" rgba="0.606316317 0.606316317 0.606316317 1" emission="0.23801601" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_6" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.734067713 0.734067713 0.726340685 1" emission="0.23801601" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.559341715 0.559341715 0.543360523 1" emission="0.237134286" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_mesh" texture="tex_floor" texuniform="false" texrepeat="0.5 0.5" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor" file="mesh_floor.obj" inertia="shell" />
-  <material name="mat_floor_2_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.633400631 0.633400631 0.633400631 1" emission="0.237134286" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_2_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.633398509 0.633398509 0.633398509 1" emission="0.237134286" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_2" file="mesh_floor_2.obj" inertia="shell" />
-  <material name="mat_floor_4_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.702575034 0.702575034 0.702575034 1" emission="0.205665082" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_4_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.699347503 0.699347503 0.699347503 1" emission="0.205665082" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_4" file="mesh_floor_4.obj" inertia="shell" />
-  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" rgba="0.999999732 0.999999732 0.999999732 1" />
   <mesh name="mesh_ceiling" file="mesh_ceiling.obj" inertia="shell" />
-  <material name="mat_ceiling_2_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.237134286" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_2_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.734529001 0.734529001 0.726797117 1" emission="0.237134286" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_2" file="mesh_ceiling_2.obj" inertia="shell" />
-  <material name="mat_ceiling_4_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.205665082" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_4_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.751287399 0.751287399 0.74337911 1" emission="0.205665082" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_4" file="mesh_ceiling_4.obj" inertia="shell" />
-  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.7 0.7 0.68 1" emission="0.237134286" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.553058944 0.553058944 0.53725726 1" emission="0.237134286" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_outer_shell" file="mesh_outer_shell.obj" inertia="shell" />
-  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.919420405 0.909639337 0.880296133 1" emission="0.209286848" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.903551717 0.893939465 0.865102708 1" emission="0.247229668" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.941631763 0.931614404 0.901562326 1" emission="0.247229668" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.951412087 0.941290682 0.910926466 1" emission="0.23801601" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_2_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.849720904 0.84068132 0.813562568 1" emission="0.23801601" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.848085518 0.778243181 0.648535984 1" emission="0.244976575" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.840369346 0.771162459 0.642635382 1" emission="0.249753779" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_4_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.891498184 0.818080686 0.681733905 1" emission="0.249753779" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_5_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.869198477 0.797617426 0.664681188 1" emission="0.205665082" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_6_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.936670758 0.926706176 0.896812428 1" emission="0.247229668" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_7_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.785898405 0.72117736 0.600981134 1" emission="0.244976575" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_7_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.885552674 0.812624807 0.677187339 1" emission="0.205665082" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_7_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.819095921 0.751640963 0.626367469 1" emission="0.205665082" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_8_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.68877706 0.68877706 0.669097715 1" emission="0.237134286" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_8_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.630021715 0.630021715 0.612021095 1" emission="0.237134286" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.654741071 0.64777574 0.626879749 1" emission="0.209286848" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.593998509 0.587679377 0.568721977 1" emission="0.247229668" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.561538889 0.555565071 0.537643617 1" emission="0.247229668" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.590842429 0.584556871 0.565700198 1" emission="0.23801601" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_2_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.628676716 0.621988666 0.601924515 1" emission="0.23801601" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.572141163 0.525023655 0.437519713 1" emission="0.244976575" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.567071582 0.520371569 0.433642974 1" emission="0.249753779" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_4_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.614542882 0.563933468 0.469944556 1" emission="0.249753779" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_5_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.574705161 0.527376501 0.439480417 1" emission="0.205665082" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_6_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.519858876 0.514328463 0.497737222 1" emission="0.247229668" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_7_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.510876934 0.468804716 0.390670597 1" emission="0.244976575" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_7_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.557205458 0.51131795 0.426098292 1" emission="0.205665082" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_7_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.591697403 0.542969382 0.452474484 1" emission="0.205665082" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_8_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.583502997 0.583502997 0.566831483 1" emission="0.237134286" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_8_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.542112636 0.542112636 0.526623704 1" emission="0.237134286" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_0" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.242 0.314 0.4 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_0_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.68 0.491 0.532 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.893 0.879 0.869 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.884145344 0.870284163 0.860383319 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_1_5" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.079 0.086 0.073 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_2" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.334 0.274 0.242 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_3" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.105 0.097 0.099 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_4" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.35 0.331 0.64 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_4" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.346359589 0.327557212 0.633343249 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_4_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.117 0.115 0.116 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_5" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.755 0.679 0.032 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_5" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.722111182 0.649421844 0.0306060368 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_5_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.065 0.065 0.069 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_6" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.36 0.429 0.197 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_7" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.805 0.747 0.611 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_7_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.985 0.95 0.943 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_7" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.728966441 0.676444635 0.553290056 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_7_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.741940457 0.715577091 0.710304417 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_8" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.338 0.489 0.424 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_8_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.083 0.083 0.074 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_9" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.306 0.626 0.552 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_9" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.305071457 0.624100431 0.550324981 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_9_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.652 0.646 0.381 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_10" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.845 0.545 0.432 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_11" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.697 0.765 0.133 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_11_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.653 0.66 0.672 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_10" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.711607429 0.458965738 0.363804035 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_11" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.635328558 0.697311832 0.121231992 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_11_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.643529489 0.650427967 0.662253931 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_12" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.278 0.175 0.35 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_12_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.918 0.907 0.892 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_13" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.702 0.71 0.72 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_12_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.768609045 0.759399132 0.746840161 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_13" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.667470346 0.675076846 0.68458497 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_14" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.44 0.326 0.29 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_15" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.915 0.915 0.914 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_15" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.750889975 0.750889975 0.75006933 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_15_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.024 0.023 0.021 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_16" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.91 0.882 0.867 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_16_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.909 0.879 0.884 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_17" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.983 0.989 0.965 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_16" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.708714094 0.686907507 0.675225406 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_16_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.885941336 0.856702348 0.861575512 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_17" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.865282985 0.870564468 0.849438535 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_18" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.428 0.354 0.392 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_19" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.108 0.944 0.033 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_19_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.768 0.77 0.771 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_19" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.0902187495 0.788578699 0.0275668401 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_19_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.74274427 0.7446785 0.745645615 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_20" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.412 0.243 0.474 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_21" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.884 0.866 0.846 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_21" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.704182539 0.689843981 0.673912249 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_22" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.369 0.233 0.171 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_22_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.936 0.935 0.948 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_23" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.09 0.909 0.177 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_23_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.768 0.77 0.772 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_22_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.736646817 0.735859802 0.746091007 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_23" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.0714798526 0.721946511 0.140577043 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_23_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.700092511 0.701915668 0.703738826 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_24" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.677 0.383 0.774 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_25" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.921 0.934 0.895 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_26" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.936 0.918 0.915 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_25" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.753348977 0.763982567 0.732081796 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_26" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.911450276 0.893922386 0.891001071 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_26_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.026 0.024 0.027 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_27" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.951 0.98 0.937 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_28" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.894 0.864 0.889 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_27" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.688121489 0.709105214 0.677991414 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_28" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.882356647 0.852747363 0.877421766 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_29" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.406 0.369 0.353 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_30" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.49 0.459 0.425 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_30_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.718 0.636 0.493 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_30_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.678421656 0.600941745 0.46582434 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_31" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.76 0.671 0.698 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_32" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.839 0.613 0.818 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_33" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.642 0.738 0.565 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_34" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.149 0.676 0.167 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_34_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.623 0.632 0.645 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_32" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.837691089 0.612043668 0.816723851 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_33" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.641707061 0.737663256 0.564742195 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_34" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.140549492 0.637660781 0.157528625 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_34_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.607676717 0.616455354 0.629135606 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_35" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.515 0.409 0.366 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_36" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.728 0.33 0.405 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_37" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.795 0.7 0.527 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_38" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.729 0.672 0.593 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_36" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.727881034 0.329946073 0.404933817 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_37" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.791554081 0.696965858 0.524715724 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_38" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.728984372 0.671985594 0.592987287 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_39" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.303 0.223 0.143 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_39_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.983 0.98 0.982 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_39_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.681640044 0.679559759 0.680946616 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_40" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.324 0.267 0.184 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_41" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.17 0.12 0.771 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_41_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.911 0.961 0.954 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_41" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.150959647 0.106559751 0.684646398 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_41_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.642002987 0.677239155 0.672306092 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_42" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.345 0.452 0.491 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_43" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.235 0.304 0.81 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_43" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.198378883 0.256626299 0.683774021 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_43_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.418 0.191 0.336 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_44" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.479 0.486 0.549 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_45" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.281 0.495 0.558 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_45_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.617 0.625 0.637 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_46" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.732 0.825 0.82 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_45" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.280986652 0.494976487 0.557973494 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_45_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.603764614 0.611593004 0.62333559 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_46" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.71871012 0.810021651 0.805112429 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_47" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.388 0.419 0.374 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_47_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.517 0.48 0.428 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_48" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.353 0.51 0.267 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_49" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.762 0.495 0.634 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_50" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.747 0.671 0.54 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_51" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.922 0.957 0.916 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_51_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.79 0.743 0.648 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_49" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.761335926 0.494568613 0.633447476 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_50" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.74566184 0.669797985 0.539032655 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_51" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.707784164 0.734652326 0.703178193 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_51_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.789585239 0.742609915 0.647659791 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_52" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.416 0.351 0.408 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_53" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.404 0.688 0.336 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_53" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.372812923 0.634889334 0.310062233 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_53_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.54 0.432 0.428 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_54" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.817 0.616 0.408 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_55" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.531 0.6 0.061 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_54" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.816816306 0.615861499 0.407908265 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_55" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.530166893 0.599058636 0.0609042946 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_56" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.324 0.437 0.359 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_56_0" file="mesh_furniture_56_0.obj" inertia="shell" />
-  <material name="mat_furniture_57" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.927 0.954 0.982 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_58" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.373 0.368 0.787 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_57" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.877246966 0.902797849 0.92929506 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_58" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.37270861 0.367712516 0.786385191 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_59" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.542 0.113 0.582 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_59_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.384 0.347 0.259 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_60" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.176 0.255 0.734 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_60" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.170207271 0.246607126 0.709841689 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_61" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.445 0.413 0.392 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_contact_shadows" file="mesh_contact_shadows.obj" inertia="shell" />
  </asset>

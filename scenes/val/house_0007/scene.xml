@@ -40,8 +40,8 @@
   <material name="mat_screen" rgba="0.025 0.025 0.03 1" emission="0" specular="0" shininess="0" reflectance="0" />
   <material name="mat_shadow" rgba="0.05 0.04 0.03 0.55" emission="0" specular="0" shininess="0" reflectance="0" />
   <material name="mat_window" rgba="0.93 0.96 1 0.99" emission="1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_0" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.811146498 0.811146498 0.811146498 1" emission="0.274495798" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_0" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.274495798" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_0" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.78127269 0.78127269 0.78127269 1" emission="0.274495798" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_0" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.715384554 0.715384554 0.70785419 1" emission="0.274495798" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_1" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.888175666 0.888175666 0.888175666 1" emission="0.271594042" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_1" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.271594042" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_2" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="1 1 1 1" emission="0.257773385" specular="0" shininess="0" reflectance="0" />
@@ -50,117 +50,117 @@
   <material name="mat_ceiling_3" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.199632424" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_4" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="1 1 1 1" emission="0.198683734" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_4" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.198683734" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_5" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.937475852 0.937475852 0.937475852 1" emission="0.190159172" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_5" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.190159172" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_5" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.674656937 0.674656937 0.674656937 1" emission="0.190159172" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_5" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.759750665 0.759750665 0.75175329 1" emission="0.190159172" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_6" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="1 1 1 1" emission="0.222889788" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_6" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.222889788" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_7" texture="tex_fabric" texuniform="true" texrepeat="4 4" rgba="0.56811695 0.56811695 0.56811695 1" emission="0.270506086" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_7" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.270506086" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_8" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.987499364 0.987499364 0.987499364 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_8" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.85 0.78 0.65 1" emission="0.222889788" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.579058884 0.531371682 0.442809735 1" emission="0.222889788" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_mesh" texture="tex_floor" texuniform="false" texrepeat="0.5 0.5" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor" file="mesh_floor.obj" inertia="shell" />
-  <material name="mat_floor_1_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.888175666 0.888175666 0.888175666 1" emission="0.271594042" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_1_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.630504922 0.630504922 0.630504922 1" emission="0.271594042" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_1" file="mesh_floor_1.obj" inertia="shell" />
-  <material name="mat_floor_2_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="1 1 1 1" emission="0.257773385" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_2_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.748253571 0.748253571 0.748253571 1" emission="0.257773385" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_2" file="mesh_floor_2.obj" inertia="shell" />
-  <material name="mat_floor_3_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.977191658 0.977191658 0.977191658 1" emission="0.199632424" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_3_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.712547759 0.712547759 0.712547759 1" emission="0.199632424" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_3" file="mesh_floor_3.obj" inertia="shell" />
-  <material name="mat_floor_4_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="1 1 1 1" emission="0.198683734" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_4_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.805048418 0.805048418 0.805048418 1" emission="0.198683734" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_4" file="mesh_floor_4.obj" inertia="shell" />
-  <material name="mat_floor_6_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="1 1 1 1" emission="0.222889788" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_6_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.771943784 0.771943784 0.771943784 1" emission="0.222889788" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_6" file="mesh_floor_6.obj" inertia="shell" />
-  <material name="mat_floor_7_mesh" texture="tex_fabric" texuniform="false" texrepeat="2 2" rgba="0.56811695 0.56811695 0.56811695 1" emission="0.270506086" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_7_mesh" texture="tex_fabric" texuniform="false" texrepeat="2 2" rgba="0.546345761 0.546345761 0.546345761 1" emission="0.270506086" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_7" file="mesh_floor_7.obj" inertia="shell" />
-  <material name="mat_floor_8_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.987499364 0.987499364 0.987499364 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_8_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.614841916 0.614841916 0.614841916 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_8" file="mesh_floor_8.obj" inertia="shell" />
-  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" rgba="0.999999732 0.999999732 0.999999732 1" />
   <mesh name="mesh_ceiling" file="mesh_ceiling.obj" inertia="shell" />
-  <material name="mat_ceiling_1_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.271594042" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_1_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.716841857 0.716841857 0.709296153 1" emission="0.271594042" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_1" file="mesh_ceiling_1.obj" inertia="shell" />
-  <material name="mat_ceiling_2_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.257773385" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_2_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.723851272 0.723851272 0.716231785 1" emission="0.257773385" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_2" file="mesh_ceiling_2.obj" inertia="shell" />
-  <material name="mat_ceiling_3_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.199632424" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_3_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.754564316 0.754564316 0.746621534 1" emission="0.199632424" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_3" file="mesh_ceiling_3.obj" inertia="shell" />
-  <material name="mat_ceiling_4_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.198683734" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_4_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.75508148 0.75508148 0.747133254 1" emission="0.198683734" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_4" file="mesh_ceiling_4.obj" inertia="shell" />
-  <material name="mat_ceiling_6_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.222889788" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_6_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.742044054 0.742044054 0.734233064 1" emission="0.222889788" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_6" file="mesh_ceiling_6.obj" inertia="shell" />
-  <material name="mat_ceiling_7_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.270506086" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_7_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.71738953 0.71738953 0.709838061 1" emission="0.270506086" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_7" file="mesh_ceiling_7.obj" inertia="shell" />
-  <material name="mat_ceiling_8_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_8_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.734311126 0.734311126 0.726581535 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_8" file="mesh_ceiling_8.obj" inertia="shell" />
-  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.85 0.78 0.65 1" emission="0.222889788" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.595333952 0.54630645 0.455255375 1" emission="0.222889788" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_outer_shell" file="mesh_outer_shell.obj" inertia="shell" />
-  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.893059502 0.883558869 0.85505697 1" emission="0.271594042" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.709777279 0.709777279 0.689497929 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.863166545 0.853983922 0.826436054 1" emission="0.271594042" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_2_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.892976613 0.883476862 0.854977609 1" emission="0.271594042" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.626893744 0.626893744 0.608982494 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.665911726 0.665911726 0.646885677 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_4_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.63389863 0.63389863 0.615787241 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_5_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.71866995 0.71866995 0.698136523 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_6_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.675692841 0.778070545 0.593790679 1" emission="0.270506086" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_7_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.904665859 0.895041754 0.86616944 1" emission="0.271594042" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_8_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.648314423 0.746543881 0.569730857 1" emission="0.270506086" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_9_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.853513226 0.783223902 0.652686585 1" emission="0.257773385" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_10_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.661894206 0.762181207 0.581664605 1" emission="0.270506086" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_10_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.781112856 0.716785915 0.597321596 1" emission="0.257773385" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_11_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.920242164 0.910452354 0.881082923 1" emission="0.274495798" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_11_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.837361659 0.828453556 0.801729248 1" emission="0.274495798" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_12_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.982417165 0.971965919 0.940612179 1" emission="0.190159172" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_13_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.6189479 0.712727885 0.543923912 1" emission="0.270506086" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_14_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.639751879 0.736683981 0.562206196 1" emission="0.270506086" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_15_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.663454637 0.663454637 0.64449879 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_16_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.650548154 0.650548154 0.631961064 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_17_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.709644471 0.709644471 0.689368915 1" emission="0.198683734" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_18_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.60001534 0.690926755 0.527286208 1" emission="0.270506086" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_19_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.704779043 0.704779043 0.684642499 1" emission="0.198683734" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_19_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.635275477 0.635275477 0.617124749 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_20_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.882805447 0.810103822 0.675086518 1" emission="0.222889788" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_20_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.887311972 0.814239221 0.678532684 1" emission="0.257773385" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_21_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.855158948 0.784734093 0.653945078 1" emission="0.257773385" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_22_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.8723977 0.800553183 0.667127653 1" emission="0.222889788" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_22_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.824036794 0.75617494 0.630145784 1" emission="0.222889788" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_23_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.844001623 0.774495607 0.645413006 1" emission="0.222889788" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_24_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.906163199 0.896523165 0.867603062 1" emission="0.271594042" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_25_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.860568201 0.85141322 0.823948277 1" emission="0.190159172" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_25_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.891468319 0.881984614 0.853533497 1" emission="0.190159172" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_0" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.748 0.594 0.529 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.606184679 0.599735906 0.580389586 1" emission="0.271594042" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.606017094 0.606017094 0.588702321 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.618288908 0.611711366 0.591978742 1" emission="0.271594042" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_2_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.647448061 0.640560315 0.61989708 1" emission="0.271594042" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.585521305 0.585521305 0.568792124 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.585596568 0.585596568 0.568865238 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_4_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.584068665 0.584068665 0.567380989 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_5_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.594331626 0.594331626 0.577350723 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_6_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.538479255 0.620067022 0.473209043 1" emission="0.270506086" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_7_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.563811929 0.557813929 0.539819932 1" emission="0.271594042" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_8_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.527270523 0.607159996 0.463358945 1" emission="0.270506086" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_9_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.554543022 0.508874774 0.424062311 1" emission="0.257773385" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_10_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.504820447 0.581308394 0.44363009 1" emission="0.270506086" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_10_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.573389779 0.526169444 0.438474537 1" emission="0.257773385" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_11_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.609445206 0.602961747 0.583511368 1" emission="0.274495798" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_11_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.641541483 0.634716574 0.614241846 1" emission="0.274495798" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_12_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.598922149 0.592550637 0.5734361 1" emission="0.190159172" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_13_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.52901111 0.609164308 0.464888551 1" emission="0.270506086" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_14_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.519248231 0.597922205 0.456309051 1" emission="0.270506086" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_15_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.596064594 0.596064594 0.579034177 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_16_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.588280772 0.588280772 0.57147275 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_17_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.596805767 0.596805767 0.579754174 1" emission="0.198683734" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_18_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.478927714 0.551492519 0.42087587 1" emission="0.270506086" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_19_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.619550153 0.619550153 0.601848721 1" emission="0.198683734" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_19_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.546748586 0.546748586 0.531127198 1" emission="0.237550633" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_20_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.575398955 0.528013159 0.440010965 1" emission="0.222889788" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_20_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.569636744 0.522725482 0.435604568 1" emission="0.257773385" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_21_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.582066836 0.53413192 0.445109934 1" emission="0.257773385" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_22_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.604742285 0.554939979 0.462449982 1" emission="0.222889788" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_22_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.568860693 0.522013342 0.435011119 1" emission="0.222889788" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_23_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.62013874 0.569068491 0.474223743 1" emission="0.222889788" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_24_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.59370666 0.587390631 0.568442546 1" emission="0.271594042" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_25_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.611424177 0.604919664 0.585406126 1" emission="0.190159172" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_25_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.663699271 0.656638641 0.635456749 1" emission="0.190159172" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_0" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.735322998 0.583932969 0.52003458 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_0_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.085 0.08 0.086 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.293 0.601 0.392 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_1_5" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.108 0.116 0.105 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_2" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.34 0.382 0.488 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_3" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.847 0.749 0.715 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_4" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.93 0.922 0.885 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_4_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.667 0.672 0.679 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_3" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.846674361 0.748712038 0.71472511 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_4" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.804334556 0.797415549 0.765415142 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_4_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.666949797 0.671949421 0.678948894 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_5" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.03 0.03 0.03 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_5_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.868 0.887 0.843 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_6" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.686 0.692 0.7 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_5_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.749972178 0.76638862 0.728371597 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_6" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.651902538 0.65760431 0.665206672 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_7" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.563 0.673 0.462 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_8" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.962 0.971 0.967 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_8_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.887 0.918 0.888 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_8" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.716292384 0.722993664 0.720015317 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_8_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.850815621 0.880551004 0.851774827 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_9" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.384 0.359 0.336 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_10" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.246 0.188 0.773 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_10_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.383 0.719 0.616 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_11" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.9 0.906 0.887 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_10" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.22557802 0.172392959 0.708828494 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_10_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.382997886 0.718996031 0.615996599 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_11" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.867071881 0.87285236 0.854547509 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_12" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.085 0.082 0.08 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_13" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.754 0.653 0.446 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_13_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.603 0.612 0.624 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_13" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.652219749 0.564853443 0.385795767 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_13_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.595773997 0.604666146 0.616522345 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_14" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.527 0.493 0.459 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_15" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.955 0.997 0.984 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_15" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.662508144 0.691644628 0.682626192 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_16" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.025 0.022 0.026 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_17" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.457 0.383 0.353 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_18" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.077 0.08 0.073 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_18_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.061 0.064 0.059 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_19" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.047 0.051 0.053 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_19_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.53 0.566 0.815 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_20" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.823 0.67 0.408 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_20_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.922 0.044 0.17 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_19_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.446618752 0.476955121 0.686781667 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_20" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.796268292 0.648237856 0.394747829 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_20_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.67226679 0.0320821462 0.123953747 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_21" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.537 0.493 0.479 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_22" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.535 0.245 0.243 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_22_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.881 0.888 0.914 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_22_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.741251453 0.747141079 0.769016831 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_23" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.031 0.031 0.027 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_24" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.47 0.32 0.272 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_25" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.324 0.531 0.637 1" specular="0" shininess="0" reflectance="0" />
@@ -169,51 +169,51 @@
   <material name="mat_furniture_27" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.133 0.418 0.188 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_27_0" file="mesh_furniture_27_0.obj" inertia="shell" />
   <material name="mat_furniture_27_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.553 0.392 0.318 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_28" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.714 0.72 0.729 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_29" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.933 0.906 0.943 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_28" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.703403608 0.709314563 0.718180995 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_29" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.733635661 0.712405047 0.741498851 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_30" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.355 0.356 0.307 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_31" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.37 0.317 0.272 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_32" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.926 0.929 0.911 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_32" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.673579819 0.675762044 0.662668699 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_32_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.364 0.425 0.352 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_33" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.52 0.481 0.407 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_34" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.747 0.612 0.749 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_35" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.738 0.642 0.61 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_36" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.598 0.308 0.613 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_37" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.807 0.672 0.48 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_38" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.306 0.356 0.612 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_37" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.805218568 0.670516577 0.478940412 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_38" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.305926499 0.355914489 0.611852997 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_39" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.105 0.569 0.145 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_40" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.428 0.315 0.244 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_41" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.039 0.45 0.057 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_41_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.957 0.903 0.956 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_42" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.945 0.968 0.948 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_43" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.488 0.787 0.382 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_41_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.721911417 0.681176604 0.721157069 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_42" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.677934006 0.694433987 0.680086177 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_43" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.430397945 0.694104882 0.336909867 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_43_0" file="mesh_furniture_43_0.obj" inertia="shell" />
-  <material name="mat_furniture_44" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.917 0.918 0.918 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_44_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.945 0.957 0.987 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_44" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.690285011 0.691037776 0.691037776 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_44_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.864975418 0.875959233 0.90341877 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_45" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.063 0.055 0.063 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_46" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.705 0.586 0.538 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_46_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.895 0.901 0.891 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_46_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.731622232 0.736526962 0.728352412 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_47" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.349 0.219 0.212 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_47_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.909 0.875 0.927 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_47_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.723682091 0.696613674 0.73801243 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_48" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.341 0.367 0.174 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_48_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.466 0.354 0.564 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_49" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.847 0.892 0.868 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_50" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.189 0.255 0.885 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_49" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.828284435 0.872290101 0.848820412 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_50" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.154174096 0.20801267 0.721926325 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_51" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.449 0.412 0.377 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_52" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.025 0.024 0.024 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_53" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.476 0.415 0.265 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_53_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.654 0.615 0.161 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_53_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.647205661 0.608610828 0.159327388 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_54" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.521 0.42 0.34 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_54_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.579 0.499 0.433 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_55" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.983 0.98 0.981 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_56" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.588 0.788 0.673 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_55" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.693891052 0.691773379 0.69247927 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_56" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.587877654 0.787836039 0.672859968 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_57" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.122 0.28 0.05 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_57_0" file="mesh_furniture_57_0.obj" inertia="shell" />
-  <material name="mat_furniture_57_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.859 0.897 0.885 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_57_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.683010841 0.713225523 0.703684045 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_58" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.429 0.496 0.664 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_58_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.969 0.968 0.969 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_59" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.927 0.889 0.925 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_60" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.814 0.744 0.606 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_58_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.745696276 0.744926724 0.745696276 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_59" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.725609754 0.695865233 0.724044253 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_60" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.801335257 0.732424362 0.596571457 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_contact_shadows" file="mesh_contact_shadows.obj" inertia="shell" />
  </asset>
  <worldbody>

@@ -46,132 +46,132 @@
   <material name="mat_ceiling_1" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.197549445" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_2" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="1 1 1 1" emission="0.272428895" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_2" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.272428895" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_3" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.861516037 0.861516037 0.861516037 1" emission="0.235881586" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_3" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.235881586" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_4" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.825211479 0.825211479 0.825211479 1" emission="0.193407643" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_4" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.193407643" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_5" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.659809471 0.659809471 0.659809471 1" emission="0.202850062" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_5" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.202850062" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_3" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.589903478 0.589903478 0.589903478 1" emission="0.235881586" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_3" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.735185154 0.735185154 0.727446363 1" emission="0.235881586" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_4" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.797336105 0.797336105 0.797336105 1" emission="0.193407643" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_4" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.757966695 0.757966695 0.749988098 1" emission="0.193407643" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_5" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.657315533 0.657315533 0.657315533 1" emission="0.202850062" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_5" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.752813984 0.752813984 0.744889626 1" emission="0.202850062" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_6" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="1 1 1 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_6" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_7" texture="tex_fabric" texuniform="true" texrepeat="4 4" rgba="0.800802465 0.800802465 0.800802465 1" emission="0.266082633" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_7" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.85 0.78 0.65 1" emission="0.266082633" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_7" texture="tex_fabric" texuniform="true" texrepeat="4 4" rgba="0.61040944 0.61040944 0.61040944 1" emission="0.266082633" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_7" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.715024545 0.656140171 0.546783476 1" emission="0.266082633" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_8" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.935532526 0.935532526 0.935532526 1" emission="0.200307564" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_8" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.200307564" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_9" texture="tex_fabric" texuniform="true" texrepeat="4 4" rgba="0.624285647 0.624285647 0.624285647 1" emission="0.192586789" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_9" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.192586789" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_10" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.82605055 0.82605055 0.82605055 1" emission="0.212915275" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_10" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.212915275" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_11" texture="tex_fabric" texuniform="true" texrepeat="4 4" rgba="0.600937546 0.600937546 0.600937546 1" emission="0.198457903" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_11" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.198457903" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_12" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.96377604 0.96377604 0.96377604 1" emission="0.195906421" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_12" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.195906421" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_11" texture="tex_fabric" texuniform="true" texrepeat="4 4" rgba="0.582150125 0.582150125 0.582150125 1" emission="0.198457903" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_11" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.755204662 0.755204662 0.747255139 1" emission="0.198457903" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_12" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.577599677 0.577599677 0.577599677 1" emission="0.195906421" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_12" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.756598343 0.756598343 0.74863415 1" emission="0.195906421" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_13" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.936182772 0.936182772 0.936182772 1" emission="0.230490055" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_13" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.230490055" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_14" texture="tex_fabric" texuniform="true" texrepeat="4 4" rgba="0.769464406 0.769464406 0.769464406 1" emission="0.268004753" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_14" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.268004753" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_15" texture="tex_fabric" texuniform="true" texrepeat="4 4" rgba="0.849760568 0.849760568 0.849760568 1" emission="0.231077834" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_15" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.231077834" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_16" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.874198098 0.874198098 0.874198098 1" emission="0.265087725" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_16" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.265087725" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.85 0.78 0.65 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_15" texture="tex_fabric" texuniform="true" texrepeat="4 4" rgba="0.575009412 0.575009412 0.575009412 1" emission="0.231077834" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_15" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.737709814 0.737709814 0.729944447 1" emission="0.231077834" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_16" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.629242449 0.629242449 0.629242449 1" emission="0.265087725" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_16" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.720127562 0.720127562 0.712547272 1" emission="0.265087725" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.549706855 0.504436879 0.420364066 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_mesh" texture="tex_floor" texuniform="false" texrepeat="0.5 0.5" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor" file="mesh_floor.obj" inertia="shell" />
   <material name="mat_floor_0_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.587529546 0.587529546 0.587529546 1" emission="0.234788247" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_0" file="mesh_floor_0.obj" inertia="shell" />
-  <material name="mat_floor_1_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.848165588 0.848165588 0.848165588 1" emission="0.197549445" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_1_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.683187806 0.683187806 0.683187806 1" emission="0.197549445" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_1" file="mesh_floor_1.obj" inertia="shell" />
-  <material name="mat_floor_2_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="1 1 1 1" emission="0.272428895" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_2_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.794919196 0.794919196 0.794919196 1" emission="0.272428895" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_2" file="mesh_floor_2.obj" inertia="shell" />
-  <material name="mat_floor_6_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="1 1 1 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_6_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.732359692 0.732359692 0.732359692 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_6" file="mesh_floor_6.obj" inertia="shell" />
-  <material name="mat_floor_8_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.935532526 0.935532526 0.935532526 1" emission="0.200307564" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_8_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.609092232 0.609092232 0.609092232 1" emission="0.200307564" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_8" file="mesh_floor_8.obj" inertia="shell" />
-  <material name="mat_floor_9_mesh" texture="tex_fabric" texuniform="false" texrepeat="2 2" rgba="0.624285647 0.624285647 0.624285647 1" emission="0.192586789" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_9_mesh" texture="tex_fabric" texuniform="false" texrepeat="2 2" rgba="0.573701319 0.573701319 0.573701319 1" emission="0.192586789" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_9" file="mesh_floor_9.obj" inertia="shell" />
-  <material name="mat_floor_10_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.82605055 0.82605055 0.82605055 1" emission="0.212915275" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_10_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.810846028 0.810846028 0.810846028 1" emission="0.212915275" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_10" file="mesh_floor_10.obj" inertia="shell" />
-  <material name="mat_floor_13_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.936182772 0.936182772 0.936182772 1" emission="0.230490055" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_13_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.73380698 0.73380698 0.73380698 1" emission="0.230490055" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_13" file="mesh_floor_13.obj" inertia="shell" />
-  <material name="mat_floor_14_mesh" texture="tex_fabric" texuniform="false" texrepeat="2 2" rgba="0.769464406 0.769464406 0.769464406 1" emission="0.268004753" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_14_mesh" texture="tex_fabric" texuniform="false" texrepeat="2 2" rgba="0.564845066 0.564845066 0.564845066 1" emission="0.268004753" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_14" file="mesh_floor_14.obj" inertia="shell" />
-  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" rgba="0.999999732 0.999999732 0.999999732 1" />
   <mesh name="mesh_ceiling" file="mesh_ceiling.obj" inertia="shell" />
-  <material name="mat_ceiling_0_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.234788247" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_0_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.735758585 0.735758585 0.728013757 1" emission="0.234788247" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_0" file="mesh_ceiling_0.obj" inertia="shell" />
-  <material name="mat_ceiling_1_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.197549445" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_1_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.755700473 0.755700473 0.747745731 1" emission="0.197549445" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_1" file="mesh_ceiling_1.obj" inertia="shell" />
-  <material name="mat_ceiling_2_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.272428895" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_2_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.71642207 0.71642207 0.708880785 1" emission="0.272428895" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_2" file="mesh_ceiling_2.obj" inertia="shell" />
-  <material name="mat_ceiling_6_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_6_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.743269614 0.743269614 0.735445724 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_6" file="mesh_ceiling_6.obj" inertia="shell" />
-  <material name="mat_ceiling_8_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.200307564" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_8_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.754196577 0.754196577 0.746257666 1" emission="0.200307564" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_8" file="mesh_ceiling_8.obj" inertia="shell" />
-  <material name="mat_ceiling_9_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.192586789" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_9_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.758416944 0.758416944 0.750433608 1" emission="0.192586789" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_9" file="mesh_ceiling_9.obj" inertia="shell" />
-  <material name="mat_ceiling_10_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.212915275" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_10_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.747376132 0.747376132 0.739509015 1" emission="0.212915275" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_10" file="mesh_ceiling_10.obj" inertia="shell" />
-  <material name="mat_ceiling_13_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.230490055" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_13_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.738019651 0.738019651 0.730251023 1" emission="0.230490055" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_13" file="mesh_ceiling_13.obj" inertia="shell" />
-  <material name="mat_ceiling_14_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.268004753" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_14_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.718651353 0.718651353 0.711086602 1" emission="0.268004753" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_14" file="mesh_ceiling_14.obj" inertia="shell" />
-  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.85 0.78 0.65 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.55642981 0.510606179 0.425505149 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_outer_shell" file="mesh_outer_shell.obj" inertia="shell" />
-  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.963330135 0.953081942 0.922337364 1" emission="0.198457903" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_0_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.922921917 0.913103599 0.883648644 1" emission="0.198457903" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.871052512 0.799318776 0.66609898 1" emission="0.197549445" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.824975484 0.757036326 0.630863605 1" emission="0.266082633" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.837023821 0.768092448 0.64007704 1" emission="0.266082633" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.668655016 0.668655016 0.649550587 1" emission="0.192586789" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.904922938 0.895296099 0.866415579 1" emission="0.230490055" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_3_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.876267665 0.866945668 0.838979679 1" emission="0.230490055" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.886012493 0.876586828 0.848309834 1" emission="0.230490055" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_4_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.764133589 0.70120494 0.58433745 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_5_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.889353792 0.816112892 0.680094077 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_5_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.793884667 0.72850593 0.607088275 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_6_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.807346012 0.740858693 0.617382244 1" emission="0.195906421" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_7_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.835911467 0.767071699 0.639226416 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_7_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.81471629 0.747622008 0.62301834 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_8_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.966746034 0.956461502 0.925607905 1" emission="0.202850062" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_8_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.913042785 0.903329564 0.874189901 1" emission="0.200307564" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_9_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.859276858 0.788512881 0.657094068 1" emission="0.193407643" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_9_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.820700379 0.753113289 0.627594408 1" emission="0.193407643" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_10_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.850014184 0.84097148 0.813843368 1" emission="0.200307564" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_10_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.856310235 0.847200552 0.819871502 1" emission="0.200307564" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_11_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.914328839 0.904601936 0.875421228 1" emission="0.272428895" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_12_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.94605854 0.935994088 0.90580073 1" emission="0.272428895" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_12_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.985630375 0.975144946 0.943688657 1" emission="0.272428895" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_13_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.8403426 0.771137915 0.642614929 1" emission="0.197549445" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_14_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.846136981 0.776455112 0.647045927 1" emission="0.266082633" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_15_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.974207135 0.963843229 0.932751512 1" emission="0.234788247" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_15_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.919526513 0.909744316 0.880397725 1" emission="0.234788247" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_16_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.877656421 0.805378833 0.671149028 1" emission="0.231077834" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_17_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.850279342 0.841233817 0.814097242 1" emission="0.230490055" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_18_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.95389265 0.943744855 0.913301473 1" emission="0.230490055" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_19_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.920110354 0.910321946 0.880956722 1" emission="0.230490055" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_19_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.757284782 0.694920153 0.579100128 1" emission="0.195906421" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_19_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.757616863 0.695224886 0.579354072 1" emission="0.195906421" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_20_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.88385776 0.874455018 0.846246791 1" emission="0.202850062" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_21_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.668851112 0.668851112 0.649741081 1" emission="0.268004753" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_21_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.676156862 0.676156862 0.656838094 1" emission="0.268004753" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_22_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.867251976 0.795831225 0.663192688 1" emission="0.235881586" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_23_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.978527882 0.968118011 0.936888398 1" emission="0.200307564" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_24_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.777678395 0.713634292 0.594695243 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_25_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.933043878 0.92311788 0.893339884 1" emission="0.272428895" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_25_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.850267954 0.84122255 0.814086339 1" emission="0.272428895" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_26_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.622859855 0.622859855 0.605063859 1" emission="0.192586789" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_0" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.83 0.309 0.247 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.623826186 0.617189737 0.597280391 1" emission="0.198457903" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_0_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.645039079 0.638176961 0.617590607 1" emission="0.198457903" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.705947992 0.647811099 0.539842583 1" emission="0.197549445" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.646624192 0.593372787 0.494477323 1" emission="0.266082633" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.61988759 0.568838024 0.474031686 1" emission="0.266082633" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.577866718 0.577866718 0.56135624 1" emission="0.192586789" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.566226471 0.560202785 0.542131727 1" emission="0.230490055" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_3_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.541851214 0.536086839 0.518793715 1" emission="0.230490055" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.529170639 0.523541164 0.50665274 1" emission="0.230490055" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_4_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.562165486 0.515869505 0.429891254 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_5_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.558867279 0.512842915 0.427369096 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_5_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.543095997 0.498370445 0.415308704 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_6_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.540164435 0.495680305 0.413066921 1" emission="0.195906421" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_7_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.561439724 0.515203511 0.429336259 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_7_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.620226173 0.569148724 0.474290603 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_8_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.615470774 0.608923212 0.589280528 1" emission="0.202850062" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_8_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.581016561 0.574835534 0.556292453 1" emission="0.200307564" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_9_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.62219605 0.570956375 0.475796979 1" emission="0.193407643" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_9_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.661025922 0.606588494 0.505490412 1" emission="0.193407643" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_10_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.624058779 0.617419856 0.597503086 1" emission="0.200307564" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_10_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.670704202 0.663569052 0.642163598 1" emission="0.200307564" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_11_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.593579798 0.587265119 0.568321082 1" emission="0.272428895" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_12_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.597031213 0.590679818 0.57162563 1" emission="0.272428895" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_12_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.55642284 0.550503449 0.532745273 1" emission="0.272428895" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_13_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.682468736 0.626265428 0.521887856 1" emission="0.197549445" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_14_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.591398498 0.542695092 0.45224591 1" emission="0.266082633" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_15_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.641032088 0.634212598 0.613754127 1" emission="0.234788247" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_15_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.610887302 0.604388501 0.584892098 1" emission="0.234788247" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_16_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.531452439 0.487685768 0.406404807 1" emission="0.231077834" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_17_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.531487053 0.525832935 0.508870582 1" emission="0.230490055" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_18_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.523451725 0.51788309 0.501177184 1" emission="0.230490055" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_19_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.547285397 0.541463212 0.523996656 1" emission="0.230490055" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_19_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.554770094 0.509083145 0.424235954 1" emission="0.195906421" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_19_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.579731609 0.531989006 0.443324172 1" emission="0.195906421" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_20_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.522636615 0.517076651 0.500396759 1" emission="0.202850062" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_21_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.561439239 0.561439239 0.545398119 1" emission="0.268004753" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_21_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.521331928 0.521331928 0.50643673 1" emission="0.268004753" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_22_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.566447606 0.519798979 0.433165816 1" emission="0.235881586" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_23_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.569295721 0.563239384 0.545070372 1" emission="0.200307564" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_24_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.501996325 0.460655451 0.383879542 1" emission="0.220587705" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_25_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.602029698 0.595625127 0.576411413 1" emission="0.272428895" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_25_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.617247945 0.610681478 0.590982075 1" emission="0.272428895" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_26_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.593948873 0.593948873 0.576978905 1" emission="0.192586789" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_0" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.790755241 0.294389602 0.235321138 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_0_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.313 0.246 0.169 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.888 0.881 0.896 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.886345873 0.879358912 0.894330971 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_1_5" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.064 0.067 0.061 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_2" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.388 0.284 0.21 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_2_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.028 0.025 0.025 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_3" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.288 0.298 0.346 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_4" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.243 0.218 0.799 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_4_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.474 0.821 0.541 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_4" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.227345076 0.203955665 0.747525578 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_4_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.473925484 0.820870933 0.540914951 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_5" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.125 0.318 0.142 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_5_0" file="mesh_furniture_5_0.obj" inertia="shell" />
-  <material name="mat_furniture_5_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.721 0.377 0.254 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_5_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.717337678 0.375085027 0.252709806 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_6" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.041 0.039 0.041 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_6_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.215 0.283 0.374 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_7" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.7 0.61 0.536 1" specular="0" shininess="0" reflectance="0" />
@@ -180,83 +180,83 @@
   <material name="mat_furniture_8_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.107 0.107 0.106 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_9" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.425 0.282 0.227 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_10" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.528 0.608 0.737 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_10_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.952 0.983 0.926 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_10_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.701342891 0.724180737 0.682188568 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_11" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.511 0.681 0.552 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_11_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.617 0.521 0.484 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_11_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.616561635 0.520629841 0.483656129 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_12" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.022 0.024 0.022 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_12_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.639 0.649 0.83 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_12_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.623819105 0.633581532 0.810281467 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_13" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.578 0.635 0.654 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_14" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.329 0.62 0.59 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_14" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.328461702 0.618985579 0.589034664 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_15" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.257 0.359 0.32 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_15_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.979 0.989 0.998 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_15_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.721772022 0.729144565 0.735779854 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_16" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.186 0.194 0.317 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_16_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.88 0.887 0.855 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_17" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.609 0.357 0.702 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_16_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.843705152 0.850416443 0.819736256 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_17" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.585863615 0.343437292 0.675330473 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_17_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.432 0.349 0.274 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_18" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.709 0.502 0.343 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_19" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.689 0.563 0.322 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_20" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.402 0.387 0.081 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_20_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.933 0.898 0.893 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_20_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.902469316 0.868614626 0.863778242 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_21" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.367 0.339 0.056 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_22" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.744 0.509 0.403 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_23" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.926 0.94 0.906 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_24" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.916 0.934 0.954 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_22" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.733586233 0.501875528 0.39735921 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_23" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.814072872 0.82638067 0.796490305 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_24" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.805731309 0.821564457 0.839156843 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_25" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.641 0.599 0.529 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_26" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.639 0.441 0.835 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_26_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.731 0.736 0.744 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_26" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.566486237 0.390955291 0.740244144 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_26_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.697085004 0.701853027 0.709481864 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_27" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.176 0.329 0.115 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_27_0" file="mesh_furniture_27_0.obj" inertia="shell" />
-  <material name="mat_furniture_27_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.903 0.902 0.949 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_28" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.859 0.881 0.856 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_28_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.944 0.991 0.984 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_27_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.668344549 0.667604411 0.702390893 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_28" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.746853501 0.765981297 0.744245165 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_28_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.909371933 0.954647866 0.947904642 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_29" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.523 0.615 0.469 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_30" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.907 0.894 0.894 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_30" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.886067855 0.873367875 0.873367875 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_31" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.424 0 0.484 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_31_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.413 0.365 0.337 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_32" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.805 0.759 0.719 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_33" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.024 0.667 0.665 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_32" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.742383293 0.69996139 0.663072779 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_33" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.0239652968 0.666035541 0.664038433 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_34" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.021 0.023 0.021 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_34_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.876 0.914 0.917 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_35" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.884 0.878 0.896 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_34_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.651952671 0.680233723 0.682466438 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_35" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.688595288 0.683921564 0.697942735 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_36" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.071 0.078 0.07 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_37" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.431 0.393 0.588 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_38" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.184 0.893 0.119 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_38_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.634 0.635 0.637 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_39" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.898 0.897 0.895 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_38" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.13725421 0.666130484 0.0887676681 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_38_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.615272094 0.616242555 0.618183476 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_39" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.718047624 0.717248016 0.715648801 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_40" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.504 0.497 0.112 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_41" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.535 0.486 0.42 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_42" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.894 0.907 0.883 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_42" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.891404514 0.904366772 0.880436449 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_42_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.491 0.388 0.294 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_43" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.674 0.537 0.697 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_44" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.571 0.375 0.782 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_45" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.889 0.943 0.903 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_46" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.925 0.897 0.878 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_45" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.868322009 0.921065978 0.881996371 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_46" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.666424165 0.646251325 0.632562613 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_46_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.638 0.599 0.528 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_47" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.343 0.253 0.193 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_48" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.552 0.45 0.248 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_48_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.768 0.719 0.686 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_49" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.672 0.544 0.411 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_50" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.166 0.588 0.6 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_51" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.678 0.678 0.183 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_51_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.739 0.689 0.649 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_52" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.71 0.638 0.6 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_48" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.55193626 0.449948038 0.247971363 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_48_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.764518326 0.715740464 0.682890067 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_49" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.640532135 0.518526014 0.391754029 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_50" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.165862538 0.587513085 0.599503148 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_51" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.633104715 0.633104715 0.170882246 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_51_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.738031703 0.688097217 0.648149628 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_52" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.708412964 0.636573903 0.598658843 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_53" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.375 0.309 0.266 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_54" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.921 0.902 0.877 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_54_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.919 0.922 0.918 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_54" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.650901881 0.637473937 0.619805591 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_54_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.837268206 0.8400014 0.836357142 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_55" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.403 0.342 0.475 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_56" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.618 0.451 0.36 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_57" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.191 0.312 0.356 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_57_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.67 0.504 0.449 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_58" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.964 0.999 0.974 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_59" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.922 0.927 0.919 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_57_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.66986765 0.503900442 0.448911306 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_58" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.848241473 0.879038622 0.857040658 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_59" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.686854991 0.690579801 0.684620105 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_60" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.301 0.278 0.413 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_60_0" file="mesh_furniture_60_0.obj" inertia="shell" />
-  <material name="mat_furniture_61" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.898 0.921 0.886 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_61" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.6796208 0.697027568 0.670539007 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_61_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.616 0.584 0.541 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_62" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.908 0.857 0.903 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_63" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.719 0.395 0.836 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_62" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.892629952 0.842493248 0.887714589 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_63" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.651674723 0.358013235 0.75771915 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_64" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.083 0.087 0.092 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_64_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.989 0.989 0.989 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_64_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.775318359 0.775318359 0.775318359 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_65" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.414 0.445 0.538 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_contact_shadows" file="mesh_contact_shadows.obj" inertia="shell" />
  </asset>

@@ -40,90 +40,90 @@
   <material name="mat_screen" rgba="0.025 0.025 0.03 1" emission="0" specular="0" shininess="0" reflectance="0" />
   <material name="mat_shadow" rgba="0.05 0.04 0.03 0.55" emission="0" specular="0" shininess="0" reflectance="0" />
   <material name="mat_window" rgba="0.93 0.96 1 0.99" emission="1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_0" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.685463809 0.685463809 0.685463809 1" emission="0.258034699" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_0" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.258034699" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_0" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.680373123 0.680373123 0.680373123 1" emission="0.258034699" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_0" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.723717692 0.723717692 0.716099611 1" emission="0.258034699" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_1" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.865650184 0.865650184 0.865650184 1" emission="0.196755525" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_1" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.196755525" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_2" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.706831472 0.706831472 0.706831472 1" emission="0.217355959" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_2" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.217355959" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_3" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.957809765 0.957809765 0.957809765 1" emission="0.207190423" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_3" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.207190423" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_4" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.568929363 0.568929363 0.568929363 1" emission="0.2688135" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_4" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.2688135" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_5" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.764544362 0.764544362 0.764544362 1" emission="0.200033695" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_5" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.200033695" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_3" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.573763651 0.573763651 0.573763651 1" emission="0.207190423" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_3" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.75046206 0.75046206 0.74256246 1" emission="0.207190423" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_4" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.568583129 0.568583129 0.568583129 1" emission="0.2688135" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_4" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.718242967 0.718242967 0.710682514 1" emission="0.2688135" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_5" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.699836217 0.699836217 0.699836217 1" emission="0.200033695" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_5" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.754345719 0.754345719 0.746405238 1" emission="0.200033695" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_6" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="1 1 1 1" emission="0.189326075" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_6" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.189326075" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_7" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.924037007 0.924037007 0.924037007 1" emission="0.206008588" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_7" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.206008588" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_7" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.624824365 0.624824365 0.624824365 1" emission="0.206008588" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_7" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.751101419 0.751101419 0.743195088 1" emission="0.206008588" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_8" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="1 1 1 1" emission="0.20021366" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_8" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.20021366" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_9" texture="tex_tiles" texuniform="true" texrepeat="3.33333333 3.33333333" rgba="0.833486132 0.833486132 0.833486132 1" emission="0.239793905" specular="0" shininess="0" reflectance="0" />
   <material name="mat_ceiling_9" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.239793905" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_floor_10" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="1 1 1 1" emission="0.260004887" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_ceiling_10" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.95 0.95 0.94 1" emission="0.260004887" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.7 0.7 0.68 1" emission="0.258034699" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_10" texture="tex_wood" texuniform="true" texrepeat="2 2" rgba="0.733402767 0.733402767 0.733402767 1" emission="0.260004887" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_10" texture="tex_furniture" texuniform="true" texrepeat="0.5 0.5" rgba="0.722711862 0.722711862 0.715104368 1" emission="0.260004887" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.496247515 0.496247515 0.482069014 1" emission="0.258034699" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_mesh" texture="tex_floor" texuniform="false" texrepeat="0.5 0.5" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor" file="mesh_floor.obj" inertia="shell" />
-  <material name="mat_floor_1_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.865650184 0.865650184 0.865650184 1" emission="0.196755525" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_1_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.574865735 0.574865735 0.574865735 1" emission="0.196755525" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_1" file="mesh_floor_1.obj" inertia="shell" />
-  <material name="mat_floor_2_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.706831472 0.706831472 0.706831472 1" emission="0.217355959" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_2_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.70658044 0.70658044 0.70658044 1" emission="0.217355959" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_2" file="mesh_floor_2.obj" inertia="shell" />
-  <material name="mat_floor_6_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="1 1 1 1" emission="0.189326075" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_6_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.76924674 0.76924674 0.76924674 1" emission="0.189326075" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_6" file="mesh_floor_6.obj" inertia="shell" />
-  <material name="mat_floor_8_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="1 1 1 1" emission="0.20021366" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_8_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.732348797 0.732348797 0.732348797 1" emission="0.20021366" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_8" file="mesh_floor_8.obj" inertia="shell" />
-  <material name="mat_floor_9_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.833486132 0.833486132 0.833486132 1" emission="0.239793905" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_9_mesh" texture="tex_tiles" texuniform="false" texrepeat="1.66666667 1.66666667" rgba="0.569082299 0.569082299 0.569082299 1" emission="0.239793905" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_9" file="mesh_floor_9.obj" inertia="shell" />
-  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" rgba="0.999999732 0.999999732 0.999999732 1" />
   <mesh name="mesh_ceiling" file="mesh_ceiling.obj" inertia="shell" />
-  <material name="mat_ceiling_1_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.196755525" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_1_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.756134144 0.756134144 0.748174838 1" emission="0.196755525" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_1" file="mesh_ceiling_1.obj" inertia="shell" />
-  <material name="mat_ceiling_2_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.217355959" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_2_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.744995239 0.744995239 0.737153184 1" emission="0.217355959" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_2" file="mesh_ceiling_2.obj" inertia="shell" />
-  <material name="mat_ceiling_6_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.189326075" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_6_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.760209098 0.760209098 0.752206897 1" emission="0.189326075" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_6" file="mesh_ceiling_6.obj" inertia="shell" />
-  <material name="mat_ceiling_8_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.20021366" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_8_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.75424771 0.75424771 0.74630826 1" emission="0.20021366" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_8" file="mesh_ceiling_8.obj" inertia="shell" />
-  <material name="mat_ceiling_9_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.239793905" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_9_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.733138964 0.733138964 0.725421712 1" emission="0.239793905" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_9" file="mesh_ceiling_9.obj" inertia="shell" />
-  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.7 0.7 0.68 1" emission="0.258034699" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.540506289 0.540506289 0.525063252 1" emission="0.258034699" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_outer_shell" file="mesh_outer_shell.obj" inertia="shell" />
-  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.962674334 0.952433118 0.921709469 1" emission="0.200033695" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_0_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.912346257 0.902640446 0.873523012 1" emission="0.200033695" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.880798236 0.80826191 0.673551592 1" emission="0.196755525" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_1_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.839068612 0.769968844 0.641640703 1" emission="0.196755525" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.659812481 0.759784069 0.579835211 1" emission="0.2688135" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.632527071 0.632527071 0.614454869 1" emission="0.258034699" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_3_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.73497291 0.73497291 0.713973684 1" emission="0.258034699" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_3_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.63669386 0.63669386 0.618502607 1" emission="0.258034699" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_3_3" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.624830583 0.624830583 0.60697828 1" emission="0.258034699" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.652659294 0.652659294 0.634011886 1" emission="0.189326075" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_4_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.653429931 0.653429931 0.634760504 1" emission="0.189326075" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_5_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.760622564 0.697983059 0.581652549 1" emission="0.20021366" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_5_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.811484126 0.744656022 0.620546685 1" emission="0.20021366" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_6_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.652888933 0.751811498 0.57375088 1" emission="0.239793905" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_7_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.845026424 0.775436013 0.646196678 1" emission="0.20021366" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_7_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.84876149 0.778863484 0.649052904 1" emission="0.20021366" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_8_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.642446326 0.642446326 0.624090717 1" emission="0.189326075" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_9_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.700664148 0.700664148 0.680645173 1" emission="0.207190423" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_9_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.900610012 0.891029055 0.862286182 1" emission="0.200033695" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_10_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.607235299 0.699240647 0.53363102 1" emission="0.239793905" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_10_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.687693528 0.791889517 0.604336737 1" emission="0.239793905" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_11_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.912036982 0.902334461 0.873226897 1" emission="0.260004887" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_12_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.64192832 0.739190186 0.564118827 1" emission="0.2688135" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_13_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.892175754 0.818702457 0.682252047 1" emission="0.196755525" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_13_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.85143765 0.781319255 0.651099379 1" emission="0.20021366" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_14_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.814308083 0.747247417 0.622706181 1" emission="0.196755525" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_wall_15_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.813222696 0.746251415 0.621876179 1" emission="0.206008588" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_0" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.136 0.815 0.171 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_0_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.599451107 0.593073968 0.573942549 1" emission="0.200033695" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_0_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.55716367 0.551236397 0.533454577 1" emission="0.200033695" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.549762716 0.504488139 0.420406782 1" emission="0.196755525" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_1_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.576048725 0.528609418 0.440507848 1" emission="0.196755525" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_2_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.467087652 0.537858508 0.410470967 1" emission="0.2688135" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_3_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.55052882 0.55052882 0.534799425 1" emission="0.258034699" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_3_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.574768689 0.574768689 0.558346726 1" emission="0.258034699" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_3_2" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.583790528 0.583790528 0.567110799 1" emission="0.258034699" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_3_3" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.600614972 0.600614972 0.583454543 1" emission="0.258034699" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_4_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.616211829 0.616211829 0.598605777 1" emission="0.189326075" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_4_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.554110789 0.554110789 0.538279051 1" emission="0.189326075" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_5_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.525898156 0.482588896 0.402157413 1" emission="0.20021366" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_5_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.542015723 0.497379134 0.414482612 1" emission="0.20021366" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_6_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.486386579 0.560081515 0.42743063 1" emission="0.239793905" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_7_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.504149249 0.462631076 0.385525897 1" emission="0.20021366" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_7_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.517113753 0.474527914 0.395439929 1" emission="0.20021366" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_8_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.59787819 0.59787819 0.580795956 1" emission="0.189326075" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_9_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.508325708 0.508325708 0.493802117 1" emission="0.207190423" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_9_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.514576874 0.509102652 0.492679986 1" emission="0.200033695" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_10_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.458884361 0.528412295 0.403262014 1" emission="0.239793905" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_10_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.486857308 0.560623567 0.427844301 1" emission="0.239793905" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_11_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.54964983 0.543802492 0.526260476 1" emission="0.260004887" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_12_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.410740747 0.472974194 0.36095399 1" emission="0.2688135" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_13_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.515744572 0.47327149 0.394392908 1" emission="0.196755525" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_13_1" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.539295524 0.494882951 0.412402459 1" emission="0.20021366" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_14_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.587508226 0.539125195 0.449270996 1" emission="0.196755525" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_wall_15_0" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.60048179 0.551030348 0.459191957 1" emission="0.206008588" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_0" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.122113083 0.731780608 0.153539244 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_0_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.315 0.302 0.269 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.461 0.553 0.279 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_2" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.257 0.281 0.44 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_2_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.369 0.336 0.303 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_3" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.593 0.495 0.293 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_3_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.641 0.795 0.581 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_4" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.927 0.905 0.899 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_3" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.588567965 0.49130041 0.290810141 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_3_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.637092697 0.790153969 0.577458435 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_4" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.679246997 0.663126788 0.658730367 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_4_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.367 0.328 0.301 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_5" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.389 0.368 0.347 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_6" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.315 0.478 0.21 1" specular="0" shininess="0" reflectance="0" />
@@ -131,54 +131,54 @@
   <material name="mat_furniture_6_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.558 0.358 0.264 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_7" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.545 0.616 0.681 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_7_5" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.096 0.088 0.088 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_8" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.935 0.894 0.885 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_8_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.9 0.896 0.898 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_9" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.761 0.826 0.699 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_10" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.936 0.88 0.927 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_8" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.715083204 0.683726614 0.67684346 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_8_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.715171453 0.711992913 0.713582183 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_9" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.630393901 0.68423832 0.579034608 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_10" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.725820386 0.682395234 0.718841344 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_10_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.61 0.645 0.346 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_11" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.924 0.955 0.964 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_11" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.66585642 0.688195759 0.694681373 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_12" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.668 0.606 0.472 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_13" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.3 0.279 0.267 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_14" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.432 0.341 0.196 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_15" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.979 0.976 0.932 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_16" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.753 0.71 0.631 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_16_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.88 0.878 0.878 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_17" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.936 0.886 0.926 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_18" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.973 0.974 0.918 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_15" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.769678298 0.767319734 0.732727451 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_16" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.749637873 0.706829867 0.6281826 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_16_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.657221714 0.655728029 0.655728029 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_17" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.700026148 0.662631589 0.692547236 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_18" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.682591335 0.683292868 0.644007036 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_19" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.566 0.504 0.304 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_20" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.402 0.566 0.556 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_20_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.959 0.952 0.954 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_21" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.674 0.501 0.385 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_22" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.714 0.172 0.157 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_20" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.394787028 0.555844422 0.546023849 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_20_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.778785771 0.773101203 0.774725365 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_21" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.673999957 0.500999968 0.384999976 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_22" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.619365259 0.149202836 0.13619096 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_22_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.399 0.243 0.447 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_23" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.937 0.95 0.925 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_23" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.696187906 0.705846863 0.687271946 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_23_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.346 0.279 0.244 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_24" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.651 0.787 0.812 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_24" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.643576788 0.778026009 0.802740939 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_25" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.498 0.481 0.261 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_26" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.055 0.101 0.917 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_27" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.958 0.955 0.955 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_26" texture="tex_furniture_carpet" texuniform="true" texrepeat="1 1" rgba="0.0438935276 0.0806044779 0.731824814 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_27" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.742138285 0.739814261 0.739814261 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_27_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.047 0.049 0.047 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_28" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.957 0.931 0.945 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_29" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.894 0.088 0.147 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_28" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.92143034 0.896396704 0.909876354 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_29" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.687643306 0.0676874843 0.113068866 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_29_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.564 0.695 0.675 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_30" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.836 0.661 0.547 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_30" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.83146849 0.657417072 0.544035005 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_31" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.128 0.586 0.079 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_furniture_31_0" file="mesh_furniture_31_0.obj" inertia="shell" />
   <material name="mat_furniture_31_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.597 0.397 0.295 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_32" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.348 0.179 0.325 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_33" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.547 0.431 0.331 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_33_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.7 0.54 0.473 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_34" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.699 0.664 0.619 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_33_5" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.645180798 0.497710902 0.435957882 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_34" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.694468434 0.659695337 0.614987068 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_35" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.054 0.063 0.057 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_36" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.859 0.907 0.868 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_36_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.891 0.879 0.906 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_37" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.937 0.963 0.985 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_38" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.975 0.971 0.996 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_36" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.83817731 0.88501376 0.846959144 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_36_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.724215475 0.714461731 0.736407654 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_37" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.675866945 0.694620991 0.710489798 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_38" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.691970872 0.689132017 0.70687486 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_38_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.512 0.362 0.292 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_39" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.331 0.268 0.174 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_40" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.983 0.959 0.973 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_40" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.852480796 0.831667429 0.84380856 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_41" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.083 0.078 0.078 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_41_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.981 0.998 0.967 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_41_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.624329322 0.635148484 0.615419423 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_contact_shadows" file="mesh_contact_shadows.obj" inertia="shell" />
  </asset>
  <worldbody>

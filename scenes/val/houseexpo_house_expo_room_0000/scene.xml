@@ -49,42 +49,42 @@
   <material name="mat_shell" texture="tex_plaster" texuniform="true" texrepeat="0.8 0.8" rgba="0.6 0.7 0.82 1" emission="0.250822311" specular="0" shininess="0" reflectance="0" />
   <material name="mat_floor_mesh" texture="tex_floor" texuniform="false" texrepeat="0.5 0.5" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor" file="mesh_floor.obj" inertia="shell" />
-  <material name="mat_floor_0_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.93957913 0.93957913 0.93957913 1" emission="0.250822311" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_0_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.777996774 0.777996774 0.777996774 1" emission="0.250822311" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_0" file="mesh_floor_0.obj" inertia="shell" />
-  <material name="mat_floor_1_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.791084664 0.791084664 0.791084664 1" emission="0.263415376" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_1_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.771094461 0.771094461 0.771094461 1" emission="0.263415376" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_1" file="mesh_floor_1.obj" inertia="shell" />
-  <material name="mat_floor_2_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.676899536 0.676899536 0.676899536 1" emission="0.23182617" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_floor_2_mesh" texture="tex_wood" texuniform="false" texrepeat="1 1" rgba="0.675837135 0.675837135 0.675837135 1" emission="0.23182617" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_floor_2" file="mesh_floor_2.obj" inertia="shell" />
-  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_mesh" texture="tex_ceiling" texuniform="false" texrepeat="0.25 0.25" specular="0" shininess="0" reflectance="0" rgba="0.999999732 0.999999732 0.999999732 1" />
   <mesh name="mesh_ceiling" file="mesh_ceiling.obj" inertia="shell" />
-  <material name="mat_ceiling_0_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.250822311" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_0_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.727419387 0.727419387 0.71976234 1" emission="0.250822311" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_0" file="mesh_ceiling_0.obj" inertia="shell" />
-  <material name="mat_ceiling_1_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.263415376" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_1_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.720976155 0.720976155 0.713386933 1" emission="0.263415376" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_1" file="mesh_ceiling_1.obj" inertia="shell" />
-  <material name="mat_ceiling_2_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.95 0.95 0.94 1" emission="0.23182617" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_ceiling_2_mesh" texture="tex_furniture" texuniform="false" texrepeat="0.25 0.25" rgba="0.737315633 0.737315633 0.729554416 1" emission="0.23182617" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_ceiling_2" file="mesh_ceiling_2.obj" inertia="shell" />
-  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.6 0.7 0.82 1" emission="0.250822311" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_shell_mesh" texture="tex_plaster" texuniform="false" texrepeat="0.4 0.4" rgba="0.382278678 0.445991791 0.522447527 1" emission="0.250822311" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_outer_shell" file="mesh_outer_shell.obj" inertia="shell" />
   <material name="mat_furniture_0" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.039 0.035 0.039 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.412 0.356 0.328 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_2" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.966 0.956 0.966 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_3" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.985 0.968 0.972 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_3_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.923 0.926 0.926 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_2" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.862085816 0.853161532 0.862085816 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_3" texture="tex_furniture_fabric" texuniform="true" texrepeat="1 1" rgba="0.669566369 0.658010401 0.660729453 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_3_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.873309556 0.876148049 0.876148049 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_4" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.585 0.561 0.498 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_5" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.952 0.941 0.955 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_5" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.916811346 0.906217937 0.919700457 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_6" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.201 0.382 0.433 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_7" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.986 0.933 0.937 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_7" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.592858282 0.560990646 0.563395751 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_7_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.416 0.36 0.57 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_8" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.429 0.585 0.44 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_9" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.823 0.128 0.169 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_10" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.97 0.992 0.945 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_9" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.64485067 0.100292692 0.132417695 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_10" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.667674916 0.682818059 0.6504668 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_11" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.533 0.418 0.353 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_12" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.421 0.725 0.708 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_12_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.972 0.914 0.935 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_12_1" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.641553952 0.603271926 0.61713266 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_13" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.044 0.051 0.048 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_14" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.094 0.1 0.089 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_15" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.478 0.439 0.409 1" specular="0" shininess="0" reflectance="0" />
-  <material name="mat_furniture_16" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.712 0.078 0.707 1" specular="0" shininess="0" reflectance="0" />
+  <material name="mat_furniture_16" texture="tex_furniture" texuniform="true" texrepeat="1 1" rgba="0.613094484 0.0671648451 0.608789045 1" specular="0" shininess="0" reflectance="0" />
   <material name="mat_furniture_16_1" texture="tex_furniture_wood" texuniform="true" texrepeat="1 1" rgba="0.377 0.634 0.4 1" specular="0" shininess="0" reflectance="0" />
   <mesh name="mesh_contact_shadows" file="mesh_contact_shadows.obj" inertia="shell" />
  </asset>
