@@ -13,7 +13,8 @@ pixels are goals. Prints two markdown tables:
   its prototype (0.1 for red, green, blue, yellow; 0.5 for cyan and magenta; 0.0001 for black and
   white), and the 95th percentile distance to the goal colour;
 - per style: how many non-goal pixels (per million) fall within those thresholds of a prototype,
-  and how many are exactly white (1, 1, 1);
+  and how many are exactly white (1, 1, 1), in all and on light sources (lamps, windows: geoms of
+  a material of emission 1) apart from ordinary surfaces;
 - per goal colour: the realistic mean beside the mean Habitat drew (world.mjcf.HABITAT_GOAL_MEANS,
   the SGoLAM entry's measurements; "not measured" where none was found).
 
@@ -63,9 +64,10 @@ class PixelTally:
     goal: dict[str, list[np.ndarray]] = dataclasses.field(default_factory=lambda: {c: [] for c in COLOURS})
     near: dict[str, int] = dataclasses.field(default_factory=lambda: {c: 0 for c in COLOURS})
     exact_white: int = 0
+    white_sources: int = 0  # of exact_white: on light sources (lamps, windows)
     others: int = 0
 
-    def add(self, rgb: np.ndarray, seg: np.ndarray, cylinder_geoms: list[int]) -> None:
+    def add(self, rgb: np.ndarray, seg: np.ndarray, cylinder_geoms: list[int], source_geoms: list[int]) -> None:
         pixels = rgb.reshape(-1, 3).astype(float) / 255
         labels = seg.reshape(-1)
         is_goal = np.isin(labels, cylinder_geoms)
@@ -73,7 +75,9 @@ class PixelTally:
             self.goal[colour].append(pixels[labels == geom])
         rest = pixels[~is_goal]
         self.others += len(rest)
-        self.exact_white += int((rest == 1.0).all(axis=1).sum())
+        white = (rest == 1.0).all(axis=1)
+        self.exact_white += int(white.sum())
+        self.white_sources += int((white & np.isin(labels[~is_goal], source_geoms)).sum())
         for colour, target in zip(COLOURS, ENTRY_PROTOTYPES):
             self.near[colour] += int((np.linalg.norm(rest - target, axis=1) < ENTRY_THRESHOLDS[colour]).sum())
 
@@ -101,6 +105,9 @@ def tally_scene(scene_xml: Path, layout: Layout, views: int, seed: int) -> Pixel
     shapely.prepare(goal_free)
     model = mujoco.MjModel.from_xml_path(str(scene_xml))
     cylinders = [model.geom(name).id for name in CYLINDER_NAMES]
+    # Light sources: non-goal geoms of a material of emission 1 (lamps, windows); they stay clipped.
+    sources = [g for g in range(model.ngeom) if g not in cylinders and model.geom_matid[g] >= 0
+               and model.mat_emission[model.geom_matid[g]] >= 1.0]
     tally = PixelTally()
     x0, y0, x1, y1 = camera_free.bounds
     with SceneRenderer(model) as renderer:
@@ -112,7 +119,7 @@ def tally_scene(scene_xml: Path, layout: Layout, views: int, seed: int) -> Pixel
             pose = (x, y, rng.uniform(-math.pi, math.pi))
             renderer.place_cylinders(goal_spots(goal_free, pose, rng))
             rgb, _ = renderer.render(pose[:2], pose[2])
-            tally.add(rgb, renderer.render_segmentation(pose[:2], pose[2]), cylinders)
+            tally.add(rgb, renderer.render_segmentation(pose[:2], pose[2]), cylinders, sources)
             done += 1
     return tally
 
@@ -150,6 +157,7 @@ def tally_folder(scenes: str, views: int, styles: tuple[str, ...]) -> dict[str, 
                     total.near[colour] += scene.near[colour]
                 total.others += scene.others
                 total.exact_white += scene.exact_white
+                total.white_sources += scene.white_sources
     return tallies
 
 
@@ -194,8 +202,12 @@ def main(scenes: str = "scenes/val", views: str = "100") -> None:
     print("| --- |" + " --- |" * len(COLOURS))
     for style, tally in tallies.items():
         print(f"| {style} | " + " | ".join(f"{1e6 * tally.near[c] / tally.others:.0f}" for c in COLOURS) + " |")
-    print("\nNon-goal pixels exactly white (1, 1, 1), per million: "
-          + ", ".join(f"{style} {1e6 * tally.exact_white / tally.others:.0f}" for style, tally in tallies.items()))
+    print("\nNon-goal pixels exactly white (1, 1, 1), per million: all, on light sources (lamps, windows), "
+          "on ordinary surfaces:\n")
+    for style, tally in tallies.items():
+        ordinary = tally.exact_white - tally.white_sources
+        print(f"- {style}: {1e6 * tally.exact_white / tally.others:.0f}, {1e6 * tally.white_sources / tally.others:.0f}, "
+              f"{1e6 * ordinary / tally.others:.0f}")
     print("\nRealistic goal pixels beside Habitat's (the SGoLAM entry's measurements):\n")
     print("| goal | ours: mean RGB | Habitat: mean RGB | largest channel difference |")
     print("| --- | --- | --- | --- |")
