@@ -9,7 +9,8 @@ the switches it owns from there. Switches, and the Matterport3D / Habitat fact e
 
 - ``lit_goals``: goals shaded by the scene's lights, as habitat-sim lit inserted objects.
 - ``photo_surfaces``: surfaces with baked-in light as in Matterport3D's photographs: brightness
-  per room and per surface, white fixtures and windows, dark shadowed areas.
+  per room and per surface, white fixtures and windows, dark shadowed areas; exact white only on
+  light sources (ordinary surfaces' highlights roll off under full scale).
 - ``confounders``: ordinary surfaces in colours near the goal hues (white walls, black
   appliances, coloured upholstery) at the rates of real homes.
 - ``furniture_parts``: furniture made of parts (legs, overhanging tops, wall cabinets, low

@@ -40,7 +40,9 @@ switches own, and nothing else, so a clean layout's scene.xml stays byte for byt
   that gave; benchmarks/goal_pixels.py measures ours.
 - ``photo_surfaces``: PNG textures (world.textures) with light baked in, per-room exposure and
   baked emission (BAKED_LIGHT), per-piece wall brightness, ceiling lamps (emissive fixtures, and
-  up to LAMPS_MAX spot lights), screens and contact shadows (world.fixtures).
+  up to LAMPS_MAX spot lights), screens and contact shadows (world.fixtures); and highlights that
+  roll off under full scale on ordinary surfaces (world.mjcf.highlights), lamps and windows
+  staying clipped.
 - ``confounders``: per-room wall and ceiling paints at the rates of real homes
   (world.materials), and layout colours as given instead of kept inside the safe range.
 - ``depth_holes``: windows cut into the outer wall above a sill (the wall's full footprint stays
