@@ -100,7 +100,10 @@ def test_every_guide_command_runs(tmp_path):
         shutil.copytree(REPO / name, checkout / name, ignore=shutil.ignore_patterns("__pycache__"))
     (tmp_path / "shared" / HOUSEEXPO).parent.mkdir(parents=True)
     shutil.copy(shared / HOUSEEXPO, tmp_path / "shared" / HOUSEEXPO)
-    env = dict(os.environ, COLUMNS="120", PYTHONDONTWRITEBYTECODE="1")
+    # The guide's `sgolam` is this interpreter's, whether or not its environment is activated
+    # (`make test PYTHON=/tmp/v/bin/python` does not put /tmp/v/bin on the PATH).
+    path = os.pathsep.join([str(Path(sys.executable).parent), os.environ.get("PATH", "")])
+    env = dict(os.environ, COLUMNS="120", PYTHONDONTWRITEBYTECODE="1", PATH=path)
     for kind, step in guide_steps(GUIDE.read_text()):
         if kind == "sh" and step.startswith("pip install"):
             check_pip_install(step)
