@@ -43,7 +43,7 @@ from sgolam_cli.eval.isolation.sandbox import sandbox_problem
 from sgolam_cli.eval.workers.scheduler import RunStopped
 from sgolam_cli.eval.selection import Selection
 from sgolam_cli.sim.gl_backend import GLBackendError
-from sgolam_cli.task.noise_seeds import DEFAULT_NOISE_KEY, key_sha256
+from sgolam_cli.task.noise_seeds import AGENT_SEED_RULE, DEFAULT_NOISE_KEY, key_sha256
 from sgolam_cli.task.tracks import DEFAULT_TRACK, check_track_episodes, get_track
 from sgolam_cli.world.dataset.checks import scene_problems
 from sgolam_cli.world.dataset.episodes import Episode, EpisodeSet, load_episodes
@@ -118,6 +118,7 @@ def run_metadata(req: EvalRequest, episode_set: EpisodeSet, selected: list[tuple
         "privileged": privileged,
         "sandbox": req.isolation.sandbox if is_plugin(req.agent) else None,
         "noise_key_sha256": key_sha256(req.noise_key),
+        "agent_seed": AGENT_SEED_RULE,
         "agent_config": str(req.agent_config) if req.agent_config else None,
         "agent_config_text": config,
         "agent_config_sha256": hashlib.sha256(config.encode()).hexdigest(),

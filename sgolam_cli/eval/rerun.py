@@ -25,7 +25,9 @@ from sgolam_cli.agents.registry import plugin_code
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.isolation.agent_proxy import close_agent, is_plugin
 from sgolam_cli.eval.replay import ReplayAgent, ShownAgent, decode_actions, load_run_agent
+from sgolam_cli.eval.runfolder.folder import agent_seed_rule
 from sgolam_cli.eval.runner import EpisodeRunner, RunSpec
+from sgolam_cli.task.noise_seeds import AGENT_SEED_RULE
 from sgolam_cli.world.dataset.episodes import Episode
 
 SAMPLE_SEED = 0  # which episodes are re-run: the same ones every time, for the same run
@@ -36,9 +38,14 @@ def check_rerunnable(meta: dict[str, Any], named: str | None) -> ShownAgent | No
     agent; a plug-in only when ``named`` is the run's own and its code here is the run's.
 
     Raises:
-        InputError: a plug-in not named, named otherwise, or whose code differs from run.json's.
+        InputError: a plug-in not named, named otherwise, or whose code differs from run.json's;
+            a run whose agents were told their seeds by another rule.
     """
     agent = meta["agent"]
+    if agent_seed_rule(meta) != AGENT_SEED_RULE:
+        raise InputError("--rerun", f"the run told its agent other seeds ({agent_seed_rule(meta)}) than this sgolam "
+                         f"tells ({AGENT_SEED_RULE}): an agent that draws random numbers would choose otherwise",
+                         fix="re-run it with the sgolam version that made the run")
     if named is not None and named != agent:
         raise InputError("--agent", f"{named!r:.60} is not the run's agent {agent!r:.60}",
                          fix="name the run's own agent: re-running another proves nothing about the run")

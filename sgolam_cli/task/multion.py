@@ -17,8 +17,8 @@ from sgolam_cli.task.metrics import EpisodeMetrics, episode_metrics
 from sgolam_cli.task.noise_actuation import LoCoBotActuationNoise, Motion
 from sgolam_cli.task.noise_depth import RedwoodDepthNoise
 from sgolam_cli.task.noise_rgb import GaussianRGBNoise
-from sgolam_cli.task.noise_seeds import (ACTUATION_STREAM, DEFAULT_NOISE_KEY, DEPTH_STREAM, RGB_STREAM, noise_rng,
-                                         noise_seed)
+from sgolam_cli.task.noise_seeds import (ACTUATION_STREAM, DEFAULT_NOISE_KEY, DEPTH_STREAM, RGB_STREAM, agent_seed,
+                                         noise_rng, noise_seed)
 from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.task.spec import FOUND, MOVE_FORWARD, TURN_LEFT, TaskConfig, TaskInfo, is_action
 from sgolam_cli.world.dataset.episodes import Episode, Goal
@@ -87,7 +87,7 @@ class MultiONTask:
             hfov_deg=cam.hfov_deg, camera_height=cam.height_m, max_depth=cam.max_depth,
             forward_step=cfg.forward_step, turn_angle_deg=cfg.turn_angle_deg,
             success_distance=cfg.success_distance, max_steps=cfg.max_steps,
-            agent_radius=self.scene.nav.agent_radius, seed=ep.seed, success_to=cfg.success_to,
+            agent_radius=self.scene.nav.agent_radius, seed=agent_seed(ep.seed), success_to=cfg.success_to,
             rgb_noise_intensity=cfg.noise.rgb_intensity, depth_noise_multiplier=cfg.noise.depth_multiplier,
             actuation_noise_multiplier=cfg.noise.actuation_multiplier,
         )

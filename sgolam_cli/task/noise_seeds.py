@@ -8,11 +8,13 @@ generators at raw words, about a fifth faster than the default PCG64 on this mac
 The actuation's few draws a step keep numpy's default generator, so its motions are unchanged.
 
 The streams are seeded from the episode's seed through the evaluator's noise key
-(``noise_seed``: HMAC-SHA256), never from the episode's seed alone. Episode files are public, and
-so is the seed an agent is handed (``TaskInfo.seed``); with the seed alone an agent could draw
-the same noise and take it off its observations. With the default key, which is public so that
-reruns stay byte-identical, it still can; a leaderboard host sets a key of its own
-(``sgolam eval --noise-key``), and run.json records the key's hash, never the key.
+(``noise_seed``: HMAC-SHA256), never from the episode's seed alone; and the seed an agent is
+handed (``TaskInfo.seed``) is not the episode's seed but a one-way function of it
+(``agent_seed``), so that an agent cannot go back from its seed to the episode's, nor on to the
+noise's. With the episode's seed and the default key, which is public so that reruns stay
+byte-identical, anyone could draw the same noise and take it off the observations: the
+sandbox keeps episode files away from plug-ins, and a leaderboard host sets a key of its own
+(``sgolam eval --noise-key``); run.json records the key's hash, never the key.
 """
 
 from __future__ import annotations
@@ -32,6 +34,19 @@ DEFAULT_NOISE_KEY = "sgolam public noise key 1"  # fixed and public: the same ru
 def noise_seed(key: str, episode_seed: int) -> int:
     """The seed an episode's noise is drawn from: a keyed one-way function of its seed (256 bits)."""
     return int.from_bytes(hmac.new(key.encode(), str(episode_seed).encode(), hashlib.sha256).digest(), "big")
+
+
+AGENT_SEED_DOMAIN = b"sgolam agent seed 1\x00"  # apart from any other use of the episode's seed
+AGENT_SEED_RULE = "sha256 1"  # run.json's name for agent_seed; runs of an older sgolam told the episode's seed
+EPISODE_SEED_RULE = "episode seed"  # what a run.json without the name did
+
+
+def agent_seed(episode_seed: int) -> int:
+    """The seed an agent is told of an episode (``TaskInfo.seed``): SHA-256 of the episode's seed,
+    cut to 63 bits (what any random generator takes). One-way: it gives neither the episode's
+    seed nor the noise's."""
+    digest = hashlib.sha256(AGENT_SEED_DOMAIN + str(episode_seed).encode()).digest()
+    return int.from_bytes(digest[:8], "big") >> 1
 
 
 def key_sha256(key: str) -> str:

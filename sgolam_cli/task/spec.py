@@ -128,7 +128,8 @@ class TaskInfo:
             agent_radius from its centre), as the track sets it.
         max_steps: the step limit of an episode.
         agent_radius: body radius [m].
-        seed: the episode's seed, for agents that draw random numbers.
+        seed: the agent's seed for the episode, for agents that draw random numbers: a one-way
+            function of the episode's seed (task/noise_seeds.py), never the seed the noise is drawn from.
         rgb_noise_intensity, depth_noise_multiplier, actuation_noise_multiplier: the track's
             published noise parameters (``NoiseSpec``; 0: that part is off), as a challenge
             participant reads them in the challenge's config; no draw of the noise.

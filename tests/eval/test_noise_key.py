@@ -15,7 +15,7 @@ from sgolam_cli.errors import InputError
 from sgolam_cli.eval.evaluate import EvalRequest, execute, prepare, recorded_command
 from sgolam_cli.eval.verify import verify_run
 from sgolam_cli.task.multion import MultiONTask
-from sgolam_cli.task.noise_seeds import DEFAULT_NOISE_KEY, RGB_STREAM, key_sha256, noise_rng
+from sgolam_cli.task.noise_seeds import DEFAULT_NOISE_KEY, RGB_STREAM, agent_seed, key_sha256, noise_rng, noise_seed
 from sgolam_cli.task.noise_rgb import GaussianRGBNoise
 from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.task.tracks import get_track
@@ -48,6 +48,25 @@ def test_the_seed_an_agent_is_told_does_not_give_the_noise(world):
     noisy, clean, told = first_frame(world, DEFAULT_NOISE_KEY)
     guess = GaussianRGBNoise(NOISY.rules.noise.rgb_intensity).apply(clean, noise_rng(told, 0, RGB_STREAM))
     assert not np.array_equal(guess, noisy)  # the attack: the agent's own draw of the noise
+
+
+def test_the_seed_an_agent_is_told_is_not_the_episodes(world):
+    """With the public default key, the episode's seed would give the noise away: the agent is told
+    a one-way function of it instead, and that gives the noise neither (the attack above, with the
+    episode's seed recovered from the agent's)."""
+    episode = load_episodes(world / "eps.json").episodes[0]
+    noisy, clean, told = first_frame(world, DEFAULT_NOISE_KEY)
+    assert told == agent_seed(episode.seed) != episode.seed
+    assert told != noise_seed(DEFAULT_NOISE_KEY, episode.seed)
+    assert 0 <= told < 2**63
+
+
+def test_agent_seeds_are_stable_and_apart():
+    """The same episode seed always gives the same agent seed (reruns are byte-identical), and
+    a thousand episode seeds give a thousand agent seeds."""
+    seeds = [agent_seed(s) for s in range(1000)]
+    assert seeds == [agent_seed(s) for s in range(1000)] and len(set(seeds)) == 1000
+    assert agent_seed(1234) == 0x10FFCC2180888DF7  # pinned: a new derivation changes every seeded agent's runs
 
 
 def test_another_key_draws_other_noise_and_the_same_key_the_same(world):

@@ -101,6 +101,17 @@ def test_resume_refuses_changed_scene_files_naming_the_scene(world, tmp_path):
         prepare(dataclasses.replace(req, resume=True))
 
 
+def test_resume_refuses_a_run_whose_agents_were_told_the_episodes_seed(world, tmp_path):
+    """An older sgolam told agents the episode's seed: resuming its run now would mix two seeds."""
+    req = request(world, tmp_path / "run", "random", selection=FIRST)
+    execute(prepare(req))
+    meta = json.loads((req.out_dir / "run.json").read_text())
+    del meta["agent_seed"]
+    (req.out_dir / "run.json").write_text(json.dumps(meta))
+    with pytest.raises(InputError, match=r"cannot resume: the agents' seeds \(episode seed -> sha256 1\) changed"):
+        prepare(dataclasses.replace(req, resume=True))
+
+
 def test_resume_refuses_changed_plugin_code(world, plugin, tmp_path):
     req = request(world, tmp_path / "run", "trustwalker.agent:Walker", selection=FIRST)
     execute(prepare(req))

@@ -52,6 +52,20 @@ def test_a_run_whose_actions_are_another_agents_fails(world, tmp_path):
     assert not (forged / VERIFIED_FILE).exists()
 
 
+def test_a_run_whose_agent_was_told_the_episodes_seed_is_not_rerun(world, tmp_path):
+    """A run of an older sgolam (no agent_seed in run.json) told its agent the episode's seed: the
+    random agent re-run now draws from another seed, so a mismatch would be no forgery."""
+    older = tmp_path / "older"
+    shutil.copytree(world / "random", older)
+    meta = json.loads((older / "run.json").read_text())
+    assert meta.pop("agent_seed") == "sha256 1"
+    (older / "run.json").write_text(json.dumps(meta))
+    with pytest.raises(InputError, match=r"--rerun: the run told its agent other seeds \(episode seed\) than this "
+                                         r"sgolam tells \(sha256 1\)"):
+        verify_run(older, rerun=1)
+    assert verify_run(older).mismatches == []  # its rows still follow from its actions
+
+
 def test_a_plugin_is_rerun_only_when_named_and_only_as_the_runs(world, tmp_path):
     received = tmp_path / "received"
     shutil.copytree(world / "random", received)

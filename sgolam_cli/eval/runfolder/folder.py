@@ -48,7 +48,7 @@ from sgolam_cli.json_files import read_json
 from sgolam_cli.user_files import MAX_FILE_BYTES, open_nofollow, read_capped, refuse_link
 from sgolam_cli.task.failures import FAILURE_REASONS
 from sgolam_cli.task.metrics import END_REASONS, METRICS
-from sgolam_cli.task.noise_seeds import key_sha256
+from sgolam_cli.task.noise_seeds import EPISODE_SEED_RULE, key_sha256
 from sgolam_cli.task.tracks import DEFAULT_TRACK, TRACKS, Track, get_track
 from sgolam_cli.world.dataset.episodes import PLAIN_ID_FIX, Episode, is_plain_id
 
@@ -306,6 +306,12 @@ RESUME_KEYS_SINCE = {"agent_code": "plug-in code", "privileged": "privileged cha
                      "noise_key_sha256": "noise key (--noise-key)", "sandbox": "sandbox (--no-sandbox)"}
 
 
+def agent_seed_rule(meta: dict[str, Any]) -> str:
+    """How a run's agents were told their seeds (``noise_seeds.agent_seed``): a run of an older
+    sgolam, which did not record it, told them the episode's seed itself."""
+    return str(meta.get("agent_seed", EPISODE_SEED_RULE))
+
+
 def check_noise_key(meta: dict[str, Any], key: str, source: Path) -> None:
     """Refuse to replay a run with another noise key than its own (its hash in run.json): the
     actuation noise moves the agent, so the replay would not be the run's."""
@@ -338,6 +344,8 @@ def check_resumable(out_dir: Path, meta: dict[str, Any]) -> None:
     if recorded_track(old) != recorded_track(meta):
         changed.append(f"track ({recorded_track(old)['name']} -> {recorded_track(meta)['name']})")
     changed += _drawing_changes(old, meta)
+    if agent_seed_rule(old) != agent_seed_rule(meta):
+        changed.append(f"the agents' seeds ({agent_seed_rule(old)} -> {agent_seed_rule(meta)})")
     if changed:
         raise InputError(out_dir, "cannot resume: " + "; ".join(changed) + " changed since the run started",
                          fix="resume with the same inputs, or start a new run with another --out")

@@ -117,7 +117,7 @@ OPTIONAL_TEXT: Check = (lambda v: v is None or isinstance(v, str), "a string or 
 META_FIELDS: dict[str, Check] = {
     **{k: TEXT for k in ("agent", "agent_config_text", "agent_config_sha256", "episodes_file",
                          "episodes_file_resolved", "episodes_sha256", "scenes_root", "scenes_root_resolved",
-                         "backend", "noise_key_sha256")},
+                         "backend", "noise_key_sha256", "agent_seed")},
     "agent_config": OPTIONAL_TEXT,
     "privileged": (lambda v: isinstance(v, bool), "true or false"),
     "sandbox": (lambda v: v is None or isinstance(v, bool), "true, false or null"),
