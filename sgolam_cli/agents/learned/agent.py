@@ -71,8 +71,8 @@ def resolve_weights(shipped: Path, config: Path | None) -> Path:
 class LearnedAgent:
     """Acts by a trained network's action probabilities: the most likely action, or with
     ``sampling = "sample"`` in the weights' config FOUND when its probability reaches
-    ``found_threshold`` and otherwise a move drawn from the others' (seeded by the episode's
-    seed, so runs repeat exactly). MultiON samples every action at evaluation; FOUND is held
+    ``found_threshold`` and otherwise a move drawn from the others' (seeded by the agent's
+    seed, ``TaskInfo.seed``, so runs repeat exactly). MultiON samples every action at evaluation; FOUND is held
     back here because a network that learned from the oracle gives it a few percent everywhere
     (3 labels in some 200 a episode), and one wrong FOUND ends the episode."""
 
