@@ -130,13 +130,15 @@ def _print_summary(summary, out_dir: Path) -> None:
 def leaderboard_command(
     run_dirs: list[Path] = typer.Argument(..., help="Run folders written by sgolam eval."),
     sort: str = typer.Option("PPL", "--sort", help="Metric to rank by: Progress, PPL, SPL, Success."),
-    fmt: str = typer.Option("text", "--format", help="text or markdown."),
+    fmt: str = typer.Option("text", "--format", help="text, markdown, latex (a tabular, metrics in %), or csv or "
+                            "json (the numbers of summary.csv: each metric and its 95 % half-width, *_ci)."),
     failures: bool = typer.Option(False, "--failures", help="Also count the failed episodes by reason "
                                   "(never_seen, seen_not_approached, ...; ? for a run of an older sgolam)."),
 ) -> None:
     """Tabulate runs as the MultiON challenge did (metrics in %, with 95 % intervals).
 
     Example: sgolam leaderboard runs/sgolam runs/oracle runs/random --format markdown --failures
+    (--format latex for a paper's tabular, --format csv or json for the numbers)
     """
     from sgolam_cli.eval.leaderboard import leaderboard
 

@@ -6,23 +6,27 @@ agent's name, with a footnote, so that it never ranks beside honest runs unmarke
 column says whether `sgolam verify` recomputed the run's rows from its stored actions and its
 files are unchanged since (``verify_stamp.is_verified``). With ``failures``, the episodes that
 failed for each reason (``task.failures``) stand beside the metrics; a run of an older sgolam,
-which did not record them, shows ``?``.
+which did not record them, shows ``?``. The formats are written by ``leaderboard_formats``:
+cells in % for text, markdown and LaTeX, numbers as summary.csv holds them for CSV and JSON.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 import pandas as pd
 
 from sgolam_cli.errors import InputError
+from sgolam_cli.eval.leaderboard_formats import Row, as_csv, as_json, as_latex, as_markdown, as_text
 from sgolam_cli.eval.run_folder import (ci_column, failure_column, is_privileged_run, is_unsandboxed_run, read_meta,
                                         read_summary, recorded_track)
 from sgolam_cli.eval.verify_stamp import is_verified
-from sgolam_cli.shown_text import markdown_literal, one_line
+from sgolam_cli.shown_text import latex_literal, one_line
 from sgolam_cli.task.failures import FAILURE_REASONS
 from sgolam_cli.task.metrics import CHALLENGE_ORDER, METRIC_NAMES, metric_key
 
+FORMATS = ("text", "markdown", "csv", "latex", "json")
 UNSANDBOXED_NOTE = ("the plug-in ran as the user, outside the sandbox (--no-sandbox, or none on its machine): "
                     "it could read other runs and the evaluator's processes")
 PRIVILEGED_NOTE = ("a privileged agent reads the task's ground truth (its true pose, exact geodesics), "
@@ -43,52 +47,85 @@ def read_run(run_dir: Path) -> pd.DataFrame:
     return df
 
 
+def ranked_runs(run_dirs: list[Path], sort: str = "ppl") -> pd.DataFrame:
+    """Every run's summary rows, best first by the sort metric within each track and k."""
+    sort = metric_key(sort, "--sort")
+    df = pd.concat([read_run(Path(d)) for d in run_dirs], ignore_index=True)
+    return df.sort_values(["track", "num_goals", sort], ascending=[True, True, False], kind="stable")
+
+
+def footnotes(df: pd.DataFrame) -> list[str]:
+    """The notes that the marks of these rows need (privileged, unsandboxed)."""
+    return [f"({mark}): {note}" for mark, note, flags in (("privileged", PRIVILEGED_NOTE, df["privileged"]),
+                                                          ("unsandboxed", UNSANDBOXED_NOTE, df["unsandboxed"]))
+            if flags.any()]
+
+
 def leaderboard_table(run_dirs: list[Path], sort: str = "ppl", failures: bool = False) -> tuple[pd.DataFrame, list[str]]:
     """The table's cells as text (metrics in % with their 95 % half-widths; with ``failures``, a
     count column per failure reason after the metrics), best first by the sort metric within each
     track and k, and the footnotes its marks need (privileged, unsandboxed)."""
-    sort = metric_key(sort, "--sort")
-    df = pd.concat([read_run(Path(d)) for d in run_dirs], ignore_index=True)
-    df = df.sort_values(["track", "num_goals", sort], ascending=[True, True, False], kind="stable")
+    df = ranked_runs(run_dirs, sort)
+    return _cells(df, failures), footnotes(df)
+
+
+def _cells(df: pd.DataFrame, failures: bool, literal: Callable[[object], str] = one_line, plus_minus: str = "±",
+           missing: str = "-") -> pd.DataFrame:
+    """The table's cells, users' strings shown by ``literal``, a metric as "mean ± half-width"."""
     agents = df["agent"].where(~df["privileged"], df["agent"] + " (privileged)")
     agents = agents.where(~df["unsandboxed"], agents + " (unsandboxed)")
-    table = pd.DataFrame({"Run": df["run"].map(one_line), "Track": df["track"].map(one_line),
-                          "Agent": agents.map(one_line),
+    table = pd.DataFrame({"Run": df["run"].map(literal), "Track": df["track"].map(literal),
+                          "Agent": agents.map(literal),
                           "k": df["num_goals"].map(lambda k: f"{k}-ON"),
-                          "Episodes": _episodes_cells(df)})
+                          "Episodes": [str(n) if s == n else f"{s}/{n}" for s, n in zip(_scored(df), map(int, df["episodes"]))]})
     for m in CHALLENGE_ORDER:
-        table[METRIC_NAMES[m]] = ["-" if pd.isna(v) else f"{100 * v:.1f} ± {100 * c:.1f}"
+        table[METRIC_NAMES[m]] = [missing if pd.isna(v) else f"{100 * v:.1f} {plus_minus} {100 * c:.1f}"
                                   for v, c in zip(df[m], df[ci_column(m)])]
     if failures:
         for reason in FAILURE_REASONS:
-            counts = df.get(failure_column(reason), pd.Series(float("nan"), index=df.index))
-            table[reason] = ["?" if pd.isna(n) else str(int(n)) for n in counts]
+            table[reason] = ["?" if n is None else str(n) for n in _counts(df, reason)]
     table["Verified"] = df["verified"].map({True: "yes", False: "no"})
-    notes = [f"({mark}): {note}" for mark, note, flags in (("privileged", PRIVILEGED_NOTE, df["privileged"]),
-                                                           ("unsandboxed", UNSANDBOXED_NOTE, df["unsandboxed"]))
-             if flags.any()]
-    return table.reset_index(drop=True), notes
+    return table.reset_index(drop=True)
 
 
-def _episodes_cells(df: pd.DataFrame) -> list[str]:
-    """A run's episodes, as "scored/all" where some ended in an error (the means leave them out)."""
-    scored = df["scored"].fillna(df["episodes"]) if "scored" in df else df["episodes"]  # an older run: all
-    return [str(int(n)) if s == n else f"{int(s)}/{int(n)}" for s, n in zip(scored, df["episodes"])]
+def _scored(df: pd.DataFrame) -> list[int]:
+    """A row's episodes that have a score (an older run, without the column: all of them)."""
+    scored = df["scored"].fillna(df["episodes"]) if "scored" in df else df["episodes"]
+    return [int(n) for n in scored]
+
+
+def _counts(df: pd.DataFrame, reason: str) -> list[int | None]:
+    """The episodes that failed for a reason, per row; None where the run did not record it."""
+    counts = df.get(failure_column(reason), pd.Series(float("nan"), index=df.index))
+    return [None if pd.isna(n) else int(n) for n in counts]
+
+
+def leaderboard_rows(df: pd.DataFrame, failures: bool) -> tuple[list[str], list[Row]]:
+    """The columns and the rows of the table as numbers: each metric and its 95 % half-width as
+    summary.csv holds them (fractions of 1), None where no episode was scored or no count kept."""
+    columns: dict[str, list] = {name: list(map(kind, df[name])) for name, kind in (
+        ("run", str), ("track", str), ("agent", str), ("privileged", bool), ("unsandboxed", bool),
+        ("num_goals", int), ("episodes", int))}
+    columns["scored"] = _scored(df)
+    for column in (c for m in CHALLENGE_ORDER for c in (m, ci_column(m))):
+        columns[column] = [None if pd.isna(v) else float(v) for v in df[column]]
+    if failures:
+        columns |= {failure_column(reason): _counts(df, reason) for reason in FAILURE_REASONS}
+    columns["verified"] = list(map(bool, df["verified"]))
+    return list(columns), [dict(zip(columns, values)) for values in zip(*columns.values())]
 
 
 def leaderboard(run_dirs: list[Path], sort: str = "ppl", fmt: str = "text", failures: bool = False) -> str:
-    """The table as text or markdown, metrics in %, best first by the sort metric within each track
-    and k; with ``failures``, a count column per failure reason after the metrics."""
-    if fmt not in ("text", "markdown"):
-        raise InputError("--format", f"unknown format {fmt!r}", fix="use text or markdown")
-    table, notes = leaderboard_table(run_dirs, sort, failures)
-    if fmt == "markdown":
-        head = "| " + " | ".join(table.columns) + " |"
-        rule = "| " + " | ".join("---" for _ in table.columns) + " |"
-        body = ["| " + " | ".join(map(markdown_literal, row)) + " |" for row in table.itertuples(index=False)]
-        text = "\n".join([head, rule, *body])
-    else:
-        text = table.to_string(index=False)
-    for note in notes:  # each after a blank line, which ends a markdown table
-        text += f"\n\n{note}"
-    return text
+    """The table in a format of ``FORMATS``, best first by the sort metric within each track and
+    k; with ``failures``, a count column per failure reason after the metrics."""
+    if fmt not in FORMATS:
+        raise InputError("--format", f"unknown format {fmt!r}", fix="use " + ", ".join(FORMATS[:-1]) + " or json")
+    df = ranked_runs(run_dirs, sort)
+    notes = footnotes(df)
+    if fmt in ("csv", "json"):
+        columns, rows = leaderboard_rows(df, failures)
+        return as_csv(columns, rows) if fmt == "csv" else as_json(rows, notes)
+    if fmt == "latex":
+        table = _cells(df, failures, literal=latex_literal, plus_minus=r"$\pm$", missing="--")
+        return as_latex(table, {"Episodes", *METRIC_NAMES.values(), *(FAILURE_REASONS if failures else ())}, notes)
+    return (as_markdown if fmt == "markdown" else as_text)(_cells(df, failures), notes)
