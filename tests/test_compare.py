@@ -25,7 +25,7 @@ from sgolam_cli.eval.leaderboard import leaderboard, read_run
 from sgolam_cli.eval.reports import run_tables
 from sgolam_cli.eval.run_folder import EPISODE_COLUMNS, write_tables
 
-README = Path(__file__).resolve().parents[1] / "README.md"
+CI_PAGE = Path(__file__).resolve().parents[1] / "docs" / "scale-and-ci.md"  # its CI example is tested
 SHA = "ab" * 32
 
 
@@ -373,18 +373,18 @@ def test_cli_exit_codes(runs):
             "sgolam?) (fix: re-run `sgolam eval` with this version)") in old_run.stderr
 
 
-def readme_ci_commands() -> list[list[str]]:
-    text = README.read_text()
+def ci_page_commands() -> list[list[str]]:
+    text = CI_PAGE.read_text()
     section = text.split("## Regression checks in CI\n", 1)[1].split("\n## ", 1)[0]
     return [shlex.split(line.strip()) for line in section.splitlines() if line.startswith("    sgolam ")]
 
 
-def test_readme_ci_example_is_valid(tmp_path):
+def test_the_ci_example_of_the_docs_is_valid(tmp_path):
     from typer.main import get_command
 
     from sgolam_cli.cli import app
 
-    commands = readme_ci_commands()
+    commands = ci_page_commands()
     assert [c[1] for c in commands] == ["eval", "compare"]
     group = get_command(app)
     for argv in commands:
