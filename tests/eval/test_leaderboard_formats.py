@@ -14,7 +14,7 @@ import pandas as pd
 import pytest
 
 from sgolam_cli.eval.leaderboard import leaderboard
-from sgolam_cli.eval.run_folder import read_summary
+from sgolam_cli.eval.runfolder.folder import read_summary
 from sgolam_cli.shown_text import latex_literal, spreadsheet_text
 from tests.eval.test_errored_episodes import errored, run_folder
 from tests.test_cli_exit_codes import sgolam
