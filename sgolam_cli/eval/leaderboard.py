@@ -77,7 +77,8 @@ def _cells(df: pd.DataFrame, failures: bool, literal: Callable[[object], str] = 
     table = pd.DataFrame({"Run": df["run"].map(literal), "Track": df["track"].map(literal),
                           "Agent": agents.map(literal),
                           "k": df["num_goals"].map(lambda k: f"{k}-ON"),
-                          "Episodes": [str(n) if s == n else f"{s}/{n}" for s, n in zip(_scored(df), map(int, df["episodes"]))]})
+                          "Episodes": [str(n) if s == n else f"{s}/{n}"
+                                       for s, n in zip(_scored(df), map(int, df["episodes"]))]})
     for m in CHALLENGE_ORDER:
         table[METRIC_NAMES[m]] = [missing if pd.isna(v) else f"{100 * v:.1f} {plus_minus} {100 * c:.1f}"
                                   for v, c in zip(df[m], df[ci_column(m)])]
@@ -119,7 +120,7 @@ def leaderboard(run_dirs: list[Path], sort: str = "ppl", fmt: str = "text", fail
     """The table in a format of ``FORMATS``, best first by the sort metric within each track and
     k; with ``failures``, a count column per failure reason after the metrics."""
     if fmt not in FORMATS:
-        raise InputError("--format", f"unknown format {fmt!r}", fix="use " + ", ".join(FORMATS[:-1]) + " or json")
+        raise InputError("--format", f"unknown format {fmt!r}", fix=f"use {', '.join(FORMATS[:-1])} or {FORMATS[-1]}")
     df = ranked_runs(run_dirs, sort)
     notes = footnotes(df)
     if fmt in ("csv", "json"):
