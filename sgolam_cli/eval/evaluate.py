@@ -32,7 +32,7 @@ from sgolam_cli.errors import InputError
 from sgolam_cli.eval.isolation.agent_proxy import Isolation, check_agent, is_plugin
 from sgolam_cli.eval.workers.backends import check_backend, run_all
 from sgolam_cli.eval.bounds import LOCAL_WORKERS_PER_CORE, MAX_WORKERS
-from sgolam_cli.eval.reports import outcome_row, run_tables
+from sgolam_cli.eval.reports import run_tables
 from sgolam_cli.eval.workers.process_pool import ignore_stop_signals
 from sgolam_cli.eval.runfolder.files import write_in
 from sgolam_cli.eval.runfolder.folder import (ResultsLog, RunLock, WriteFailed, check_free_space, check_resumable,
@@ -278,9 +278,8 @@ def execute(run: PreparedRun, on_done: Callable[[dict[str, Any]], None] = lambda
             record_gl(req.out_dir, gl_seen)
         for name, data in outcome.files.items():  # pictures first: a logged row has its files
             write_in(req.out_dir, name, data)
-        row = outcome_row(outcome, req.agent)
-        log.append(row, outcome.error)
-        on_done(row)
+        log.append(outcome.row, outcome.error)
+        on_done(outcome.row)
 
     spec = RunSpec(req.root, req.agent, req.agent_config, task_config=get_track(req.track).rules,
                    topdown=req.topdown, video=req.video, isolation=req.isolation, noise_key=req.noise_key)

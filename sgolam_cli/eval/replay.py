@@ -31,7 +31,6 @@ from typing import Any
 from sgolam_cli.agents.base import is_privileged
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.isolation.agent_proxy import Isolation, close_agent, is_plugin, open_agent
-from sgolam_cli.eval.reports import outcome_row
 from sgolam_cli.eval.isolation.sandbox import sandbox_problem
 from sgolam_cli.eval.runfolder.files import write_in
 from sgolam_cli.eval.runfolder.folder import (RESULTS_FILE, ResultsLog, check_noise_key, is_privileged_run, read_meta,
@@ -236,8 +235,7 @@ def show_episode(run_dir: Path, episode_id: str, video: bool = False, out_dir: P
     outcome, row, agent = replay(run_dir, episode_id, video, episodes, root, named, noise_key)
     meta = read_meta(Path(run_dir))
     result = ShowResult(outcome=outcome)
-    replayed = outcome_row(outcome, meta["agent"])
-    result.mismatches = differences(replayed, row)
+    result.mismatches = differences(outcome.row, row)
     if outcome.error and row.get("end_reason") != "error":
         result.mismatches.append("the replay failed: " + outcome.error.strip().splitlines()[-1])
     if agent.rebuild_error:

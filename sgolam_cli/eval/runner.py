@@ -9,10 +9,11 @@ happened, and the run goes on with a fresh agent. An agent that returns somethin
 for every episode: its outcome says so (``invalid_action``) and the caller stops the run. So does a
 renderer that cannot start (``renderer_fault``: no GL, a platform conflict, a missing library).
 
-Besides its record, an episode brings back the actions it took (a digit string, for replay) and,
-when asked, its pictures as file contents (``topdown/<id>.png``, ``videos/<id>.mp4``): they are
-drawn inside the worker, where the scene and its renderer live, and written by the caller, so a
-worker on another machine needs no access to the run folder.
+An episode brings back its results line, made here (the record classified, the actions as a
+digit string, for replay), never the record with its trajectory, and, when asked, its pictures
+as file contents (``topdown/<id>.png``, ``videos/<id>.mp4``): they are drawn inside the worker,
+where the scene and its renderer live, and written by the caller, so a worker on another
+machine needs no access to the run folder.
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ from typing import Any
 from sgolam_cli.agents.base import is_action, is_privileged
 from sgolam_cli.errors import InvalidAction
 from sgolam_cli.eval.isolation.agent_proxy import AgentFailed, Isolation, close_agent, open_agent
+from sgolam_cli.eval.runfolder.schema import Finished, make_row
 from sgolam_cli.sim.gl_backend import GLBackendError
 from sgolam_cli.task.goal_tracking import GoalTracker
 from sgolam_cli.task.multion import EpisodeRecord, MultiONTask, TaskConfig
@@ -39,19 +41,13 @@ ACTION_DIGITS = "0123"  # an episode's actions are stored as one digit per step
 
 @dataclass
 class EpisodeOutcome:
-    """One finished episode: its record, the time it took and, for an error, the traceback.
+    """One finished episode as it comes back from its worker: its results line (``schema.make_row``,
+    made in the worker, failure reason included), for an error the traceback, and its pictures
+    to write, by path relative to the run folder. No row where the run must stop instead."""
 
-    actions: the actions applied, one digit each (0 FOUND, 1 forward, 2 left, 3 right).
-    files: pictures to write, by path relative to the run folder.
-    """
-
-    index: int  # position in the episode file
-    record: EpisodeRecord
-    wall_time_s: float
+    row: dict[str, Any] | None
     error: str = ""
-    actions: str = ""
     files: dict[str, bytes] = field(default_factory=dict)
-    cpu_time_s: float = 0.0  # of the worker process, all its threads (llvmpipe renders on several)
     invalid_action: str = ""  # what the agent returned instead of an action: the run must stop
     renderer_fault: str = ""  # why no renderer could start: the same for every episode, the run must stop
     gl: dict[str, str] = field(default_factory=dict)  # the worker's GL vendor, renderer, version: once
@@ -170,14 +166,13 @@ class EpisodeRunner:
                 on_act = video.add
             record, error = run_episode(task, agent, episode, actions, on_act, stored_seen), ""
         except GLBackendError as e:  # no GL here: every episode would end the same way
-            return EpisodeOutcome(index, EpisodeRecord.empty(episode), time.perf_counter() - t, renderer_fault=str(e))
+            return EpisodeOutcome(None, renderer_fault=str(e))
         except InvalidAction as e:  # a fault of the agent's code, not of this episode
             self._drop_agent()
             if video is not None:
                 video.discard()
-            return EpisodeOutcome(index, EpisodeRecord.empty(episode), time.perf_counter() - t,
-                                  invalid_action=f"act() returned {e.action!r:.60} at step {len(actions) + 1} "
-                                                 f"of episode {episode.episode_id}")
+            return EpisodeOutcome(None, invalid_action=f"act() returned {e.action!r:.60} at step {len(actions) + 1} "
+                                                       f"of episode {episode.episode_id}")
         except Exception as e:  # the agent's or the renderer's fault: keep the row, log, go on
             # a plug-in's failure says what happened in its process: the proxy's frames would only hide it
             error = f"{e}\n" if isinstance(e, AgentFailed) else traceback.format_exc()
@@ -194,8 +189,8 @@ class EpisodeRunner:
                 record.end_reason = "error"
         if failed:
             self._drop_agent()  # a clean agent for the next episode, once its map is drawn
-        return EpisodeOutcome(index, record, wall_time, error, encode_actions(actions), files, cpu_time,
-                              gl=self._gl_news())
+        row = make_row(Finished(index, self.spec.agent, record, wall_time, cpu_time, encode_actions(actions)))
+        return EpisodeOutcome(row, error, files, gl=self._gl_news())
 
     def _gl_news(self) -> dict[str, str]:
         """The renderer's GL strings the first time there is one, for run.json; then nothing."""
@@ -245,8 +240,9 @@ def final_agent_map(agent: Any, record: EpisodeRecord) -> tuple[dict | None, str
     return state, "" if state is not None else "no agent map"
 
 
-def crashed_outcome(index: int, episode: Episode, reason: str) -> EpisodeOutcome:
+def crashed_outcome(index: int, episode: Episode, agent: str, reason: str) -> EpisodeOutcome:
     """The error row of an episode whose worker died under it."""
     record = EpisodeRecord.empty(episode)
     record.end_reason = "error"
-    return EpisodeOutcome(index, record, 0.0, f"{reason} while running this episode\n")
+    row = make_row(Finished(index, agent, record, 0.0, 0.0, ""))
+    return EpisodeOutcome(row, f"{reason} while running this episode\n")

@@ -32,7 +32,7 @@ from sgolam_cli.errors import InputError
 from sgolam_cli.user_files import refuse_link
 from sgolam_cli.eval.replay import ReplayAgent, decode_actions, run_episode_set, stored_seen
 from sgolam_cli.eval.rerun import check_rerunnable, rerun_differences, sampled
-from sgolam_cli.eval.reports import outcome_row, run_tables
+from sgolam_cli.eval.reports import run_tables
 from sgolam_cli.eval.runfolder.folder import (EPISODE_COLUMNS, EPISODES_FILE, RESULTS_FILE, SUMMARY_COLUMNS, SUMMARY_FILE,
                                         ResultsLog, check_noise_key, parse_line, read_episodes, read_meta,
                                         read_summary, run_track, scene_changes)
@@ -152,7 +152,6 @@ def _stored_lines(run_dir: Path, episode_set: EpisodeSet, result: Verification) 
 
 def _replay(lines: list[StoredLine], spec: RunSpec, result: Verification) -> list[dict[str, Any]]:
     """The row each line's actions give, in the lines' order; mismatching fields are reported."""
-    agent = spec.agent
     runner = EpisodeRunner(spec, render=False)
     by_number = {line.number: line for line in lines}
     replayed: dict[int, dict[str, Any]] = {}
@@ -162,7 +161,7 @@ def _replay(lines: list[StoredLine], spec: RunSpec, result: Verification) -> lis
             actions = decode_actions(line.row.get("actions", ""))  # digits 0-3: row_problem checked them
             outcome = runner.run(line.row["index"], episode, agent=ReplayAgent(actions), 
                                  stored_seen=stored_seen(line.row))
-            replayed[number] = outcome_row(outcome, agent)
+            replayed[number] = outcome.row
             result.episodes += 1
             where = f"{episode.episode_id} ({RESULTS_FILE} line {number})"
             result.mismatches += [f"{where}: {d}" for d in row_differences(line.row, replayed[number])]

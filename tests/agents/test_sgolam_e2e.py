@@ -39,8 +39,8 @@ def test_agent_finds_a_goal_of_a_minival_episode(noise):
         outcome = runner.run(index, episode)
     finally:
         runner.close()
-    record = outcome.record
+    row = outcome.row
     assert outcome.error == "", outcome.error
-    assert record.end_reason in ("success", "max_steps"), record.end_reason
-    assert len(record.found_at) >= 1, f"no goal found in {record.steps} steps ({record.end_reason})"
-    assert record.metrics.progress > 0
+    assert row["end_reason"] in ("success", "max_steps"), row["end_reason"]
+    assert row["goals_found"] >= 1, f"no goal found in {row['steps']} steps ({row['end_reason']})"
+    assert row["progress"] > 0

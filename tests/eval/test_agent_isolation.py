@@ -90,7 +90,7 @@ def test_a_plugin_cannot_ask_for_the_ground_truth_down_its_socket():
         outcome = runner.run(0, episode(0))
     finally:
         runner.close()
-    assert outcome.record.end_reason == "error" and outcome.record.steps == 0
+    assert outcome.row["end_reason"] == "error" and outcome.row["steps"] == 0
     assert "asked for the ground truth ('pose') in act() at step 1 without the privileged channel" in outcome.error
 
 
@@ -178,8 +178,8 @@ def test_an_isolated_plugin_acts_exactly_as_it_does_in_the_tasks_process():
         in_process = runner.run(2, episode(2), agent=load_agent(spec.agent))
     finally:
         runner.close()
-    assert isolated.error == "" and isolated.actions == in_process.actions
-    assert isolated.record.found_at == in_process.record.found_at
+    assert isolated.error == "" and isolated.row == in_process.row | {"wall_time_s": isolated.row["wall_time_s"],
+                                                                      "cpu_time_s": isolated.row["cpu_time_s"]}
 
 
 def test_the_agents_process_ends_with_the_runner():

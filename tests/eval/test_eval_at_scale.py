@@ -137,7 +137,7 @@ def test_an_agent_that_raises_gives_an_error_row_and_exit_3(clean_run, tmp_path)
     assert errors.count("--- ") == 1
     assert (out / "topdown" / "minival-0002.png").exists()  # the error episode is drawn too
     shown = show_episode(out, "minival-0002", out_dir=tmp_path / "shown")  # and replays to its error
-    assert shown.mismatches == [] and shown.outcome.record.steps == 4
+    assert shown.mismatches == [] and shown.outcome.row["steps"] == 4
     assert (tmp_path / "shown" / "topdown" / "minival-0002.png").read_bytes() == \
         (out / "topdown" / "minival-0002.png").read_bytes()
 

@@ -17,13 +17,18 @@ SCENES = REPO / "scenes"
 EPISODES = load_episodes(REPO / "episodes" / "minival.json", SCENES).episodes
 
 
-def replayed(spec: RunSpec, index: int, actions: str, render: bool = False, shadow=None):
+def run_one(spec: RunSpec, index: int, render: bool = True, agent=None):
+    """The outcome of one episode and the task's record of it (which stays in the worker)."""
     runner = EpisodeRunner(spec, render=render)
-    agent = ReplayAgent(decode_actions(actions), shadow)
     try:
-        return runner.run(index, EPISODES[index], agent=agent), agent
+        return runner.run(index, EPISODES[index], agent=agent), runner.task.record
     finally:
         runner.close()
+
+
+def replayed(spec: RunSpec, index: int, actions: str, render: bool = False, shadow=None):
+    agent = ReplayAgent(decode_actions(actions), shadow)
+    return *run_one(spec, index, render, agent), agent
 
 
 def same_record(a, b) -> None:
@@ -37,15 +42,11 @@ def same_record(a, b) -> None:
                                                      ("random", 1, 300)])
 def test_replay_reproduces_the_trajectory(agent, index, max_steps):
     spec = RunSpec(SCENES, agent, task_config=TaskConfig(max_steps=max_steps))
-    live = EpisodeRunner(spec, render=False)
-    try:
-        outcome = live.run(index, EPISODES[index])
-    finally:
-        live.close()
-    assert len(outcome.actions) == outcome.record.steps
-    again, _ = replayed(spec, index, outcome.actions)
-    same_record(again.record, outcome.record)
-    assert outcome.record.collisions > 0 and outcome.record.end_reason in ("max_steps", "wrong_found", "success")
+    outcome, record = run_one(spec, index, render=False)
+    assert len(outcome.row["actions"]) == record.steps
+    _, again, _ = replayed(spec, index, outcome.row["actions"])
+    same_record(again, record)
+    assert record.collisions > 0 and record.end_reason in ("max_steps", "wrong_found", "success")
 
 
 def test_the_rebuilt_sgolam_agent_agrees_with_its_stored_actions():
@@ -53,20 +54,16 @@ def test_the_rebuilt_sgolam_agent_agrees_with_its_stored_actions():
     from sgolam_cli.agents.registry import load_agent
 
     spec = RunSpec(SCENES, "sgolam", task_config=TaskConfig(max_steps=60))
-    live = EpisodeRunner(spec)
-    try:
-        outcome = live.run(2, EPISODES[2])
-    finally:
-        live.close()
-    again, agent = replayed(spec, 2, outcome.actions, render=True, shadow=load_agent("sgolam"))
-    same_record(again.record, outcome.record)
+    outcome, record = run_one(spec, 2)
+    _, again, agent = replayed(spec, 2, outcome.row["actions"], render=True, shadow=load_agent("sgolam"))
+    same_record(again, record)
     assert agent.diverged_at is None and agent.debug_state() is not None
 
 
 def test_a_replay_stops_where_the_stored_actions_end():
     spec = RunSpec(SCENES, "random")
-    outcome, _ = replayed(spec, 0, "1123")
-    assert outcome.record.steps == 4 and outcome.record.end_reason == "error"
+    outcome, _, _ = replayed(spec, 0, "1123")
+    assert outcome.row["steps"] == 4 and outcome.row["end_reason"] == "error"
     assert ReplayEnded.__name__ in outcome.error
 
 

@@ -43,7 +43,7 @@ import pandas as pd
 
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.runfolder.files import PART, WriteFailed, write_file
-from sgolam_cli.eval.runfolder.schema import FAILURE_FIELDS, meta_problem, row_problem
+from sgolam_cli.eval.runfolder.schema import EPISODES, ROW, TIMING, FAILURE_FIELDS, meta_problem, row_problem, table_columns
 from sgolam_cli.json_files import read_json
 from sgolam_cli.user_files import MAX_FILE_BYTES, open_nofollow, read_capped, refuse_link
 from sgolam_cli.task.failures import FAILURE_REASONS
@@ -65,11 +65,8 @@ MAX_LINE_BYTES = 64 * 2**10  # a results line is about 3 kB (2,500 actions at mo
 # gives a log of at most four times that cap.
 MAX_RESULTS_BYTES = 4 * MAX_FILE_BYTES
 
-EPISODE_COLUMNS = (
-    "episode_id", "scene_id", "agent", "num_goals", *METRICS, "steps", "path_length", "geodesic_distance",
-    "goals_found", "end_reason", "failure", "collisions", "geodesic_euclidean_ratio",
-)
-TIMING_COLUMNS = ("episode_id", "wall_time_s", "cpu_time_s", "steps")
+EPISODE_COLUMNS = table_columns(EPISODES)
+TIMING_COLUMNS = table_columns(TIMING)
 
 
 def ci_column(metric: str) -> str:
@@ -87,7 +84,7 @@ def failure_column(reason: str) -> str:
 SUMMARY_MEANS = ("num_goals", "episodes", *METRICS, *map(ci_column, METRICS))
 SUMMARY_COLUMNS = ("num_goals", "episodes", "scored", *SUMMARY_MEANS[2:], *(f"ended_{r}" for r in END_REASONS),
                    *map(failure_column, FAILURE_REASONS))
-TEXT_COLUMNS = ("episode_id", "scene_id", "agent", "end_reason", "failure")
+TEXT_COLUMNS = tuple(f.name for f in ROW if f.tables and f.dtype is str)  # read back as strings
 EPISODE_KEY_COLUMNS = ("episode_id", "num_goals", *METRICS)  # what a comparison of runs needs
 RERUN = "re-run `sgolam eval` with this version"
 
@@ -518,7 +515,7 @@ def _read_table(run_dir: Path, name: str, needed: tuple[str, ...]) -> pd.DataFra
     path = _run_file(run_dir, name)
     data = io.BytesIO(read_capped(path, follow=False))
     try:
-        df = pd.read_csv(data, dtype={"episode_id": str, "scene_id": str, "agent": str, "failure": str})
+        df = pd.read_csv(data, dtype=dict.fromkeys(TEXT_COLUMNS, str))
     except (ValueError, OSError) as e:  # pandas' parser and empty-file errors are ValueErrors
         raise InputError(path, f"unreadable table ({e})", fix=RERUN) from None
     if "failure" in df:  # a success's empty cell, which pandas reads as missing

@@ -1,4 +1,5 @@
-"""What a results line and a run.json must hold, field by field.
+"""What a results line and a run.json must hold, field by field; and a results line's fields
+each defined once (``ROW``): how the worker makes it, its check, and the table it shows in.
 
 A run folder is the user's to edit (and a crash can cut its last line), so nothing read back from
 it is trusted: a resume, the tables and every command on finished runs read it through these
@@ -9,10 +10,12 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
+from dataclasses import dataclass
 from typing import Any
 
-from sgolam_cli.task.failures import FAILURE_REASONS
+from sgolam_cli.task.failures import FAILURE_REASONS, failure_reason
 from sgolam_cli.task.metrics import END_REASONS, METRICS
+from sgolam_cli.task.multion import EpisodeRecord
 from sgolam_cli.task.spec import ACTIONS
 from sgolam_cli.world.dataset.episodes import Episode, is_plain_id
 
@@ -39,16 +42,7 @@ LENGTH: Check = (lambda v: _number(v) and v >= 0, "a number >= 0")
 COUNT: Check = (_count, "a whole number >= 0")
 TEXT: Check = (lambda v: isinstance(v, str), "a string")
 
-ROW_FIELDS: dict[str, Check] = {
-    "index": COUNT, "episode_id": (lambda v: isinstance(v, str) and is_plain_id(v), "a plain episode id"),
-    "scene_id": TEXT, "agent": TEXT, "num_goals": (lambda v: _count(v) and v >= 1, "a whole number >= 1"),
-    "success": (lambda v: _integer(v) and v in (0, 1), "0 or 1"),
-    **{m: FRACTION for m in METRICS if m != "success"},
-    "steps": COUNT, "path_length": LENGTH, "geodesic_distance": LENGTH, "goals_found": COUNT,
-    "end_reason": (lambda v: v in END_REASONS, "one of " + ", ".join(END_REASONS)),
-    "collisions": COUNT, "geodesic_euclidean_ratio": LENGTH, "wall_time_s": LENGTH,
-}
-GOAL_FIELDS: dict[str, Check] = {  # of each goal of a line's "goals" (reports.goal_facts); null where none
+GOAL_FIELDS: dict[str, Check] = {  # of each goal of a line's "goals" (goal_facts); null where none
     **{k: (lambda v: v is None or _count(v), "null or a whole number >= 0")
        for k in ("first_seen_step", "first_near_step", "found_step")},
     "wrong_found_distance": (lambda v: v is None or LENGTH[0](v), "null or a number >= 0"),
@@ -60,14 +54,104 @@ def _goal_list(v: Any) -> bool:
                                        all(test(g[k]) for k, (test, _) in GOAL_FIELDS.items()) for g in v)
 
 
+def goal_facts(record: EpisodeRecord) -> list[dict[str, Any]]:
+    """Per goal, in order: the first step it was in view and within reach (as the current goal),
+    the step FOUND found it, and for the goal of a wrong FOUND the geodesic distance then [m];
+    None where there is none."""
+    facts = []
+    for j in range(record.num_goals):
+        wrong = (record.wrong_found_distance if record.end_reason == "wrong_found" and j == len(record.found_steps)
+                 and math.isfinite(record.wrong_found_distance) else None)
+        facts.append({"first_seen_step": record.first_seen_steps[j], "first_near_step": record.first_near_steps[j],
+                      "found_step": record.found_steps[j] if j < len(record.found_steps) else None,
+                      "wrong_found_distance": None if wrong is None else round(wrong, 6)})
+    return facts
+
+
+@dataclass(frozen=True)
+class Finished:
+    """What a results line is made of: an episode's record and what its worker knows of the run
+    (the agent's name, the wall and CPU time it took, its actions as ``runner.encode_actions``
+    writes them, the only thing ``sgolam show`` needs to replay it)."""
+
+    index: int  # position in the episode file
+    agent: str
+    record: EpisodeRecord
+    wall_time_s: float
+    cpu_time_s: float
+    actions: str
+
+
+EPISODES, TIMING = "episodes.csv", "timing.csv"  # the tables a field is a column of
+
+
+@dataclass(frozen=True)
+class RowField:
+    """One field of a results line: how it is made, its check, the tables it is a column of, and
+    its type there (str for text, read back as such).
+
+    since: lines of an older sgolam lack it; when present it is checked as the others.
+    """
+
+    name: str
+    value: Callable[[Finished], Any]
+    check: Check
+    tables: tuple[str, ...] = ()
+    dtype: type = float
+    since: bool = False
+
+
+def _geodesic(f: Finished) -> float:
+    return float(sum(f.record.legs))
+
+
+# In the order of the tables' columns.
+ROW: tuple[RowField, ...] = (
+    RowField("index", lambda f: f.index, COUNT, dtype=int),
+    RowField("episode_id", lambda f: f.record.episode_id,
+             (lambda v: isinstance(v, str) and is_plain_id(v), "a plain episode id"), (EPISODES, TIMING), str),
+    RowField("scene_id", lambda f: f.record.scene_id, TEXT, (EPISODES,), str),
+    RowField("agent", lambda f: f.agent, TEXT, (EPISODES,), str),
+    RowField("num_goals", lambda f: f.record.num_goals, (lambda v: _count(v) and v >= 1, "a whole number >= 1"),
+             (EPISODES,), int),
+    RowField("success", lambda f: int(f.record.metrics.success), (lambda v: _integer(v) and v in (0, 1), "0 or 1"),
+             (EPISODES,), int),
+    *(RowField(m, lambda f, m=m: round(getattr(f.record.metrics, m), 6), FRACTION, (EPISODES,))
+      for m in METRICS if m != "success"),
+    RowField("steps", lambda f: f.record.steps, COUNT, (EPISODES, TIMING), int),
+    RowField("path_length", lambda f: round(f.record.path_length, 6), LENGTH, (EPISODES,)),
+    RowField("geodesic_distance", lambda f: round(_geodesic(f), 6), LENGTH, (EPISODES,)),
+    RowField("goals_found", lambda f: len(f.record.found_at), COUNT, (EPISODES,), int),
+    RowField("end_reason", lambda f: f.record.end_reason,
+             (lambda v: v in END_REASONS, "one of " + ", ".join(END_REASONS)), (EPISODES,), str),
+    RowField("failure", lambda f: failure_reason(f.record),
+             (lambda v: v == "" or v in FAILURE_REASONS, "empty or one of " + ", ".join(FAILURE_REASONS)),
+             (EPISODES,), str, since=True),
+    RowField("collisions", lambda f: f.record.collisions, COUNT, (EPISODES,), int),
+    RowField("geodesic_euclidean_ratio", lambda f: round(_geodesic(f) / f.record.euclidean_distance, 6)
+             if f.record.euclidean_distance else 0.0, LENGTH, (EPISODES,)),
+    RowField("wall_time_s", lambda f: round(f.wall_time_s, 4), LENGTH, (TIMING,)),
+    RowField("cpu_time_s", lambda f: round(f.cpu_time_s, 4), LENGTH, (TIMING,), since=True),
+    RowField("actions", lambda f: f.actions,
+             (lambda v: isinstance(v, str) and set(v) <= ACTION_CHARS, "actions 0-3, one digit a step"), dtype=str,
+             since=True),
+    RowField("goals", lambda f: goal_facts(f.record),
+             (_goal_list, "a list of goals, each with " + ", ".join(GOAL_FIELDS)), dtype=list, since=True),
+)
+ROW_FIELDS: dict[str, Check] = {f.name: f.check for f in ROW if not f.since}
 # Lines of an older sgolam lack these; when present they are checked as the others.
-OPTIONAL_ROW_FIELDS: dict[str, Check] = {
-    "cpu_time_s": LENGTH,
-    "actions": (lambda v: isinstance(v, str) and set(v) <= ACTION_CHARS, "actions 0-3, one digit a step"),
-    "failure": (lambda v: v == "" or v in FAILURE_REASONS, "empty or one of " + ", ".join(FAILURE_REASONS)),
-    "goals": (_goal_list, "a list of goals, each with " + ", ".join(GOAL_FIELDS)),
-}
+OPTIONAL_ROW_FIELDS: dict[str, Check] = {f.name: f.check for f in ROW if f.since}
 FAILURE_FIELDS = ("failure", "goals")  # what lines of an sgolam before failure reasons lack
+
+
+def make_row(finished: Finished) -> dict[str, Any]:
+    """The results line of a finished episode: every field of ``ROW``, made as it says."""
+    return {f.name: f.value(finished) for f in ROW}
+
+
+def table_columns(table: str) -> tuple[str, ...]:
+    """The columns of a table (EPISODES, TIMING), in order."""
+    return tuple(f.name for f in ROW if table in f.tables)
 
 
 def _field_problem(obj: Mapping[str, Any], key: str, check: Check) -> str | None:

@@ -96,7 +96,8 @@ class ProcessPool:
             except (EOFError, OSError):
                 proc = self._procs[worker]
                 proc.join(5)
-                outcome = crashed_outcome(index, episode, f"the worker process died (exit code {proc.exitcode})")
+                outcome = crashed_outcome(index, episode, self.spec.agent,
+                                          f"the worker process died (exit code {proc.exitcode})")
                 conn.close()
                 self._procs[worker] = self._conns[worker] = None
             finished.append((worker, outcome))

@@ -117,7 +117,7 @@ class RayPool:
             try:
                 outcome = ray.get(ref)
             except (ray.exceptions.RayActorError, ray.exceptions.WorkerCrashedError) as e:
-                outcome = crashed_outcome(index, episode, f"the Ray actor died ({type(e).__name__}: {e})")
+                outcome = crashed_outcome(index, episode, self._spec.agent, f"the Ray actor died ({type(e).__name__}: {e})")
                 self._actors[worker] = None  # a new actor for this worker's next episode
             finished.append((worker, outcome))
         return finished
