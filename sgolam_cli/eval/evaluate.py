@@ -47,7 +47,7 @@ from sgolam_cli.task.noise_seeds import DEFAULT_NOISE_KEY, key_sha256
 from sgolam_cli.task.tracks import DEFAULT_TRACK, check_track_episodes, get_track
 from sgolam_cli.world.dataset.checks import scene_problems
 from sgolam_cli.world.dataset.episodes import Episode, EpisodeSet, load_episodes
-from sgolam_cli.world.scene_store import scene_sha256
+from sgolam_cli.world.scene_store import scene_files, scene_sha256
 
 # Legs to check (each ~30 ms of geodesics) beyond which the check runs on several processes: a
 # process costs about a second to start, so fewer legs are checked here.
@@ -104,13 +104,12 @@ def _git_commit() -> str:
 
 
 def run_metadata(req: EvalRequest, episode_set: EpisodeSet, selected: list[tuple[int, Episode]],
-                 privileged: bool) -> dict[str, Any]:
+                 privileged: bool, scenes_sha256: dict[str, str]) -> dict[str, Any]:
     """What a run needs to be reproduced: versions, commit, inputs, the agent's effective config
     (its file's text, else the built-in one it runs with) and its hash, a plug-in's code hash;
     whether the agent took the task's ground truth (privileged); every rule of its track; and the
     hash of each scene it runs on (``scene_store.scene_sha256``), which verify and resume check."""
     config = config_text(req.agent, req.agent_config)
-    scenes = sorted({ep.scene_id for _, ep in selected})
     return {
         "agent": req.agent,
         "agent_code": plugin_code(req.agent),
@@ -129,7 +128,7 @@ def run_metadata(req: EvalRequest, episode_set: EpisodeSet, selected: list[tuple
         "seeds": [e.seed for _, e in selected],
         "scenes_root": str(req.root),
         "scenes_root_resolved": str(Path(req.root).resolve()),
-        "scenes_sha256": {scene_id: scene_sha256(req.root, scene_id) for scene_id in scenes},
+        "scenes_sha256": scenes_sha256,
         "backend": req.backend,
         "pictures": {"topdown": req.topdown, "video": req.video},
         "versions": _versions(),
@@ -238,10 +237,13 @@ def prepare(req: EvalRequest) -> PreparedRun:
     req, sandbox_warnings = with_sandbox(req)
     privileged = check_agent(req.agent, req.agent_config, req.isolation)
     selected = req.selection.apply(episode_set.episodes, req.episodes)
-    for scene_id in sorted({ep.scene_id for _, ep in selected}):
-        compile_scene(req.root, scene_id)
+    hashes = {}
+    for scene_id in sorted({ep.scene_id for _, ep in selected}):  # each scene.xml checked once
+        files = scene_files(req.root, scene_id)
+        compile_scene(req.root, scene_id, files)
+        hashes[scene_id] = scene_sha256(req.root, scene_id, files)
     check_episodes(req, selected)
-    meta = run_metadata(req, episode_set, selected, privileged)
+    meta = run_metadata(req, episode_set, selected, privileged, hashes)
     lock = prepare_out_dir(req.out_dir, req.resume)
     try:
         warnings, done = list(sandbox_warnings), set()

@@ -14,7 +14,7 @@ from sgolam_cli.sim.renderer import SceneRenderer
 from sgolam_cli.world.dataset.episodes import CATEGORY_IDS, Goal
 from sgolam_cli.world.layout import Layout
 from sgolam_cli.world.nav.navigation import NavigationMap
-from sgolam_cli.world.scene_store import load_layout, scene_xml
+from sgolam_cli.world.scene_store import load_layout, scene_files
 
 
 class LoadedScene:
@@ -50,9 +50,10 @@ class LoadedScene:
             self.renderer = None
 
 
-def compile_scene(root: str | Path, scene_id: str) -> mujoco.MjModel:
-    """The compiled model of a scene's checked scene.xml, with MuJoCo's complaint as bad input."""
-    xml = scene_xml(root, scene_id)
+def compile_scene(root: str | Path, scene_id: str, files: tuple[Path, list[str]] | None = None) -> mujoco.MjModel:
+    """The compiled model of a scene's checked scene.xml, with MuJoCo's complaint as bad input.
+    ``files``: its ``scene_store.scene_files``, when the caller checked them already."""
+    xml = (files or scene_files(root, scene_id))[0]
     try:
         return mujoco.MjModel.from_xml_path(str(xml))
     except ValueError as e:

@@ -3,6 +3,7 @@ rule that keeps every scene id inside its scenes folder."""
 
 from __future__ import annotations
 
+import functools
 import re
 import struct
 import xml.etree.ElementTree as ET
@@ -63,24 +64,39 @@ def save_scene(layout: Layout, root: str | Path, scene_id: str, image_size: tupl
 
 
 def load_layout(root: str | Path, scene_id: str) -> Layout:
-    """The layout of a scene, with an error that says how to get the scene when it is missing."""
+    """The layout of a scene, with an error that says how to get the scene when it is missing.
+
+    A process parses a scene's layout.json once (the checks of a run and its episodes in this
+    process share it; a layout is immutable), again only when the file changed.
+    """
     check_scene_id(scene_id, "scene_id", "scene_id")
     path = scene_dir(root, scene_id) / "layout.json"
     if not path.is_file():
         raise InputError(path, f"scene {scene_id!r} has no layout.json under {Path(root)}",
                          fix="generate the scene (`sgolam scenes generate`) or pass the right --root")
+    info = path.stat()
+    return _parsed_layout(path, (info.st_ino, info.st_size, info.st_mtime_ns))
+
+
+@functools.lru_cache(maxsize=64)  # a few MB at most: a worker holds one scene at a time, a check a few
+def _parsed_layout(path: Path, version: tuple[int, int, int]) -> Layout:
     return Layout.load(path)
 
 
-def scene_xml(root: str | Path, scene_id: str) -> Path:
-    """The scene.xml of a scene, checked (:func:`check_scene_xml`) before anything compiles it."""
+def scene_files(root: str | Path, scene_id: str) -> tuple[Path, list[str]]:
+    """The scene.xml of a scene, checked (:func:`check_scene_xml`) before anything compiles it,
+    and the files it names."""
     folder = scene_dir(root, scene_id)
     path = folder / "scene.xml"
     if not path.is_file():
         raise InputError(path, f"scene {scene_id!r} has no scene.xml under {Path(root)}",
                          fix="regenerate the scene with `sgolam scenes generate` or pass the right --root")
-    check_scene_xml(path, folder)
-    return path
+    return path, check_scene_xml(path, folder)
+
+
+def scene_xml(root: str | Path, scene_id: str) -> Path:
+    """The scene.xml of a scene, checked (:func:`check_scene_xml`) before anything compiles it."""
+    return scene_files(root, scene_id)[0]
 
 
 def check_scene_xml(path: Path, folder: Path) -> list[str]:
@@ -126,12 +142,13 @@ def check_scene_xml(path: Path, folder: Path) -> list[str]:
     return sorted(assets)
 
 
-def scene_sha256(root: str | Path, scene_id: str) -> str:
+def scene_sha256(root: str | Path, scene_id: str, files: tuple[Path, list[str]] | None = None) -> str:
     """A hash of all a scene is made of: its layout.json, its scene.xml and every file that
     names (meshes, textures), each with its name, so that a run records the scenes it ran on and
-    a replay on other scenes (walls taken away, say) is told apart."""
-    xml = scene_xml(root, scene_id)
-    names = ["layout.json", "scene.xml", *check_scene_xml(xml, xml.parent)]
+    a replay on other scenes (walls taken away, say) is told apart. ``files``: its
+    :func:`scene_files`, when the caller checked them already."""
+    xml, assets = files or scene_files(root, scene_id)
+    names = ["layout.json", "scene.xml", *assets]
     return digest(*(part for name in names for part in (name, read_capped(xml.parent / name, MAX_SCENE_FILE_BYTES))))
 
 

@@ -9,7 +9,7 @@ from pathlib import Path
 
 from shapely.geometry import Point
 
-from sgolam_cli.world.dataset.generator import EpisodeRules, SceneSampler, scene_samplers
+from sgolam_cli.world.dataset.generator import EpisodeRules, SceneSampler, leg_paths, scene_samplers
 from sgolam_cli.world.dataset.episodes import Episode, load_episodes
 from sgolam_cli.world.nav.navigation import SNAP_DISTANCE, Disc, NavigationMap, without_discs
 from sgolam_cli.world.scene_store import load_layout
@@ -105,18 +105,16 @@ def scene_problems(scenes_root: str | Path, scene_id: str,
     """(index, field, problem) of the first problem of each of one scene's episodes that has one:
     a start or goal that :func:`placement_problems` refuses, else a recorded leg that is not our
     geodesic (which SPL and PPL are divided by), so that ``sgolam eval`` refuses them before work.
-    The scene is loaded once; a module-level function, so that a process pool can run it."""
-    layout = load_layout(scenes_root, scene_id)
-    nav = NavigationMap(layout.free_floor())
-    sampler: SceneSampler | None = None  # for the legs, made once an episode is placed well
+    The scene is loaded once, and its navigation map made once; a module-level function, so
+    that a process pool can run it."""
+    nav = NavigationMap(load_layout(scenes_root, scene_id).free_floor())
     found = []
     for i, ep in episodes:
         placed = placement_problems(ep, nav)
         if placed:
             found.append((i, *placed[0]))
             continue
-        sampler = sampler or SceneSampler(scene_id, layout)
-        legs = sampler.legs(ep.start_position[:2], ep.goals, ep.distractors)
+        legs = [length for length, _ in leg_paths(nav, ep.start_position, ep.goals, ep.distractors)]
         wrong = [j for j, (ours, recorded) in enumerate(zip(legs, ep.geodesic_distances)) if leg_differs(ours, recorded)]
         if wrong:
             j = wrong[0]
