@@ -24,10 +24,21 @@ configure()  # before anything imports mujoco
 
 from sgolam_cli.agents.learned.inputs import image_input  # noqa: E402
 from sgolam_cli.agents.registry import load_agent  # noqa: E402
+from sgolam_cli.eval.runner import StepHook, run_episode  # noqa: E402
 from sgolam_cli.task.multion import MultiONTask  # noqa: E402
 from sgolam_cli.task.scene import LoadedScene  # noqa: E402
 from sgolam_cli.task.spec import MULTION_RULES  # noqa: E402
 from sgolam_cli.world.dataset.episodes import load_episodes  # noqa: E402
+
+
+class Observations(StepHook):
+    """Keeps every observation the agent acted on."""
+
+    def __init__(self):
+        self.kept: list[dict] = []
+
+    def acted(self, obs: dict, action: int) -> None:
+        self.kept.append(obs)
 
 
 def record(name: str, episodes: str, root: str, steps: int) -> list[tuple[object, list[dict]]]:
@@ -36,15 +47,11 @@ def record(name: str, episodes: str, root: str, steps: int) -> list[tuple[object
     for episode in load_episodes(episodes, root).episodes:
         scene = LoadedScene.from_disk(root, episode.scene_id)
         task = MultiONTask(scene, replace(MULTION_RULES, max_steps=steps - total))
-        agent = load_agent(name)
-        obs, observations, done = task.reset(episode), [], False
-        info = task.task_info()
-        agent.reset(info)
-        while not done:
-            observations.append(obs)
-            obs, done = task.step(agent.act(obs))
+        seen = Observations()
+        run_episode(task, load_agent(name), episode, hook=seen)
         scene.close()
-        recorded.append((info, observations))
+        observations = seen.kept
+        recorded.append((task.task_info(), observations))
         total += len(observations)
         if total >= steps:
             break

@@ -41,6 +41,7 @@ configure()  # before anything imports mujoco
 
 from sgolam_cli.agents.base import TaskInfo  # noqa: E402
 from sgolam_cli.agents.sgolam import SGoLAMAgent, load_config  # noqa: E402
+from sgolam_cli.eval.runner import StepHook, run_episode  # noqa: E402
 from sgolam_cli.task.multion import MultiONTask  # noqa: E402
 from sgolam_cli.task.scene import LoadedScene  # noqa: E402
 from sgolam_cli.world.dataset.episodes import load_episodes  # noqa: E402
@@ -50,23 +51,31 @@ _PACKAGE = "sgolam_cli.agents.sgolam"
 _BASELINE_PACKAGE = "sgolam_baseline_agent"
 
 
+class Recording(StepHook):
+    """Keeps every observation and the action taken on it, up to ``steps`` steps."""
+
+    def __init__(self, steps: int):
+        self.steps, self.observations, self.actions = steps, [], []
+
+    def go_on(self) -> bool:
+        return len(self.actions) < self.steps
+
+    def acted(self, obs: dict, action: int) -> None:
+        self.observations.append(obs)
+        self.actions.append(action)
+
+
 def record(root: Path, episode, config, steps: int) -> tuple[TaskInfo, list[dict], list[int]]:
     """Runs the agent on one episode for up to steps steps; returns its task info, observations
     and actions."""
     scene = LoadedScene.from_disk(root, episode.scene_id)
     try:
-        task, agent = MultiONTask(scene), SGoLAMAgent(config)
-        obs = task.reset(episode)
+        task, kept = MultiONTask(scene), Recording(steps)
+        run_episode(task, SGoLAMAgent(config), episode, hook=kept)
         info = task.task_info()
-        agent.reset(info)
-        observations, actions, done = [], [], False
-        while not done and len(actions) < steps:
-            observations.append(obs)
-            actions.append(agent.act(obs))
-            obs, done = task.step(actions[-1])
     finally:
         scene.close()
-    return info, observations, actions
+    return info, kept.observations, kept.actions
 
 
 def save(path: Path, info: TaskInfo, observations: list[dict], actions: list[int]) -> None:

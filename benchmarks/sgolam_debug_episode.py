@@ -26,6 +26,7 @@ configure()  # before anything imports mujoco
 
 from sgolam_cli.agents.base import FOUND  # noqa: E402
 from sgolam_cli.agents.sgolam import SGoLAMAgent
+from sgolam_cli.eval.runner import StepHook, run_episode
 from sgolam_cli.categories import COLOURS
 from sgolam_cli.task.multion import MultiONTask
 from sgolam_cli.task.scene import LoadedScene
@@ -90,6 +91,22 @@ def draw(scene: LoadedScene, episode, agent: SGoLAMAgent, task: MultiONTask, pat
     canvas.save(path)
 
 
+class Debugger(StepHook):
+    """Prints each FOUND and draws the agent's beliefs at the chosen steps, before the step."""
+
+    def __init__(self, task: MultiONTask, episode, agent: SGoLAMAgent, args: argparse.Namespace):
+        self.task, self.episode, self.agent, self.args, self.step = task, episode, agent, args, 0
+
+    def acted(self, obs: dict, action: int) -> None:
+        task, episode, args, step = self.task, self.episode, self.args, self.step
+        if action == FOUND:
+            print(f"step {step}: FOUND goal {task.goal_index} geodesic {task.goal_distance():.2f} m")
+        if step in args.at or (args.every and step % args.every == 0):
+            draw(task.scene, episode, self.agent, task, Path(args.out) / f"{episode.episode_id}-{step:04d}.png",
+                 [f"{episode.episode_id} step {step} goal {task.goal_index} mode {self.agent._mode}"], args.scale)
+        self.step += 1
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("episodes")
@@ -107,19 +124,7 @@ def main() -> None:
     agent = SGoLAMAgent(args.agent_config)
     out = Path(args.out)
     try:
-        obs = task.reset(episode)
-        agent.reset(task.task_info())
-        done, step = False, 0
-        while not done:
-            action = agent.act(obs)
-            if action == FOUND:
-                print(f"step {step}: FOUND goal {task.goal_index} geodesic {task.goal_distance():.2f} m")
-            if step in args.at or (args.every and step % args.every == 0):
-                draw(scene, episode, agent, task, out / f"{episode.episode_id}-{step:04d}.png",
-                     [f"{episode.episode_id} step {step} goal {task.goal_index} mode {agent._mode}"], args.scale)
-            obs, done = task.step(action)
-            step += 1
-        record = task.record
+        record = run_episode(task, agent, episode, hook=Debugger(task, episode, agent, args))
         summary = (f"{episode.episode_id}: {record.end_reason} steps {record.steps} found {len(record.found_at)} "
                    f"path {record.path_length:.1f} m legs {[round(v, 1) for v in record.legs]} "
                    f"collisions {record.collisions}")

@@ -17,6 +17,7 @@ import pandas as pd
 
 from sgolam_cli.agents.registry import load_agent
 from sgolam_cli.eval.runfolder.folder import EPISODES_FILE, TIMING_FILE
+from sgolam_cli.eval.runner import StepHook, run_episode
 from sgolam_cli.task.multion import MultiONTask
 from sgolam_cli.task.spec import TaskConfig
 from sgolam_cli.task.scene import LoadedScene
@@ -25,7 +26,8 @@ from sgolam_cli.world.dataset.episodes import load_episodes
 
 def bench_loop(episodes_path: Path, root: Path, steps: int = 1000, agent_spec: str = "random",
                rules: TaskConfig = TaskConfig()) -> dict[str, float]:
-    """Run an agent for a number of steps over the first episodes of a file and time each part.
+    """Run an agent for a number of steps over the first episodes of a file and time each part,
+    through the episode loop of ``sgolam eval`` (``runner.run_episode``, goal tracking included).
 
     Returns medians per step [ms]: ``render_ms`` (one RGB-D frame; its mean and 95th percentile
     ``render_mean_ms``, ``render_p95_ms``), ``task_ms`` (the rest of task.step: motion,
@@ -48,32 +50,19 @@ def bench_loop(episodes_path: Path, root: Path, steps: int = 1000, agent_spec: s
     scene.render = timed(scene.render, render_times)
     task, agent = MultiONTask(scene, rules), load_agent(agent_spec)
     noise_times = time_noise_models(task)
-    step_times, agent_times, frame_of_step, drawn = [], [], [], []
+    clock = _LoopClock(scene, render_times, steps)
     same_scene = [e for e in episodes if e.scene_id == episodes[0].scene_id]
     start = time.perf_counter()
     try:
-        i = 0
-        while len(step_times) < steps:
-            obs = task.reset(same_scene[i % len(same_scene)])
-            agent.reset(task.task_info())
-            i += 1
-            done = False
-            while not done and len(step_times) < steps:
-                t0 = time.perf_counter()
-                action = agent.act(obs)
-                t1 = time.perf_counter()
-                n = len(render_times)
-                obs, done = task.step(action)
-                step_times.append(time.perf_counter() - t1)
-                agent_times.append(t1 - t0)
-                frame_of_step.append(render_times[n] if len(render_times) > n else 0.0)
-                if len(render_times) > n:
-                    drawn.append(scene.renderer.drawn_geoms())
+        episode = 0
+        while len(clock.step) < steps:  # the episodes of the scene in turn, the last one cut short
+            run_episode(task, agent, same_scene[episode % len(same_scene)], hook=clock)
+            episode += 1
         total = time.perf_counter() - start
         geoms = scene.renderer.model.ngeom
     finally:
         scene.close()
-    step, frame = np.array(step_times), np.array(frame_of_step)
+    step, frame, agent_times, drawn = np.array(clock.step), np.array(clock.frame), clock.act, clock.drawn
     rendered = frame > 0
     render_mean_ms, render_ms, render_p95_ms = mean_median_p95_ms(frame[rendered])
     step_mean_ms, step_ms, step_p95_ms = mean_median_p95_ms(step)
@@ -87,6 +76,33 @@ def bench_loop(episodes_path: Path, root: Path, steps: int = 1000, agent_spec: s
             "steps_per_s": steps / total, "agent_sections": timings() if callable(timings) else {},
             "noise": {name: mean_median_p95_ms(times) for name, times in noise_times.items() if times}, "gl": gl,
             "geoms_drawn": float(np.mean(drawn)) if drawn else 0.0, "geoms": float(geoms)}
+
+
+class _LoopClock(StepHook):
+    """Times each step of the episode loop (``runner.run_episode``), until ``steps`` steps: act(),
+    the whole task.step, the frame it rendered (0 where none) and the geoms that frame drew."""
+
+    def __init__(self, scene: LoadedScene, render_times: list[float], steps: int):
+        self.scene, self.render_times, self.steps = scene, render_times, steps
+        self.act: list[float] = []
+        self.step: list[float] = []
+        self.frame: list[float] = []
+        self.drawn: list[int] = []
+
+    def go_on(self) -> bool:
+        self.started_act = time.perf_counter()
+        return len(self.step) < self.steps
+
+    def acted(self, obs: dict, action: int) -> None:
+        self.started_step, self.frames = time.perf_counter(), len(self.render_times)
+        self.act.append(self.started_step - self.started_act)
+
+    def stepped(self, obs: dict | None, done: bool) -> None:
+        self.step.append(time.perf_counter() - self.started_step)
+        rendered = len(self.render_times) > self.frames
+        self.frame.append(self.render_times[self.frames] if rendered else 0.0)
+        if rendered:
+            self.drawn.append(self.scene.renderer.drawn_geoms())
 
 
 def timed(function, times: list[float]):

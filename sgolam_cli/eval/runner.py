@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import time
 import traceback
-from collections.abc import Callable, Iterable
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -78,19 +78,42 @@ def encode_actions(actions: Iterable[int]) -> str:
     return "".join(ACTION_DIGITS[int(a)] for a in actions)
 
 
+class StepHook:
+    """What a caller watches of the episode loop (``run_episode``): a video takes each frame with
+    its action, a benchmark times the parts or ends the episode early. Each method is called at
+    its point of every step and does nothing here; a hook overrides those it needs."""
+
+    def started(self, task: MultiONTask) -> None:
+        """After the task's reset, before the goals' first tracking and the agent's reset."""
+
+    def go_on(self) -> bool:
+        """Before each act(): whether to take another step (False leaves the episode unfinished)."""
+        return True
+
+    def acted(self, obs: dict, action: int) -> None:
+        """After act() gave an action, before the task applies it."""
+
+    def stepped(self, obs: dict | None, done: bool) -> None:
+        """After the task's step."""
+
+    def tracked(self, tracker: GoalTracker) -> None:
+        """After the goals' tracking of a step that did not end the episode."""
+
+
 def run_episode(task: MultiONTask, agent: Any, episode: Episode, actions: list[int] | None = None,
-                on_act: Callable[[dict, int], None] | None = None,
-                stored_seen: list[int | None] | None = None) -> EpisodeRecord:
-    """Run one episode to its end; exceptions of the agent propagate to the caller. The record
-    also says when each goal was first seen and first within reach (``goal_tracking``).
+                hook: StepHook = StepHook(), stored_seen: list[int | None] | None = None) -> EpisodeRecord:
+    """Run one episode to its end (or until ``hook.go_on()`` says no); exceptions of the agent
+    propagate to the caller. The record also says when each goal was first seen and first
+    within reach (``goal_tracking``).
 
     Args:
         actions: if given, every action the task applied is appended to it.
-        on_act: if given, called with (observations, action) after each act, before the step.
+        hook: told of every step (``StepHook``).
         stored_seen: each goal's first-seen step from a stored run, for a task that does not
             render (see ``GoalTracker``).
     """
     obs = task.reset(episode)
+    hook.started(task)
     tracker = GoalTracker(task, stored_seen)
     tracker.update()
     info = task.task_info()
@@ -99,18 +122,29 @@ def run_episode(task: MultiONTask, agent: Any, episode: Episode, actions: list[i
     else:
         agent.reset(info)
     done = False
-    while not done:
+    while not done and hook.go_on():
         action = agent.act(obs)
         if not is_action(action):  # before anything (a video frame) uses it
             raise InvalidAction(action)
-        if on_act is not None:
-            on_act(obs, action)
+        hook.acted(obs, action)
         obs, done = task.step(action)
+        hook.stepped(obs, done)
         if actions is not None:
             actions.append(action)
         if not done:
             tracker.update()
+            hook.tracked(tracker)
     return task.record
+
+
+class _Frames(StepHook):
+    """An episode's video as a hook: each observation acted on, with its action, is a frame."""
+
+    def __init__(self, video: Any):
+        self.video = video
+
+    def acted(self, obs: dict, action: int) -> None:
+        self.video.add(obs, action)
 
 
 class EpisodeRunner:
@@ -147,50 +181,75 @@ class EpisodeRunner:
     def run(self, index: int, episode: Episode, agent: Any = None,
             stored_seen: list[int | None] | None = None) -> EpisodeOutcome:
         """Run one episode; ``agent`` replaces the run's own agent for this episode (replays), and
-        ``stored_seen`` the goals' first-seen steps where nothing renders (``run_episode``)."""
+        ``stored_seen`` the goals' first-seen steps where nothing renders (``run_episode``).
+
+        Whatever fails, in the episode or in its pictures, fails it the one way: an ``error`` row
+        with what happened, and a fresh agent for the next episode. Only a fault no episode
+        would escape stops the run instead (``_stop``).
+        """
         t, cpu = time.perf_counter(), time.process_time()
-        task = video = None
         actions: list[int] = []
-        failed = False
+        video = None
         try:
             task = self._scene_for(episode.scene_id)
-            if agent is None:
-                if self.agent is None:
-                    self.agent = open_agent(self.spec.agent, self.spec.agent_config, self.spec.isolation)
-                agent = self.agent
-            on_act = None
-            if self.spec.video:
-                from sgolam_cli.eval.pictures.video import EpisodeVideo
-
-                video = EpisodeVideo(self._scene_pictures(), episode, task, agent, self.spec.agent)
-                on_act = video.add
-            record, error = run_episode(task, agent, episode, actions, on_act, stored_seen), ""
-        except GLBackendError as e:  # no GL here: every episode would end the same way
-            return EpisodeOutcome(None, renderer_fault=str(e))
-        except InvalidAction as e:  # a fault of the agent's code, not of this episode
-            self._drop_agent()
-            if video is not None:
-                video.discard()
-            return EpisodeOutcome(None, invalid_action=f"act() returned {e.action!r:.60} at step {len(actions) + 1} "
-                                                       f"of episode {episode.episode_id}")
+            agent = self._own_agent() if agent is None else agent
+            video = self._video(episode, task, agent)
+            run_episode(task, agent, episode, actions, StepHook() if video is None else _Frames(video), stored_seen)
+            error = ""
+        except (GLBackendError, InvalidAction) as e:
+            return self._stop(e, episode, len(actions), video)
         except Exception as e:  # the agent's or the renderer's fault: keep the row, log, go on
-            # a plug-in's failure says what happened in its process: the proxy's frames would only hide it
-            error = f"{e}\n" if isinstance(e, AgentFailed) else traceback.format_exc()
-            record = task.record if task is not None and task.episode is episode else EpisodeRecord.empty(episode)
-            record.end_reason = "error"
-            failed = True
+            error = failure_text(e)
         wall_time, cpu_time = time.perf_counter() - t, time.process_time() - cpu
-        files: dict[str, bytes] = {}
-        if task is not None and task.episode is episode and (self.spec.topdown or video is not None):
-            try:
-                files = self._draw(episode, record, video, agent)
-            except Exception:  # a picture that cannot be drawn is a fault of this episode's run
-                error += traceback.format_exc()
-                record.end_reason = "error"
-        if failed:
-            self._drop_agent()  # a clean agent for the next episode, once its map is drawn
+        record = self.task.record if self._started(episode) else EpisodeRecord.empty(episode)
+        if error:
+            record.end_reason = "error"  # before its pictures, which say how it ended
+        files, picture_error = self._pictures_of(episode, record, video, agent)
+        if error or picture_error:  # the one way an episode fails: an error row, a fresh agent next
+            error += picture_error
+            record.end_reason = "error"
+            self._drop_agent()
         row = make_row(Finished(index, self.spec.agent, record, wall_time, cpu_time, encode_actions(actions)))
         return EpisodeOutcome(row, error, files, gl=self._gl_news())
+
+    def _own_agent(self) -> Any:
+        if self.agent is None:
+            self.agent = open_agent(self.spec.agent, self.spec.agent_config, self.spec.isolation)
+        return self.agent
+
+    def _video(self, episode: Episode, task: MultiONTask, agent: Any) -> Any:
+        """The episode's video (``pictures.video.EpisodeVideo``) when the run records them."""
+        if not self.spec.video:
+            return None
+        from sgolam_cli.eval.pictures.video import EpisodeVideo
+
+        return EpisodeVideo(self._scene_pictures(), episode, task, agent, self.spec.agent)
+
+    def _started(self, episode: Episode) -> bool:
+        """Whether the task was reset with the episode (else it failed before: it has no record)."""
+        return self.task is not None and self.task.episode is episode
+
+    def _stop(self, fault: Exception, episode: Episode, steps: int, video: Any) -> EpisodeOutcome:
+        """The outcome of a fault that would end every episode the same way, so the run stops: no
+        renderer here (no GL, a platform conflict), or an agent whose act() returns no action."""
+        if video is not None:
+            video.discard()
+        if isinstance(fault, GLBackendError):
+            return EpisodeOutcome(None, renderer_fault=str(fault))
+        self._drop_agent()
+        return EpisodeOutcome(None, invalid_action=f"act() returned {fault.action!r:.60} at step {steps + 1} "
+                                                   f"of episode {episode.episode_id}")
+
+    def _pictures_of(self, episode: Episode, record: EpisodeRecord, video: Any,
+                     agent: Any) -> tuple[dict[str, bytes], str]:
+        """The episode's pictures to write, and what went wrong drawing them (a fault of this
+        episode's run); none for an episode that failed before its reset."""
+        if not self._started(episode) or not (self.spec.topdown or video is not None):
+            return {}, ""
+        try:
+            return self._draw(episode, record, video, agent), ""
+        except Exception as e:
+            return {}, failure_text(e)
 
     def _gl_news(self) -> dict[str, str]:
         """The renderer's GL strings the first time there is one, for run.json; then nothing."""
@@ -222,6 +281,12 @@ class EpisodeRunner:
         """Release the renderer and stop a plug-in agent's process."""
         self._close_scene()
         self._drop_agent()
+
+
+def failure_text(error: Exception) -> str:
+    """What an error row's log says: a plug-in's failure as it happened in its process (the
+    proxy's frames would only hide it), anything else as its traceback."""
+    return f"{error}\n" if isinstance(error, AgentFailed) else traceback.format_exc()
 
 
 def final_agent_map(agent: Any, record: EpisodeRecord) -> tuple[dict | None, str]:

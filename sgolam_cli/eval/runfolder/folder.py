@@ -43,7 +43,8 @@ import pandas as pd
 
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.runfolder.files import PART, WriteFailed, write_file
-from sgolam_cli.eval.runfolder.schema import EPISODES, ROW, TIMING, FAILURE_FIELDS, meta_problem, row_problem, table_columns
+from sgolam_cli.eval.runfolder.schema import (EPISODES, FAILURE_FIELDS, ROW, TIMING, meta_problem, row_problem,
+                                              table_columns)
 from sgolam_cli.json_files import read_json
 from sgolam_cli.user_files import MAX_FILE_BYTES, open_nofollow, read_capped, refuse_link
 from sgolam_cli.task.failures import FAILURE_REASONS
