@@ -11,7 +11,7 @@ import pytest
 
 PACKAGE = Path(__file__).resolve().parents[1] / "sgolam_cli"
 LAYERS = ("world", "sim", "task", "agents", "eval", "cli")  # lowest first
-SHARED = {"categories", "embodiment", "errors", "json_files", "shown_text", "user_files"}  # below every layer; import no layer
+SHARED = {"categories", "embodiment", "errors", "field_reader", "json_files", "shown_text", "user_files"}  # below every layer; import no layer
 CONTRACT = "sgolam_cli.task.spec"  # the one module of the task that agents may import
 
 

@@ -22,7 +22,7 @@ import shapely
 from shapely.geometry import LineString, MultiPolygon, Polygon, box
 
 from sgolam_cli.embodiment import AGENT_HEIGHT
-from sgolam_cli.errors import InputError
+from sgolam_cli.field_reader import REQUIRED, FieldReader, Wording, field_path, is_number, is_real
 from sgolam_cli.json_files import read_json
 from sgolam_cli.world.style import CLEAN, SceneStyle, style_from_dict
 
@@ -214,47 +214,24 @@ def _furniture_dict(piece: Furniture, r: Callable[[Any], list]) -> dict[str, Any
     return doc
 
 
-class _LayoutParser:
+# How a layout words its faults (the same wording since before the reader was shared).
+LAYOUT_WORDING = Wording(wrong_type="expected {want}, got {got}", not_a_number="{number!s:.40} is outside [{lo}, {hi}]")
+
+
+class _LayoutParser(FieldReader):
     """Validates a layout document, naming the field of every problem."""
 
     def __init__(self, source: str):
-        self.source = source
+        super().__init__(source, LAYOUT_WORDING)
 
-    def fail(self, fld: str, problem: str, fix: str | None = None) -> InputError:
-        return InputError(self.source, problem, field=fld, fix=fix)
-
-    def get(self, obj: dict, key: str, fld: str, kind: type | tuple, default: Any = ...) -> Any:
-        if key not in obj:
-            if default is ...:
-                raise self.fail(f"{fld}.{key}" if fld else key, "missing field")
-            return default
-        value = obj[key]
-        kinds = kind if isinstance(kind, tuple) else (kind,)
-        numeric = int in kinds or float in kinds
-        if numeric and isinstance(value, bool) or not isinstance(value, kind):  # bool is an int
-            raise self.fail(f"{fld}.{key}" if fld else key,
-                            f"expected {getattr(kind, '__name__', kind)}, got {type(value).__name__}")
-        return value
-
-    def number(self, obj: dict, key: str, fld: str, lo: float, hi: float, default: Any = ...) -> float:
-        value = self.get(obj, key, fld, (int, float), default)
-        value = float(value)
-        name = f"{fld}.{key}" if fld else key
-        if not math.isfinite(value) or not lo <= value <= hi:
-            raise self.fail(name, f"{value} is outside [{lo}, {hi}]")
-        return value
-
-    def one_of(self, obj: dict, key: str, fld: str, allowed: tuple[str, ...], what: str) -> str:
-        value = self.get(obj, key, fld, str)
-        if value not in allowed:
-            raise self.fail(f"{fld}.{key}", f"unknown {what} {value!r}", fix="use one of " + ", ".join(allowed))
-        return value
+    def bounded(self, obj: dict, key: str, fld: str, lo: float, hi: float, default: Any = REQUIRED) -> float:
+        """obj[key]: a number within [lo, hi] (default where it is not there)."""
+        return self.number(self.get(obj, key, fld, (int, float), default), field_path(fld, key), lo, hi)
 
     def point(self, value: Any, fld: str) -> tuple[float, float]:
-        if (not isinstance(value, list) or len(value) != 2
-                or not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value)):
+        if not isinstance(value, list) or len(value) != 2 or not all(map(is_real, value)):
             raise self.fail(fld, f"expected a point [x, y] in metres, got {value!r}")
-        if not all(-1e4 <= v <= 1e4 for v in value):  # compared before float(): 10**400 has none
+        if not all(is_number(v, -1e4, 1e4) for v in value):
             raise self.fail(fld, f"coordinates {value!r:.80} are not finite metres within 10 km")
         return float(value[0]), float(value[1])
 
@@ -279,7 +256,7 @@ class _LayoutParser:
         layout_id = self.get(data, "id", "", str)
         boundary = self.polygon(self.get(data, "boundary", "", list), "boundary")
         floor = Polygon(boundary)
-        thickness = self.number(data, "wall_thickness", "", 0.01, 1.0, 0.1)
+        thickness = self.bounded(data, "wall_thickness", "", 0.01, 1.0, 0.1)
         rooms = []
         for i, r in enumerate(self.get(data, "rooms", "", list, [])):
             fld = f"rooms[{i}]"
@@ -302,11 +279,11 @@ class _LayoutParser:
                 dfld = f"{fld}.doors[{j}]"
                 if not isinstance(d, dict):
                     raise self.fail(dfld, "expected an object with center and width")
-                width = self.number(d, "width", dfld, 0.3, 5.0)
-                center = self.number(d, "center", dfld, width / 2, length - width / 2)
+                width = self.bounded(d, "width", dfld, 0.3, 5.0)
+                center = self.bounded(d, "center", dfld, width / 2, length - width / 2)
                 doors.append(Door(center, width))
-            walls.append(Wall(start, end, self.number(w, "thickness", fld, 0.01, 1.0, 0.1), tuple(doors)))
-        wall_height = self.number(data, "wall_height", "", 1.6, 10.0, 2.5)
+            walls.append(Wall(start, end, self.bounded(w, "thickness", fld, 0.01, 1.0, 0.1), tuple(doors)))
+        wall_height = self.bounded(data, "wall_height", "", 1.6, 10.0, 2.5)
         furniture = [self.furniture(f, f"furniture[{i}]", floor, wall_height)
                      for i, f in enumerate(self.get(data, "furniture", "", list, []))]
         return Layout(
@@ -318,7 +295,7 @@ class _LayoutParser:
 
     def color(self, obj: dict, fld: str) -> tuple[float, float, float]:
         color = self.get(obj, "color", fld, list)
-        if len(color) != 3 or not all(isinstance(c, (int, float)) and 0 <= c <= 1 for c in color):
+        if len(color) != 3 or not all(is_number(c, 0, 1) for c in color):
             raise self.fail(f"{fld}.color", f"expected [r, g, b] in [0, 1], got {color!r}")
         return tuple(float(c) for c in color)
 
@@ -329,7 +306,7 @@ class _LayoutParser:
         if not floor.buffer(1e-6).contains(Polygon(footprint)):
             raise self.fail(f"{fld}.footprint", "furniture reaches outside the boundary",
                             fix="move it inside the floor")
-        height = self.number(f, "height", fld, 0.001, 3.0)
+        height = self.bounded(f, "height", fld, 0.001, 3.0)
         piece = Furniture(self.get(f, "type", fld, str), footprint, height, self.color(f, fld))
         if "parts" not in f:
             return piece
@@ -353,8 +330,8 @@ class _LayoutParser:
         if not outline.contains(Polygon(footprint)):
             raise self.fail(f"{fld}.footprint", "the part reaches outside its piece's footprint",
                             fix="make the piece's footprint the outline of all its parts")
-        z_bottom = self.number(p, "z_bottom", fld, 0.0, wall_height)
-        z_top = self.number(p, "z_top", fld, 0.0, wall_height)
+        z_bottom = self.bounded(p, "z_bottom", fld, 0.0, wall_height)
+        z_top = self.bounded(p, "z_top", fld, 0.0, wall_height)
         if z_top < z_bottom + 1e-3:
             raise self.fail(f"{fld}.z_top", f"{z_top} is not above z_bottom {z_bottom}")
         return Part(self.get(p, "name", fld, str), footprint, z_bottom, z_top, material,

@@ -45,6 +45,9 @@ BAD = [
     (lambda d: d["furniture"][0].update(height=True), r"furniture\[0\]\.height: expected"),
     (lambda d: d.update(version=9), r"version: unsupported layout version 9"),
     (lambda d: d.update(wall_height=0.5), r"wall_height: 0\.5 is outside"),
+    (lambda d: d.update(wall_height=10**400), r"wall_height: 10{39} is outside \[1\.6, 10\.0\]"),  # no float of it
+    (lambda d: d["furniture"][0].update(height="tall"), r"furniture\[0\]\.height: expected int/float, got str$"),
+    (lambda d: d["furniture"][0].update(color=[True, 0, 0]), r"furniture\[0\]\.color: expected \[r, g, b\]"),
 ]
 
 

@@ -258,6 +258,7 @@ def test_bad_multion_input_names_the_field():
         ({"goals": [{"object_category": "cylinder_red", "position": [3.0, 3.2, -4.5]}]},
          r"episodes\[0\]\.goals\[0\]\.position: height 3.20 m .* another floor"),
         ({"start_position": [1.0, "up", -2.0]}, r"episodes\[0\]\.start_position\[1\]: expected a finite number"),
+        ({"start_position": [1.0, 10**400, -2.0]}, r"episodes\[0\]\.start_position\[1\]: expected a finite number"),
         ({}, r"episodes\[0\]\.info\.geodesic_distances: missing, and no scenes"),
     ]
     for change, message in cases:

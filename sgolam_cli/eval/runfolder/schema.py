@@ -7,10 +7,10 @@ checks. Each check says what is wrong in a few words, naming the field.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Mapping
 from typing import Any
 
+from sgolam_cli.field_reader import is_integer, is_number
 from sgolam_cli.task.failures import FAILURE_REASONS
 from sgolam_cli.task.metrics import END_REASONS, METRICS
 from sgolam_cli.task.spec import ACTIONS
@@ -20,29 +20,20 @@ NUMBER_LIMIT = 1e9  # no count, length or time of an episode comes near it
 ACTION_CHARS = frozenset(str(a) for a in ACTIONS)  # one digit per step, as runner.encode_actions writes
 
 
-def _integer(v: Any) -> bool:
-    return isinstance(v, int) and not isinstance(v, bool)
-
-
-def _number(v: Any) -> bool:
-    """A JSON number (not a boolean) that is finite and within NUMBER_LIMIT."""
-    return (_integer(v) or isinstance(v, float) and math.isfinite(v)) and -NUMBER_LIMIT <= v <= NUMBER_LIMIT
-
-
 def _count(v: Any) -> bool:
-    return _integer(v) and 0 <= v <= NUMBER_LIMIT
+    return is_integer(v) and 0 <= v <= NUMBER_LIMIT
 
 
 Check = tuple[Callable[[Any], bool], str]
-FRACTION: Check = (lambda v: _number(v) and 0 <= v <= 1, "a number in [0, 1]")
-LENGTH: Check = (lambda v: _number(v) and v >= 0, "a number >= 0")
+FRACTION: Check = (lambda v: is_number(v, 0, 1), "a number in [0, 1]")
+LENGTH: Check = (lambda v: is_number(v, 0, NUMBER_LIMIT), "a number >= 0")
 COUNT: Check = (_count, "a whole number >= 0")
 TEXT: Check = (lambda v: isinstance(v, str), "a string")
 
 ROW_FIELDS: dict[str, Check] = {
     "index": COUNT, "episode_id": (lambda v: isinstance(v, str) and is_plain_id(v), "a plain episode id"),
     "scene_id": TEXT, "agent": TEXT, "num_goals": (lambda v: _count(v) and v >= 1, "a whole number >= 1"),
-    "success": (lambda v: _integer(v) and v in (0, 1), "0 or 1"),
+    "success": (lambda v: is_integer(v) and v in (0, 1), "0 or 1"),
     **{m: FRACTION for m in METRICS if m != "success"},
     "steps": COUNT, "path_length": LENGTH, "geodesic_distance": LENGTH, "goals_found": COUNT,
     "end_reason": (lambda v: v in END_REASONS, "one of " + ", ".join(END_REASONS)),
@@ -123,7 +114,7 @@ META_FIELDS: dict[str, Check] = {
     "sandbox": (lambda v: v is None or isinstance(v, bool), "true, false or null"),
     "episodes_selected": COUNT,
     "selection": (lambda v: isinstance(v, dict), "an object"),
-    "seeds": (lambda v: isinstance(v, list) and all(map(_integer, v)), "a list of whole numbers"),
+    "seeds": (lambda v: isinstance(v, list) and all(map(is_integer, v)), "a list of whole numbers"),
     "track": (lambda v: isinstance(v, dict) and isinstance(v.get("name"), str), "an object with a name"),
     "scenes_sha256": (lambda v: isinstance(v, dict) and all(isinstance(k, str) and isinstance(h, str)
                                                              for k, h in v.items()), "an object of scene id -> hash"),

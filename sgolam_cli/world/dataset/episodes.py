@@ -17,6 +17,7 @@ from typing import Any
 
 from sgolam_cli.categories import CATEGORIES, CATEGORY_IDS, COLOURS, CYLINDER_RADIUS  # noqa: F401  (re-exported)
 from sgolam_cli.errors import InputError
+from sgolam_cli.field_reader import FieldReader, Wording, is_integer
 from sgolam_cli.json_files import read_json_file, write_json
 from sgolam_cli.world.scene_store import check_scene_id, load_layout, scene_dir
 
@@ -28,6 +29,7 @@ EPISODE_ID = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.\-]*")  # matched whole (fullma
 ID_LENGTH = 100
 MISSING_WORDS = frozenset({"na", "nan", "null", "none", "nil"})
 COORDINATE_LIMIT = 1e4  # [m] as layouts: no house is 10 km across
+BOUNDS = (-COORDINATE_LIMIT, COORDINATE_LIMIT)  # of every number of an episode
 SEED_LIMIT = 2**63  # seeds are non-negative and fit numpy's 64-bit seed words
 PLAIN_ID_FIX = (f"use up to {ID_LENGTH} letters, digits, '_', '-' and '.', starting with a letter or digit, "
                 "not NA/NaN/null/None")
@@ -180,30 +182,16 @@ def parse_episodes(doc: Any, source: str) -> list[Episode]:
     return _EpisodeParser(source).document(doc)
 
 
-class _EpisodeParser:
+# How an episode file words its faults (the same wording since before the reader was shared).
+EPISODE_WORDING = Wording(wrong_type="expected {want}, got {got} {value!r:.40}",
+                          not_a_number="expected a finite number within +-{hi:g}, got {value!r:.40}")
+
+
+class _EpisodeParser(FieldReader):
     """Validates an episode document field by field, naming the field of every problem."""
 
     def __init__(self, source: str):
-        self.source = source
-
-    def fail(self, fld: str, problem: str, fix: str | None = None) -> InputError:
-        return InputError(self.source, problem, field=fld, fix=fix)
-
-    def get(self, obj: dict, key: str, fld: str, kind: type | tuple) -> Any:
-        name = f"{fld}.{key}"
-        if key not in obj:
-            raise self.fail(name, "missing field")
-        value = obj[key]
-        if isinstance(value, bool) and kind is not bool or not isinstance(value, kind):
-            want = "/".join(k.__name__ for k in kind) if isinstance(kind, tuple) else kind.__name__
-            raise self.fail(name, f"expected {want}, got {type(value).__name__} {value!r:.40}")
-        return value
-
-    def number(self, value: Any, fld: str, limit: float = COORDINATE_LIMIT) -> float:
-        """A finite number of magnitude at most limit (an int of 400 digits included)."""
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not -limit <= value <= limit:
-            raise self.fail(fld, f"expected a finite number within +-{limit:g}, got {value!r:.40}")
-        return float(value)
+        super().__init__(source, EPISODE_WORDING)
 
     def episode_id(self, value: Any, fld: str) -> str:
         text = str(value)
@@ -211,21 +199,12 @@ class _EpisodeParser:
             raise self.fail(fld, f"episode id {text!r:.60} is not a plain name", fix=PLAIN_ID_FIX)
         return text
 
-    def vector(self, obj: dict, key: str, fld: str, size: int) -> tuple[float, ...]:
-        value = self.get(obj, key, fld, list)
-        if len(value) != size:
-            raise self.fail(f"{fld}.{key}", f"expected {size} numbers, got {len(value)}")
-        return tuple(self.number(v, f"{fld}.{key}[{i}]") for i, v in enumerate(value))
-
     def cylinder(self, obj: Any, fld: str) -> Goal:
         if not isinstance(obj, dict):
             raise self.fail(fld, "expected an object with object_category and position")
-        cat = self.get(obj, "object_category", fld, str)
-        if cat not in CATEGORY_IDS:
-            raise self.fail(f"{fld}.object_category", f"unknown category {cat!r}",
-                            fix="use one of " + ", ".join(CATEGORIES))
-        pos = self.vector(obj, "position", fld, 3)
-        radius = self.number(obj.get("radius", CYLINDER_RADIUS), f"{fld}.radius")
+        cat = self.one_of(obj, "object_category", fld, CATEGORIES, "category")
+        pos = self.vector(obj, "position", fld, 3, *BOUNDS)
+        radius = self.number(obj.get("radius", CYLINDER_RADIUS), f"{fld}.radius", *BOUNDS)
         if not 0.01 <= radius <= 1.0:
             raise self.fail(f"{fld}.radius", f"{radius} m is outside [0.01, 1.0]")
         return Goal(cat, pos, radius)
@@ -240,7 +219,7 @@ class _EpisodeParser:
             raise self.fail("category_to_task_category_id", f"{mapping!r:.80} differs from the benchmark's",
                             fix="use " + json.dumps(CATEGORY_IDS))
         distractors = doc.get("distractors")
-        if distractors is not None and (isinstance(distractors, bool) or not isinstance(distractors, int)):
+        if distractors is not None and not is_integer(distractors):
             raise self.fail("distractors", f"expected the number of distractors per episode, got {distractors!r:.40}")
         episodes, seen = [], {}
         for i, e in enumerate(doc["episodes"]):
@@ -260,8 +239,8 @@ class _EpisodeParser:
             raise self.fail(fld, "expected an episode object")
         episode_id = self.episode_id(self.get(e, "episode_id", fld, (str, int)), f"{fld}.episode_id")
         scene_id = check_scene_id(self.get(e, "scene_id", fld, str), self.source, f"{fld}.scene_id")
-        start = self.vector(e, "start_position", fld, 3)
-        qx, qy, qz, qw = self.vector(e, "start_rotation", fld, 4)
+        start = self.vector(e, "start_position", fld, 3, *BOUNDS)
+        qx, qy, qz, qw = self.vector(e, "start_rotation", fld, 4, *BOUNDS)
         norm = math.sqrt(qx * qx + qy * qy + qz * qz + qw * qw)
         if abs(norm - 1) > 1e-3 or math.hypot(qx, qy) > 1e-3:
             raise self.fail(f"{fld}.start_rotation", f"[{qx}, {qy}, {qz}, {qw}] is not a unit rotation about z",
@@ -282,12 +261,12 @@ class _EpisodeParser:
         if len(legs) != len(goals):
             raise self.fail(f"{fld}.info.geodesic_distances", f"{len(legs)} legs for {len(goals)} goals",
                             fix="one distance per goal: start -> g1, g1 -> g2, ...")
-        legs = tuple(self.number(d, f"{fld}.info.geodesic_distances[{j}]") for j, d in enumerate(legs))
+        legs = tuple(self.number(d, f"{fld}.info.geodesic_distances[{j}]", *BOUNDS) for j, d in enumerate(legs))
         if any(d <= 0 for d in legs):
             raise self.fail(f"{fld}.info.geodesic_distances", f"{list(legs)} has a non-positive leg")
         seed = self.get(info, "seed", f"{fld}.info", int)
         if not 0 <= seed < SEED_LIMIT:
             raise self.fail(f"{fld}.info.seed", f"seed {seed!r:.40} is outside [0, 2**63)", fix="use a non-negative seed")
-        euclid = self.number(info.get("euclidean_distance", 0.0), f"{fld}.info.euclidean_distance")
+        euclid = self.number(info.get("euclidean_distance", 0.0), f"{fld}.info.euclidean_distance", *BOUNDS)
         return Episode(episode_id, scene_id, start, (qx, qy, qz, qw), goals, distractors,
                        legs, euclid, seed)

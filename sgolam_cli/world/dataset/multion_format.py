@@ -55,6 +55,7 @@ from typing import Any
 
 from sgolam_cli.categories import CATEGORIES
 from sgolam_cli.errors import InputError
+from sgolam_cli.field_reader import FieldReader, Wording, is_integer, is_real
 from sgolam_cli.json_files import read_json, write_json
 from sgolam_cli.world.dataset.generator import scene_samplers, scene_style
 from sgolam_cli.world.dataset.episodes import CATEGORY_IDS, CYLINDER_RADIUS, EPISODES_FIX, Episode, Goal, parse_episodes
@@ -203,24 +204,21 @@ def import_multion(path: str | Path, scene_map: Mapping[str, str], scenes_root: 
     return MultiONImport(episodes, sampler.cache_info().currsize, style, counts.pop() if len(counts) == 1 else None)
 
 
-class _MultiONReader:
+# How a MultiON file words its faults (the same wording since before the reader was shared):
+# a field left out reads as null, as MultiON's files often write one.
+MULTION_WORDING = Wording(wrong_type="expected {want}, got {value!r:.40}",
+                          not_a_number="expected a finite number, got {value!r:.40}",
+                          wrong_length="expected a list of {size} numbers, got {value!r:.60}",
+                          missing=None, vector_as_list=True)
+
+
+class _MultiONReader(FieldReader):
     """Turns a MultiON document into our document layout, naming the field of every problem;
     the result then goes through our own validation."""
 
     def __init__(self, source: str, scene_map: Mapping[str, str], legs: LegsFunction | None):
-        self.source, self.scene_map, self.legs = source, scene_map, legs
-
-    def fail(self, fld: str, problem: str, fix: str | None = None) -> InputError:
-        return InputError(self.source, problem, field=fld, fix=fix)
-
-    def vector(self, obj: dict, key: str, fld: str, size: int) -> list[float]:
-        value = obj.get(key)
-        if not isinstance(value, list) or len(value) != size:
-            raise self.fail(f"{fld}.{key}", f"expected a list of {size} numbers, got {value!r:.60}")
-        for i, v in enumerate(value):
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-                raise self.fail(f"{fld}.{key}[{i}]", f"expected a finite number, got {v!r:.40}")
-        return [float(v) for v in value]
+        super().__init__(source, MULTION_WORDING)
+        self.scene_map, self.legs = scene_map, legs
 
     def document(self, doc: Any) -> dict[str, Any]:
         if not isinstance(doc, dict) or not isinstance(doc.get("episodes"), list) or not doc["episodes"]:
@@ -256,12 +254,8 @@ class _MultiONReader:
     def episode(self, e: Any, fld: str) -> dict[str, Any]:
         if not isinstance(e, dict):
             raise self.fail(fld, "expected an episode object")
-        episode_id = e.get("episode_id")
-        if not isinstance(episode_id, (str, int)) or isinstance(episode_id, bool):
-            raise self.fail(f"{fld}.episode_id", f"expected a string or an integer, got {episode_id!r:.40}")
-        scene_id = e.get("scene_id")
-        if not isinstance(scene_id, str):
-            raise self.fail(f"{fld}.scene_id", f"expected a string, got {scene_id!r:.40}")
+        episode_id = self.get(e, "episode_id", fld, (str, int), want="a string or an integer")
+        scene_id = self.get(e, "scene_id", fld, str, want="a string")
         ours = scene_map_lookup(self.scene_map, scene_id)
         try:
             check_scene_id(ours, self.source, f"{fld}.scene_id")
@@ -292,10 +286,10 @@ class _MultiONReader:
             legs = self.computed_legs(ours, start, goal_docs, distractor_docs, f"{fld}.info.geodesic_distances")
         chain = [start[:2]] + [g["position"][:2] for g in goal_docs]
         euclid = info.get("euclidean_distance")
-        if isinstance(euclid, bool) or not isinstance(euclid, (int, float)):
+        if not is_real(euclid):
             euclid = round(sum(math.dist(a, b) for a, b in zip(chain, chain[1:])), 4)
         seed = info.get("seed")
-        if isinstance(seed, bool) or not isinstance(seed, int):
+        if not is_integer(seed):
             seed = zlib.crc32(f"{scene_id}/{episode_id}".encode())
         return {"episode_id": str(episode_id), "scene_id": ours, "start_position": start,
                 "start_rotation": rotation, "goals": goal_docs, "distractors": distractor_docs,
