@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 from sgolam_cli.errors import InputError
+from sgolam_cli.field_reader import is_number
 from sgolam_cli.user_files import MAX_CONFIG_BYTES, read_capped, read_text_capped
 
 
@@ -33,7 +34,7 @@ def _oracle(config: Path | None) -> Any:
         raise InputError(config, f"not a readable TOML file ({e})", fix="e.g. found_distance = 0.5") from None
     unknown = set(values) - {"found_distance"}
     distance = values.get("found_distance", OracleAgent().found_distance)
-    if unknown or isinstance(distance, bool) or not isinstance(distance, (int, float)) or not 0 <= distance <= 1.5:
+    if unknown or not is_number(distance, 0, 1.5):
         raise InputError(config, f"oracle options {values!r:.60} are not valid", field="found_distance",
                          fix="the oracle takes one option, found_distance, in [0, 1.5] m")
     return OracleAgent(float(distance))

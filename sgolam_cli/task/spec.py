@@ -24,13 +24,13 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
-from numbers import Integral
 from typing import Any, Protocol
 
 import numpy as np
 
 from sgolam_cli.embodiment import AGENT_RADIUS, MULTION_CAMERA
 from sgolam_cli.errors import InvalidAction
+from sgolam_cli.field_reader import is_integer
 
 FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT = 0, 1, 2, 3
 ACTIONS = (FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT)
@@ -40,7 +40,7 @@ OBSERVATION_KEYS = ("rgb", "depth", "gps", "compass", "objectgoal", "goals", "co
 def is_action(value: Any) -> bool:
     """Whether value is one of the four action ids: an int or numpy integer, not a bool or a
     float (1.0 or True would hide a bug in the agent)."""
-    return isinstance(value, Integral) and not isinstance(value, bool) and int(value) in ACTIONS
+    return is_integer(value) and int(value) in ACTIONS
 
 
 def as_action(value: Any) -> int:

@@ -63,6 +63,9 @@ def test_unknown_section_is_refused():
     ("policy", "recovery_side", "random", r"use one of: episode, streak"),
     ("policy", "startup_side", "up", r"use one of: left, right"),
     ("policy", "hover_steps", -1, r"out of range"),
+    ("mapping", "cell_size", float("nan"), r"expected float, got nan"),  # NaN passed every range check
+    ("goals", "epsilon", float("nan"), r"expected float, got nan"),
+    ("policy", "startup_turns", True, r"expected int, got True"),
 ])
 def test_bad_values_are_refused_with_the_field(section, key, value, message):
     with pytest.raises(InputError, match=message) as caught:

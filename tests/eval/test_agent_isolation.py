@@ -16,6 +16,7 @@ import pandas as pd
 import pytest
 
 from sgolam_cli.agents.registry import load_agent
+from sgolam_cli.eval.isolation.agent_proxy import TRUTH_ARGUMENTS, _args_fit
 from sgolam_cli.eval.runner import EpisodeRunner, RunSpec, run_episode
 from sgolam_cli.task.multion import MultiONTask, TaskConfig
 from sgolam_cli.task.scene import LoadedScene
@@ -92,6 +93,14 @@ def test_a_plugin_cannot_ask_for_the_ground_truth_down_its_socket():
         runner.close()
     assert outcome.record.end_reason == "error" and outcome.record.steps == 0
     assert "asked for the ground truth ('pose') in act() at step 1 without the privileged channel" in outcome.error
+
+
+def test_ground_truth_arguments_are_finite_numbers_float_takes():
+    """A privileged plug-in's request is data: an int of 400 digits is no number (it raised OverflowError)."""
+    assert _args_fit([2.0], TRUTH_ARGUMENTS["forward_from_here"])
+    assert not _args_fit([10**400], TRUTH_ARGUMENTS["forward_from_here"])
+    assert not _args_fit([[1.0, 10**400]], TRUTH_ARGUMENTS["goal_distance"])
+    assert not _args_fit([True], TRUTH_ARGUMENTS["forward_from_here"])
 
 
 def test_a_sandboxed_plugin_cannot_reach_its_run_folder(tmp_path):

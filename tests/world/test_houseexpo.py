@@ -158,6 +158,7 @@ def test_repaired_contour_says_so(tmp_path):
     ({"verts": [[0, 0], [4, 0, 1], [4, 4]]}, r"verts\[1\]", "finite numbers"),
     ('{"verts": [[0, 0], [4, NaN], [4, 4]]}', r"verts\[1\]", "finite numbers"),
     ({"verts": [[0, 0], [4e5, 0], [4, 4]]}, r"verts\[1\]", "finite numbers"),
+    ({"verts": [[0, 0], [10**400, 0], [4, 4]]}, r"verts\[1\]", "finite numbers"),  # no float of it
     ({"verts": [[0, 0], [4, 4], [4, 0], [0, 4]]}, "verts", "crosses itself beyond repair"),
     ({"verts": [[0, 0], [1, 1], [2, 2]]}, "verts", "beyond repair|no area"),
     ({"verts": [[0, 0], [4, 0], [4, 4]], "room_category": [1]}, "room_category", "type -> boxes"),

@@ -10,6 +10,7 @@ happens once, here, and names the bad key and the allowed ones.
 from __future__ import annotations
 
 import dataclasses
+import math
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -17,6 +18,7 @@ from typing import Any
 
 from sgolam_cli.categories import COLOURS
 from sgolam_cli.errors import InputError
+from sgolam_cli.field_reader import is_integer, is_number
 from sgolam_cli.user_files import MAX_CONFIG_BYTES, read_text_capped
 
 CONFIG_DIR = Path(__file__).parent / "configs"
@@ -373,7 +375,7 @@ def _checked_prototypes(dotted: str, value: Any, source: str) -> tuple:
     triples = []
     for i, rgb in enumerate(value):
         ok = (isinstance(rgb, (list, tuple)) and len(rgb) == 3
-              and all(isinstance(c, (int, float)) and not isinstance(c, bool) and 0 <= c <= 1 for c in rgb))
+              and all(is_number(c, 0, 1) for c in rgb))
         if not ok:
             raise InputError(source, f"{COLOURS[i]}: expected [r, g, b] on [0, 1], got {rgb!r}", field=f"{dotted}[{i}]",
                              fix=fix)
@@ -388,9 +390,9 @@ def _checked_value(dotted: str, value: Any, kind: type, source: str, rule: str |
     if kind is bool:
         ok = isinstance(value, bool)
     elif kind is int:
-        ok = isinstance(value, int) and not isinstance(value, bool)
+        ok = is_integer(value)
     elif kind is float:
-        ok = isinstance(value, (int, float)) and not isinstance(value, bool)
+        ok = is_number(value, -math.inf, math.inf)  # no NaN: it would pass every range below
         value = float(value) if ok else value
     else:
         ok = isinstance(value, kind)

@@ -46,6 +46,7 @@ from sgolam_cli.eval.isolation.agent_host import SHARED
 from sgolam_cli.eval.isolation.agent_protocol import IMAGE_KEYS, SharedImages, pack, receive, send, unpack
 from sgolam_cli.eval.isolation.process_cap import joined, open_cap, remove_cap
 from sgolam_cli.eval.isolation.sandbox import Limits, agent_environment, python_paths, sandboxed
+from sgolam_cli.field_reader import is_number
 from sgolam_cli.task.spec import GroundTruthView, TaskInfo
 
 START_TIMEOUT_S = 300.0  # [s] to start the agent's Python, import its module and build the agent
@@ -392,4 +393,4 @@ def _args_fit(args: list[Any], forms: list[tuple[str, ...]]) -> bool:
 def _fits(value: Any, kind: str) -> bool:
     if kind == "position":
         return isinstance(value, list) and len(value) == 2 and all(_fits(v, "number") for v in value)
-    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+    return is_number(value)

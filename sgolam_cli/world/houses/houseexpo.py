@@ -10,7 +10,6 @@ empty); each box cut to the floor becomes a room, with overlaps given to one roo
 
 from __future__ import annotations
 
-import math
 from dataclasses import replace
 from pathlib import Path
 from typing import Any
@@ -22,6 +21,7 @@ from shapely.geometry.base import BaseGeometry
 from shapely.geometry.polygon import orient
 
 from sgolam_cli.errors import InputError
+from sgolam_cli.field_reader import is_number
 from sgolam_cli.json_files import read_json
 from sgolam_cli.world.houses.furnish import furnish
 from sgolam_cli.world.layout import Layout, Room, polygonal_part
@@ -86,9 +86,7 @@ def import_houseexpo(path: str | Path, scene_id: str, furnish_seed: int | None =
 
 def _number(value: Any) -> float | None:
     """The value as a float, or None unless it is a finite number of metres within 10 km."""
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-        return None
-    return float(value) if abs(value) <= 1e4 else None
+    return float(value) if is_number(value, -1e4, 1e4) else None
 
 
 def _floor(path: Path, data: dict) -> tuple[Polygon, list[str]]:
