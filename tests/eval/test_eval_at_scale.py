@@ -22,6 +22,7 @@ from sgolam_cli.eval.pictures.episode import TRAJECTORY_BGR
 from sgolam_cli.eval.replay import show_episode
 from sgolam_cli.eval.selection import Selection
 from sgolam_cli.errors import InputError
+from sgolam_cli.task.noise_seeds import agent_seed
 from sgolam_cli.world.dataset.episodes import load_episodes
 
 REPO = Path(__file__).resolve().parents[2]
@@ -115,7 +116,8 @@ def test_a_killed_run_resumes_to_every_episode_exactly_once(clean_run, tmp_path)
 
 
 def seeds() -> dict[str, int]:
-    return {e.episode_id: e.seed for e in load_episodes(MINIVAL, SCENES).episodes}
+    """The seed each minival episode's agent is told (TaskInfo.seed), by which a scripted agent knows it."""
+    return {e.episode_id: agent_seed(e.seed) for e in load_episodes(MINIVAL, SCENES).episodes}
 
 
 def test_an_agent_that_raises_gives_an_error_row_and_exit_3(clean_run, tmp_path):
