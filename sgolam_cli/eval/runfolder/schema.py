@@ -13,6 +13,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
+from sgolam_cli.field_reader import is_integer, is_number
 from sgolam_cli.task.failures import FAILURE_REASONS, failure_reason
 from sgolam_cli.task.metrics import END_REASONS, METRICS
 from sgolam_cli.task.multion import EpisodeRecord
@@ -23,22 +24,13 @@ NUMBER_LIMIT = 1e9  # no count, length or time of an episode comes near it
 ACTION_CHARS = frozenset(str(a) for a in ACTIONS)  # one digit per step, as runner.encode_actions writes
 
 
-def _integer(v: Any) -> bool:
-    return isinstance(v, int) and not isinstance(v, bool)
-
-
-def _number(v: Any) -> bool:
-    """A JSON number (not a boolean) that is finite and within NUMBER_LIMIT."""
-    return (_integer(v) or isinstance(v, float) and math.isfinite(v)) and -NUMBER_LIMIT <= v <= NUMBER_LIMIT
-
-
 def _count(v: Any) -> bool:
-    return _integer(v) and 0 <= v <= NUMBER_LIMIT
+    return is_integer(v) and 0 <= v <= NUMBER_LIMIT
 
 
 Check = tuple[Callable[[Any], bool], str]
-FRACTION: Check = (lambda v: _number(v) and 0 <= v <= 1, "a number in [0, 1]")
-LENGTH: Check = (lambda v: _number(v) and v >= 0, "a number >= 0")
+FRACTION: Check = (lambda v: is_number(v, 0, 1), "a number in [0, 1]")
+LENGTH: Check = (lambda v: is_number(v, 0, NUMBER_LIMIT), "a number >= 0")
 COUNT: Check = (_count, "a whole number >= 0")
 TEXT: Check = (lambda v: isinstance(v, str), "a string")
 
@@ -114,7 +106,7 @@ ROW: tuple[RowField, ...] = (
     RowField("agent", lambda f: f.agent, TEXT, (EPISODES,), str),
     RowField("num_goals", lambda f: f.record.num_goals, (lambda v: _count(v) and v >= 1, "a whole number >= 1"),
              (EPISODES,), int),
-    RowField("success", lambda f: int(f.record.metrics.success), (lambda v: _integer(v) and v in (0, 1), "0 or 1"),
+    RowField("success", lambda f: int(f.record.metrics.success), (lambda v: is_integer(v) and v in (0, 1), "0 or 1"),
              (EPISODES,), int),
     *(RowField(m, lambda f, m=m: round(getattr(f.record.metrics, m), 6), FRACTION, (EPISODES,))
       for m in METRICS if m != "success"),
@@ -207,7 +199,7 @@ META_FIELDS: dict[str, Check] = {
     "sandbox": (lambda v: v is None or isinstance(v, bool), "true, false or null"),
     "episodes_selected": COUNT,
     "selection": (lambda v: isinstance(v, dict), "an object"),
-    "seeds": (lambda v: isinstance(v, list) and all(map(_integer, v)), "a list of whole numbers"),
+    "seeds": (lambda v: isinstance(v, list) and all(map(is_integer, v)), "a list of whole numbers"),
     "track": (lambda v: isinstance(v, dict) and isinstance(v.get("name"), str), "an object with a name"),
     "scenes_sha256": (lambda v: isinstance(v, dict) and all(isinstance(k, str) and isinstance(h, str)
                                                              for k, h in v.items()), "an object of scene id -> hash"),
