@@ -16,6 +16,7 @@ import pandas as pd
 import pytest
 
 from sgolam_cli.agents.registry import load_agent
+from sgolam_cli.eval.isolation.agent_proxy import TRUTH_ARGUMENTS, _args_fit
 from sgolam_cli.eval.runner import EpisodeRunner, RunSpec, run_episode
 from sgolam_cli.task.multion import MultiONTask, TaskConfig
 from sgolam_cli.task.scene import LoadedScene
@@ -90,8 +91,16 @@ def test_a_plugin_cannot_ask_for_the_ground_truth_down_its_socket():
         outcome = runner.run(0, episode(0))
     finally:
         runner.close()
-    assert outcome.record.end_reason == "error" and outcome.record.steps == 0
+    assert outcome.row["end_reason"] == "error" and outcome.row["steps"] == 0
     assert "asked for the ground truth ('pose') in act() at step 1 without the privileged channel" in outcome.error
+
+
+def test_ground_truth_arguments_are_finite_numbers_float_takes():
+    """A privileged plug-in's request is data: an int of 400 digits is no number (it raised OverflowError)."""
+    assert _args_fit([2.0], TRUTH_ARGUMENTS["forward_from_here"])
+    assert not _args_fit([10**400], TRUTH_ARGUMENTS["forward_from_here"])
+    assert not _args_fit([[1.0, 10**400]], TRUTH_ARGUMENTS["goal_distance"])
+    assert not _args_fit([True], TRUTH_ARGUMENTS["forward_from_here"])
 
 
 def test_a_sandboxed_plugin_cannot_reach_its_run_folder(tmp_path):
@@ -178,8 +187,8 @@ def test_an_isolated_plugin_acts_exactly_as_it_does_in_the_tasks_process():
         in_process = runner.run(2, episode(2), agent=load_agent(spec.agent))
     finally:
         runner.close()
-    assert isolated.error == "" and isolated.actions == in_process.actions
-    assert isolated.record.found_at == in_process.record.found_at
+    assert isolated.error == "" and isolated.row == in_process.row | {"wall_time_s": isolated.row["wall_time_s"],
+                                                                      "cpu_time_s": isolated.row["cpu_time_s"]}
 
 
 def test_the_agents_process_ends_with_the_runner():
