@@ -63,8 +63,10 @@ def part_colours(xml: str) -> dict[str, tuple[float, ...]]:
 
 
 def test_each_part_shows_its_colour_kept_with_confounders_and_muted_without(house):
-    shown = part_colours(build_mjcf(house)[0])
-    muted = part_colours(build_mjcf(dataclasses.replace(house, style=REALISTIC.without("confounders")))[0])
+    # Without the highlight roll-off, which scales the colours afterwards (tests/world/test_highlights.py).
+    unrolled = REALISTIC.without("photo_surfaces")
+    shown = part_colours(build_mjcf(dataclasses.replace(house, style=unrolled))[0])
+    muted = part_colours(build_mjcf(dataclasses.replace(house, style=unrolled.without("confounders")))[0])
     own = 0
     for i, piece in enumerate(house.furniture):
         for j, part in enumerate(piece.parts):
