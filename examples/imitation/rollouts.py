@@ -15,7 +15,7 @@ from sgolam_cli.agents.learned.inputs import MapGeometry, image_input
 from sgolam_cli.agents.learned.networks import START_ACTION
 from sgolam_cli.task.multion import MultiONTask
 from sgolam_cli.task.scene import LoadedScene
-from sgolam_cli.task.spec import FOUND, MULTION_RULES
+from sgolam_cli.task.spec import FOUND, MOVE_FORWARD, MULTION_RULES, TURN_RIGHT
 from sgolam_cli.world.dataset.episodes import Episode
 
 
@@ -43,8 +43,9 @@ def fresh_oracle(task: MultiONTask) -> OracleAgent:
 class Roller:
     """Runs episodes scene by scene (one renderer at a time), in the eval's 256 px frames."""
 
-    def __init__(self, root: str, config: dict, max_steps: int):
+    def __init__(self, root: str, config: dict, max_steps: int, noise: float = 0.0, found_noise: float = 0.0):
         self.root, self.config = root, config
+        self.noise, self.found_noise = noise, found_noise
         self.geometry = MapGeometry(**config["map"]) if "map" in config else None
         self.rules = replace(MULTION_RULES, max_steps=max_steps)
         self.scene: LoadedScene | None = None
@@ -65,17 +66,23 @@ class Roller:
         """One episode: at each step the oracle's action with probability beta, else the
         learner's (beta = 1: the oracle's episode), except a wrong FOUND of the learner, for
         which the oracle's action goes on (it would end the episode: nothing further to
-        learn); returns the trajectory and the metrics."""
+        learn); returns the trajectory and the metrics.
+
+        Noise injection (DART, Laskey et al. 2017, "DART: Noise Injection for Robust Imitation
+        Learning"): with probability noise the action applied is a random move instead, and an
+        oracle's FOUND is replaced by one with probability found_noise, so the data holds the
+        states off the oracle's path and many views of a goal within reach, each labelled by
+        the oracle (a FOUND is 1 label in some 60 otherwise)."""
         task = self.task_for(episode)
         obs = task.reset(episode)
         if learner is not None:
             learner.reset(task.task_info())
         rows: dict[str, list] = {k: [] for k in ("images", "goals", "taken", "labels", "writes", "poses")}
         oracle = fresh_oracle(task)
-        done = False
+        done, deviated = False, False
         while not done:
             image = image_input(obs["rgb"], obs["depth"], self.config["image_size"], task.scene.camera.max_depth)
-            if learner is not None:  # the oracle's action from here, no memory of the learner's way here
+            if deviated:  # the oracle's action from here, no memory of the way here
                 oracle = fresh_oracle(task)
             label = oracle.act(obs)
             action = label
@@ -83,12 +90,16 @@ class Roller:
                 own = learner.act(obs)
                 if rng.random() >= beta and (own != FOUND or label == FOUND):
                     action = own  # a wrong FOUND is labelled but not applied: the episode goes on
+            if rng.random() < (self.found_noise if action == FOUND else self.noise):
+                action = int(rng.integers(MOVE_FORWARD, TURN_RIGHT + 1))
+            if learner is not None:
                 learner.previous = action  # the network's next input is the action applied
             gps, compass = np.asarray(obs["gps"], np.float64), float(obs["compass"])
             rows["images"].append(image.astype(np.float16))
             rows["goals"].append(int(obs["objectgoal"]))
             rows["taken"].append(action)
             rows["labels"].append(label)
+            deviated = action != label
             rows["writes"].append(self.geometry.write_cells(image[3], gps, compass) if self.geometry else np.zeros(0, int))
             rows["poses"].append((gps[0], gps[1], compass))
             obs, done = task.step(action)

@@ -135,6 +135,10 @@ def main() -> None:
     parser.add_argument("--lr", type=float, default=1e-3)
     parser.add_argument("--found-weight", type=float, default=1.0, help="the loss weight of FOUND labels")
     parser.add_argument("--max-steps", type=int, default=400, help="step cap of the collected episodes")
+    parser.add_argument("--noise", type=float, default=0.0,
+                        help="collection: the probability that a random move replaces the action applied (DART)")
+    parser.add_argument("--found-noise", type=float, default=0.0,
+                        help="collection: the probability that a random move replaces an oracle's FOUND")
     parser.add_argument("--val-episodes", type=int, default=12)
     parser.add_argument("--val-max-steps", type=int, default=500)
     parser.add_argument("--init", type=Path, help="start from these weights (.npz, the same network)")
@@ -169,7 +173,7 @@ def main() -> None:
         model.load_state_dict(state["model"])
         optimiser.load_state_dict(state["optimiser"])
         log(f"resuming after round {len(curve) - 1}")
-    roller = Roller(args.root, config, args.max_steps)
+    roller = Roller(args.root, config, args.max_steps, args.noise, args.found_noise)
     val_roller = Roller(args.root, config, args.val_max_steps)
     data: list[Trajectory] = []
     seconds = sum(p["seconds"] for p in curve)
@@ -199,6 +203,7 @@ def main() -> None:
         seconds += time.perf_counter() - start
         weights = out / f"round{round_}.npz"
         provenance = {"commit": trained_at, "round": round_, "episodes": len(data), "found_weight": args.found_weight,
+                      "noise": args.noise, "found_noise": args.found_noise,
                       "epochs": args.epochs, "init_sha256": weights_sha256(args.init) if args.init else None,
                       "steps": int(sum(len(t.goals) for t in data)), "seed": args.seed,
                       "torch": torch.__version__, "seconds": round(seconds)}

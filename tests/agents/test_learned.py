@@ -125,3 +125,37 @@ def test_weights_without_a_known_network_are_refused(tmp_path):
     np.savez(path, config=np.array('{"network": "vismemory"}'))
     with pytest.raises(InputError, match="names no known network"):
         load_agent("projneural", path)
+
+
+def test_noise_injection_applies_random_moves_and_keeps_the_oracle_s_labels():
+    from examples.imitation.networks_config import CONFIGS
+    from examples.imitation.rollouts import Roller
+    from sgolam_cli.world.dataset.episodes import load_episodes
+
+    episode = load_episodes(REPO / "episodes" / "minival.json", REPO / "scenes").episodes[0]
+    clean = Roller(str(REPO / "scenes"), CONFIGS["nomap"], 40)
+    noisy = Roller(str(REPO / "scenes"), CONFIGS["nomap"], 40, noise=1.0, found_noise=1.0)
+    try:
+        followed, _ = clean.run(episode, None, 1.0, np.random.default_rng(0))
+        perturbed, _ = noisy.run(episode, None, 1.0, np.random.default_rng(0))
+    finally:
+        clean.close()
+        noisy.close()
+    np.testing.assert_array_equal(followed.taken, followed.labels)  # no noise: the oracle's own episode
+    assert 0 not in perturbed.taken  # every action applied is a random move, a FOUND included
+    assert (perturbed.taken != perturbed.labels).any()
+    assert set(perturbed.labels) <= {0, 1, 2, 3} and len(perturbed.labels) == 40
+
+
+def test_the_found_threshold_is_the_one_whose_first_found_finds_the_most_first_goals():
+    from examples.imitation.tune_found import choose, first_found
+
+    reach = np.array([False, False, True, True])
+    assert first_found(np.array([0.2, 0.6, 0.9, 0.1]), reach, 0.5) == "wrong"
+    assert first_found(np.array([0.2, 0.6, 0.9, 0.1]), reach, 0.7) == "right"
+    assert first_found(np.array([0.2, 0.6, 0.9, 0.1]), reach, 0.95) == "none"
+    traces = [(np.array([0.2, 0.6, 0.9]), np.array([False, False, True])),  # right from 0.65 to 0.9
+              (np.array([0.5, 0.2, 0.8]), np.array([False, False, True]))]  # right from 0.55 to 0.8
+    best, table = choose(traces)
+    assert best == 0.8 and table[best] == {"right": 2, "wrong": 0, "none": 0}
+    assert table[0.5] == {"right": 0, "wrong": 2, "none": 0}

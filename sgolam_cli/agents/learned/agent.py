@@ -96,15 +96,15 @@ class LearnedAgent:
         pose = (np.asarray(observations["gps"], np.float64), float(observations["compass"]))
         with one_blas_thread():
             logits = self.net.step(image, int(observations["objectgoal"]), self.previous, pose)
-        action = self._choose(logits)
+        p = np.exp(logits - logits.max())
+        self.probabilities = p / p.sum()  # kept for training's tools (examples/imitation/tune_found.py)
+        action = self._choose(self.probabilities)
         self.previous = action
         return action
 
-    def _choose(self, logits: np.ndarray) -> int:
+    def _choose(self, p: np.ndarray) -> int:
         if self.config.get("sampling") != "sample":
-            return int(np.argmax(logits))
-        p = np.exp(logits - logits.max())
-        p /= p.sum()
+            return int(np.argmax(p))
         if p[FOUND] >= self.config["found_threshold"]:
             return FOUND
         moves = p[MOVE_FORWARD:] / p[MOVE_FORWARD:].sum()
