@@ -34,8 +34,9 @@ within ``FLOOR_TOLERANCE`` of the start's height (MultiON places a whole episode
 and gets z = 0. An export writes y = 0.
 
 Categories. The colours are the same eight, by name; MultiON calls magenta "pink" and numbers
-them differently (red 0, green 1, blue 2, yellow 3, white 4, pink 5, black 6, cyan 7). Names
-are translated; an export writes MultiON's numbering, an import takes names only.
+them differently (red 0, green 1, blue 2, yellow 3, white 4, pink 5, black 6, cyan 7; the table
+is ``categories.MULTION_CATEGORIES``). Names are translated; an export writes MultiON's
+numbering, an import takes names only.
 
 What an export keeps that MultiON has no field for goes into ``info``, which both loaders keep
 as it is: ``info.geodesic_distances`` (per leg), ``info.seed`` and, for multion2021,
@@ -53,7 +54,7 @@ from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 from typing import Any
 
-from sgolam_cli.categories import CATEGORIES
+from sgolam_cli.categories import FROM_MULTION, MULTION_CATEGORY_IDS, TO_MULTION
 from sgolam_cli.errors import InputError
 from sgolam_cli.field_reader import FieldReader, Wording, is_integer, is_real
 from sgolam_cli.json_files import read_json, write_json
@@ -61,10 +62,6 @@ from sgolam_cli.world.dataset.generator import scene_samplers, scene_style
 from sgolam_cli.world.dataset.episodes import CATEGORY_IDS, CYLINDER_RADIUS, EPISODES_FIX, Episode, Goal, parse_episodes
 from sgolam_cli.world.scene_store import check_scene_id, load_layout, scene_xml
 
-MULTION_CATEGORY_IDS = {"cylinder_red": 0, "cylinder_green": 1, "cylinder_blue": 2, "cylinder_yellow": 3,
-                        "cylinder_white": 4, "cylinder_pink": 5, "cylinder_black": 6, "cylinder_cyan": 7}
-TO_MULTION = {name: name for name in CATEGORIES} | {"cylinder_magenta": "cylinder_pink"}
-FROM_MULTION = {multion: ours for ours, multion in TO_MULTION.items()}
 FLOOR_TOLERANCE = 1.0  # [m]: how far a point's height may be from the start's (one floor)
 SQRT_HALF = math.sqrt(0.5)
 MULTION_FORMATS = ("multion2021", "multion2022")
