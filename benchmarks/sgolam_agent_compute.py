@@ -39,14 +39,14 @@ from sgolam_cli.sim.gl_backend import configure
 
 configure()  # before anything imports mujoco
 
-from sgolam_cli.agents.base import TaskInfo  # noqa: E402
+from sgolam_cli.agents.base import TaskInfo, category_id  # noqa: E402
 from sgolam_cli.agents.sgolam import SGoLAMAgent, load_config  # noqa: E402
 from sgolam_cli.eval.runner import StepHook, run_episode  # noqa: E402
 from sgolam_cli.task.multion import MultiONTask  # noqa: E402
 from sgolam_cli.task.scene import LoadedScene  # noqa: E402
 from sgolam_cli.world.dataset.episodes import load_episodes  # noqa: E402
 
-_ARRAYS = ("rgb", "depth", "gps", "compass", "objectgoal", "collided")
+_ARRAYS = ("rgb", "depth", "gps", "compass", "multiobjectgoal", "collided")
 _PACKAGE = "sgolam_cli.agents.sgolam"
 _BASELINE_PACKAGE = "sgolam_baseline_agent"
 
@@ -89,9 +89,10 @@ def load(path: Path) -> tuple[TaskInfo, list[dict], list[int]]:
     info = TaskInfo(**{k: tuple(v) if isinstance(v, list) else v for k, v in raw.items()})
     count = len(data["actions"])
     columns = {key: data[key] for key in _ARRAYS}
-    observations = [{key: columns[key][i] for key in _ARRAYS} | {"goals": info.goals} for i in range(count)]
+    observations = [{key: columns[key][i] for key in _ARRAYS} for i in range(count)]
     for o in observations:
-        o["compass"], o["objectgoal"], o["collided"] = float(o["compass"]), int(o["objectgoal"]), bool(o["collided"])
+        o["compass"], o["multiobjectgoal"], o["collided"] = float(o["compass"]), int(o["multiobjectgoal"]), bool(o["collided"])
+        o["objectgoal"] = category_id(o["multiobjectgoal"])  # what a --baseline from before MultiON's sensor reads
     return info, observations, data["actions"].tolist()
 
 

@@ -9,12 +9,13 @@ a visit count, not a map): a starting point to copy, not a baseline.
 
 An agent is any class with two methods (the protocol of ``sgolam_cli/agents/base.py``):
 
-- ``reset(task_info)``: called before every episode with a ``TaskInfo`` (the goals' category
-  ids in order, image size, field of view, step sizes, max steps, a seed; no ground truth);
+- ``reset(task_info)``: called before every episode with a ``TaskInfo`` (image size, field of
+  view, step sizes, max steps, a seed; no ground truth, and not the goals to come);
 - ``act(observations) -> int``: called every step with a dict of ``rgb`` (H, W, 3) uint8,
-  ``depth`` (H, W) float32 [m], ``gps`` (2,) [m], ``compass`` [rad], ``objectgoal`` (the
-  current goal's id), ``goals`` and ``collided``; returns 0 FOUND, 1 MOVE_FORWARD, 2 TURN_LEFT
-  or 3 TURN_RIGHT.
+  ``depth`` (H, W) float32 [m], ``gps`` (2,) [m], ``compass`` [rad], ``multiobjectgoal`` (the
+  current goal in MultiON's ids; ``category_id`` turns it into ours, the index of
+  ``CATEGORY_RGB``) and ``collided``; returns 0 FOUND, 1 MOVE_FORWARD, 2 TURN_LEFT or
+  3 TURN_RIGHT.
 
 The constructor takes no argument, or one: the path given by ``--agent-config`` (unused here).
 """
@@ -26,14 +27,14 @@ from typing import Any
 
 import numpy as np
 
-from sgolam_cli.agents.base import CATEGORY_RGB, FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT, TaskInfo
+from sgolam_cli.agents.base import CATEGORY_RGB, FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT, TaskInfo, category_id
 
 CELL = 0.5  # [m]: the size of the cells whose visits the agent counts
 
 
-def goal_pixels(rgb: np.ndarray, category_id: int) -> np.ndarray:
-    """A boolean (H, W) mask of the pixels of a goal's exact colour (cylinders are unlit)."""
-    return np.all(rgb == np.asarray(CATEGORY_RGB[category_id], np.uint8), axis=-1)
+def goal_pixels(rgb: np.ndarray, category: int) -> np.ndarray:
+    """A boolean (H, W) mask of the pixels of a goal's exact colour (category: our id)."""
+    return np.all(rgb == np.asarray(CATEGORY_RGB[category], np.uint8), axis=-1)
 
 
 class MyAgent:
@@ -104,7 +105,7 @@ class MyAgent:
                 return MOVE_FORWARD
             self.detour_turns += 1
             return self.turning
-        mask = goal_pixels(rgb, observations["objectgoal"])
+        mask = goal_pixels(rgb, category_id(observations["multiobjectgoal"]))
         if mask.sum() >= self.min_pixels:
             self.views, self.queued, self.walked = None, [], 0
             action = self._approach(mask, depth)

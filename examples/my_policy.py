@@ -1,7 +1,8 @@
 """An example Gymnasium-style policy: a function from the env's observation to an action.
 
 The same function runs in the Gymnasium env and in ``sgolam eval`` (the ``gym:`` prefix feeds it
-the env's observation format: ``depth`` is (H, W, 1), ``compass`` is (1,), ``objectgoal`` an int):
+the env's observation format: ``depth`` is (H, W, 1), ``compass`` is (1,), ``multiobjectgoal`` an
+int, the current goal in MultiON's ids):
 
     sgolam eval episodes/minival.json --agent gym:examples.my_policy:policy --out runs/my_policy
 
@@ -22,14 +23,14 @@ from typing import Any
 
 import numpy as np
 
-from sgolam_cli.agents.base import CATEGORY_RGB, FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT
+from sgolam_cli.agents.base import CATEGORY_RGB, FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT, category_id
 
 
 def policy(obs: dict[str, Any]) -> int:
     """The action for one observation of ``sgolam/MultiON-v0``."""
     rgb, depth = obs["rgb"], obs["depth"][..., 0]
     h, w = depth.shape
-    mask = np.all(rgb == np.asarray(CATEGORY_RGB[obs["objectgoal"]], np.uint8), axis=-1)
+    mask = np.all(rgb == np.asarray(CATEGORY_RGB[category_id(obs["multiobjectgoal"])], np.uint8), axis=-1)
     if mask.sum() >= 12:
         if np.median(depth[mask]) < 1.0:  # the surface within 1 m: the centre within 1.15 m
             return FOUND

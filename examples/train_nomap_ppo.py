@@ -39,8 +39,8 @@ class NoMapEncoder(BaseFeaturesExtractor):
     """RGB-D through a small CNN, plus the goal (one-hot) and the pose reading, in one vector.
 
     Stable-Baselines3 hands ``rgb`` over channel-first and scaled to [0, 1] (it treats a uint8
-    image space so), ``depth`` as the env gives it (H, W, 1) in metres, ``objectgoal`` one-hot
-    (with a middle axis of 1).
+    image space so), ``depth`` as the env gives it (H, W, 1) in metres, ``multiobjectgoal`` (the
+    current goal in MultiON's ids) one-hot (with a middle axis of 1).
     """
 
     def __init__(self, observation_space: gymnasium.spaces.Dict, features_dim: int = 256):
@@ -50,7 +50,7 @@ class NoMapEncoder(BaseFeaturesExtractor):
             torch.nn.Conv2d(32, 64, 4, stride=2), torch.nn.ReLU(),
             torch.nn.Conv2d(64, 32, 3, stride=1), torch.nn.ReLU(),
             torch.nn.AdaptiveAvgPool2d(4), torch.nn.Flatten())
-        goals = observation_space["objectgoal"].n
+        goals = observation_space["multiobjectgoal"].n
         self.head = torch.nn.Sequential(torch.nn.Linear(32 * 16 + goals + 4, features_dim), torch.nn.ReLU())
 
     def forward(self, obs: dict[str, torch.Tensor]) -> torch.Tensor:
@@ -58,7 +58,7 @@ class NoMapEncoder(BaseFeaturesExtractor):
         image = self.cnn(torch.cat([obs["rgb"], depth], dim=1))
         heading = obs["compass"]
         pose = torch.cat([obs["gps"] / MAX_DEPTH, torch.cos(heading), torch.sin(heading)], dim=1)
-        return self.head(torch.cat([image, obs["objectgoal"].flatten(1), pose], dim=1))
+        return self.head(torch.cat([image, obs["multiobjectgoal"].flatten(1), pose], dim=1))
 
 
 class EpisodeStats(BaseCallback):

@@ -37,3 +37,18 @@ class InvalidAction(SgolamError, ValueError):
 
     def __reduce__(self):  # picklable, for errors raised in worker processes
         return (type(self), (self.action,))
+
+
+class MissingObservation(SgolamError, KeyError):
+    """An agent read an observation its track does not give (``task/spec.py``: ``Observations``).
+    A KeyError, as a plain dict's would be, whose one line says what the key is now."""
+
+    def __init__(self, key: str, fix: str):
+        self.key, self.fix = key, fix
+        super().__init__(key, fix)
+
+    def __str__(self) -> str:
+        return f"the observations have no {self.key!r} (fix: {self.fix})"
+
+    def __reduce__(self):  # picklable, for errors raised in worker processes
+        return (type(self), (self.key, self.fix))

@@ -24,6 +24,7 @@ from sgolam_cli.eval.compare import compare_runs, paired_bootstrap_ci, parse_met
 from sgolam_cli.eval.leaderboard import leaderboard, read_run
 from sgolam_cli.eval.reports import run_tables
 from sgolam_cli.eval.runfolder.folder import EPISODE_COLUMNS, write_tables
+from sgolam_cli.task.tracks import DEFAULT_TRACK, TRACKS
 
 CI_PAGE = Path(__file__).resolve().parents[1] / "docs" / "scale-and-ci.md"  # its CI example is tested
 SHA = "ab" * 32
@@ -68,7 +69,7 @@ def write_run(folder: Path, episodes: list[tuple[int, int, float]], sha: str = S
         row["agent"] = agent
     write_tables(folder, *run_tables(rows))
     meta = {"agent": agent, "episodes_file": "episodes/minival.json", "episodes_sha256": sha,
-            "episodes_selected": len(rows)}
+            "episodes_selected": len(rows), "track": TRACKS[DEFAULT_TRACK].describe()}
     if privileged is not None:
         meta["privileged"] = privileged
     (folder / "run.json").write_text(json.dumps(meta, indent=1) + "\n")
@@ -294,6 +295,24 @@ def test_compare_says_when_either_run_is_privileged(tmp_path):
     neither = compare_runs(honest, older, resamples=200)
     assert not neither.base_privileged and not neither.new_privileged
     assert "privileged" not in render_text(neither) and "privileged" not in render_markdown(neither)
+
+
+def test_compare_marks_a_run_handed_the_goal_list_and_refuses_it_beside_a_multion_one(tmp_path):
+    eps = base_episodes(10)
+    listed = write_run(tmp_path / "listed", eps)
+    meta = json.loads((listed / "run.json").read_text())
+    (listed / "run.json").write_text(json.dumps({**meta, "track": TRACKS["multion2021-goal-list"].describe()}))
+    multion = write_run(tmp_path / "multion", eps)
+    with pytest.raises(InputError, match="goal_sensor: 'goal_list' -> 'multiobjectgoal'"):
+        compare_runs(listed, multion, resamples=200)
+    c = compare_runs(listed, multion, resamples=200, across_tracks=True)
+    text = render_text(c)
+    assert f"base  {listed}  (sgolam, goal list)" in text and f"new   {multion}  (sgolam)" in text
+    assert "note: the base run is marked goal list: the agent was handed every goal in visiting order" in text
+    assert "(sgolam, goal list) -> " in render_markdown(c).splitlines()[0]
+    older = write_run(tmp_path / "older", eps)
+    (older / "run.json").write_text(json.dumps({k: v for k, v in meta.items() if k != "track"}))
+    assert compare_runs(older, listed, resamples=200, across_tracks=True).goal_list == (True, True)  # it had the list
 
 
 def with_drawing(folder: Path, mujoco: str, renderer: str) -> Path:

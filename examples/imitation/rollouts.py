@@ -11,7 +11,7 @@ import numpy as np
 
 from sgolam_cli.agents.baselines import OracleAgent
 from sgolam_cli.agents.learned.agent import LearnedAgent
-from sgolam_cli.agents.learned.inputs import MapGeometry, image_input
+from sgolam_cli.agents.learned.inputs import MapGeometry, goal_input, image_input
 from sgolam_cli.agents.learned.networks import START_ACTION
 from sgolam_cli.task.multion import MultiONTask
 from sgolam_cli.task.scene import LoadedScene
@@ -86,7 +86,7 @@ class Roller:
                 learner.previous = action  # the network's next input is the action applied
             gps, compass = np.asarray(obs["gps"], np.float64), float(obs["compass"])
             rows["images"].append(image.astype(np.float16))
-            rows["goals"].append(int(obs["objectgoal"]))
+            rows["goals"].append(goal_input(obs))  # our id, as the agent feeds its network
             rows["taken"].append(action)
             rows["labels"].append(label)
             rows["writes"].append(self.geometry.write_cells(image[3], gps, compass) if self.geometry else np.zeros(0, int))

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from typing import Any, Literal, Protocol, runtime_checkable
 
-from sgolam_cli.categories import CATEGORY_RGB, COLOURS  # noqa: F401  (re-exported for agents)
+from sgolam_cli.categories import CATEGORY_RGB, COLOURS, category_id  # noqa: F401  (re-exported for agents)
 from sgolam_cli.task.spec import (  # noqa: F401  (re-exported for agents)
     ACTIONS, FOUND, MOVE_FORWARD, OBSERVATION_KEYS, TURN_LEFT, TURN_RIGHT, GroundTruthView, TaskInfo, is_action)
 

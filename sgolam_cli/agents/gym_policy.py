@@ -7,7 +7,8 @@ observation format, which differs a little from the Agent protocol's (see ``task
     depth       (H, W, 1) float32 [m], in [0, max_depth]
     gps         (2,) float32 [m]: (forward, left) from the start pose, in the start frame
     compass     (1,) float32 [rad]: heading from the start heading, counter-clockwise
-    objectgoal  int: the current goal's category id (0..7)
+    multiobjectgoal  int: the current goal in MultiON's ids (red 0, green 1, blue 2, yellow 3,
+                white 4, pink 5, black 6, cyan 7; ``categories.category_id`` gives ours)
 
 :func:`gym_observation` makes that format from the task's observations; the env uses the same
 function, so a policy sees identical inputs in both. Give a policy to ``sgolam eval`` with the

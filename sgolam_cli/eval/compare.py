@@ -9,7 +9,8 @@ the spread between episodes (easy and hard houses), which dominates the spread o
 Verdict: a metric regressed when its mean fell by more than ``max_drop`` and its interval lies
 entirely below zero; any regression fails the comparison (the CLI exits 1 on it, as a test
 runner does). The rule uses all matched episodes pooled; the per-k rows are for reading only.
-A run whose agent took the task's ground truth is said to be privileged, in both formats.
+A run whose agent took the task's ground truth is said to be privileged, and one whose agent was
+handed the goal list and our ids (``goal list``), in both formats.
 """
 
 from __future__ import annotations
@@ -23,8 +24,9 @@ import pandas as pd
 
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.bounds import MAX_RESAMPLES
-from sgolam_cli.eval.leaderboard import PRIVILEGED_NOTE
-from sgolam_cli.eval.runfolder.folder import drawn_by, is_privileged_run, read_episodes, read_meta, recorded_track
+from sgolam_cli.eval.leaderboard import GOAL_LIST_NOTE, PRIVILEGED_NOTE
+from sgolam_cli.eval.runfolder.folder import (drawn_by, is_goal_list_run, is_privileged_run, read_episodes, read_meta,
+                                              recorded_track)
 from sgolam_cli.shown_text import markdown_code, markdown_literal, one_line
 from sgolam_cli.task.tracks import rule_differences
 from sgolam_cli.task.metrics import METRIC_NAMES, METRICS, metric_key
@@ -84,6 +86,7 @@ class Comparison:
     track_change: tuple[str, ...] = ()  # the rules that differ between the runs' tracks ('rule: base -> new')
     renderer_change: tuple[str, ...] = ()  # what drew the frames differently ('mujoco 3.17.0 -> 4.2.0')
     errored: tuple[int, int] = (0, 0)  # matched episodes that ended in an error, in the base and new run
+    goal_list: tuple[bool, bool] = (False, False)  # the base's and the new run's agent was handed the goal list
 
     @property
     def regressions(self) -> tuple[MetricDiff, ...]:
@@ -259,7 +262,8 @@ def compare_runs(base_dir: Path, new_dir: Path, metrics: Iterable[str] | None = 
         max_drop, resamples, seed, is_privileged_run(base_meta), is_privileged_run(new_meta),
         str(new_meta.get("episodes_file", "")) if other_file else "", track_change,
         renderer_differences(base_meta, new_meta),
-        tuple(int((merged.get(f"end_reason_{run}", pd.Series(dtype=str)) == "error").sum()) for run in ("base", "new")))
+        tuple(int((merged.get(f"end_reason_{run}", pd.Series(dtype=str)) == "error").sum()) for run in ("base", "new")),
+        (is_goal_list_run(base_meta), is_goal_list_run(new_meta)))
 
 
 def renderer_differences(base_meta: dict, new_meta: dict) -> tuple[str, ...]:
@@ -317,9 +321,10 @@ def _groups(c: Comparison) -> tuple[Group, ...]:
     return (c.overall, *c.per_k)
 
 
-def _agent(name: str, privileged: bool, show: Callable[[object], str] = one_line) -> str:
-    """An agent's name as ``show`` writes users' text (``shown_text``), marked when privileged."""
-    return f"{show(name)}, privileged" if privileged else show(name)
+def _agent(name: str, privileged: bool, goal_list: bool, show: Callable[[object], str] = one_line) -> str:
+    """An agent's name as ``show`` writes users' text (``shown_text``), marked when privileged and
+    when it was handed the goal list."""
+    return show(name) + (", privileged" if privileged else "") + (", goal list" if goal_list else "")
 
 
 def _notes(c: Comparison, show: Callable[[object], str] = one_line) -> list[str]:
@@ -337,6 +342,10 @@ def _notes(c: Comparison, show: Callable[[object], str] = one_line) -> list[str]
     if runs:
         notes.append(f"note: the {' and the '.join(runs)} run{'s are' if len(runs) > 1 else ' is'} privileged: "
                      f"{PRIVILEGED_NOTE}")
+    runs = [run for run, listed in zip(("base", "new"), c.goal_list) if listed]
+    if runs:
+        notes.append(f"note: the {' and the '.join(runs)} run{'s are' if len(runs) > 1 else ' is'} marked goal list: "
+                     f"{GOAL_LIST_NOTE}")
     if c.new_episodes_file:
         notes.append(f"note: the new run's episodes are those of {show(c.new_episodes_file)}: the same ids and seeds "
                      "on other scenes")
@@ -346,8 +355,8 @@ def _notes(c: Comparison, show: Callable[[object], str] = one_line) -> list[str]
 def render_text(c: Comparison) -> str:
     """The report for a terminal or a CI log."""
     lines = [
-        f"base  {one_line(c.base_dir)}  ({_agent(c.base_agent, c.base_privileged)})",
-        f"new   {one_line(c.new_dir)}  ({_agent(c.new_agent, c.new_privileged)})",
+        f"base  {one_line(c.base_dir)}  ({_agent(c.base_agent, c.base_privileged, c.goal_list[0])})",
+        f"new   {one_line(c.new_dir)}  ({_agent(c.new_agent, c.new_privileged, c.goal_list[1])})",
         f"{c.overall.episodes} episodes matched by episode_id, episode file {one_line(c.episodes_file)} "
         f"(sha256 {c.episodes_sha256[:12]})",
         f"{LEVEL:.0%} CI: paired bootstrap over episodes, {c.resamples} resamples, seed {c.seed}",
@@ -370,8 +379,8 @@ def render_markdown(c: Comparison) -> str:
     verdict = verdict_lines(c)
     lines = [
         f"**sgolam compare** {markdown_code(c.base_dir)} "
-        f"({_agent(c.base_agent, c.base_privileged, markdown_literal)}) -> {markdown_code(c.new_dir)} "
-        f"({_agent(c.new_agent, c.new_privileged, markdown_literal)}): "
+        f"({_agent(c.base_agent, c.base_privileged, c.goal_list[0], markdown_literal)}) -> {markdown_code(c.new_dir)} "
+        f"({_agent(c.new_agent, c.new_privileged, c.goal_list[1], markdown_literal)}): "
         f"{c.overall.episodes} episodes of {markdown_code(c.episodes_file)} matched by id",
         "",
         *(line for note in _notes(c, markdown_literal) for line in (f"- {note}", "")),

@@ -2,7 +2,9 @@
 goals (runs of different tracks, task/tracks.py, never rank in one group: their rules differ).
 
 A run whose agent took the task's ground truth (the oracle) is marked ``(privileged)`` after its
-agent's name, with a footnote, so that it never ranks beside honest runs unmarked. The Verified
+agent's name, with a footnote, so that it never ranks beside honest runs unmarked; one whose
+agent was handed the goal list and our ids (the goal-list track, or a run of an older sgolam)
+is marked ``(goal list)`` so. The Verified
 column says whether `sgolam verify` recomputed the run's rows from its stored actions and its
 files are unchanged since (``verify_stamp.is_verified``). With ``failures``, the episodes that
 failed for each reason (``task.failures``) stand beside the metrics; a run of an older sgolam,
@@ -19,8 +21,8 @@ import pandas as pd
 
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.leaderboard_formats import Row, as_csv, as_json, as_latex, as_markdown, as_text
-from sgolam_cli.eval.runfolder.folder import (ci_column, failure_column, is_privileged_run, is_unsandboxed_run, read_meta,
-                                              read_summary, recorded_track)
+from sgolam_cli.eval.runfolder.folder import (ci_column, failure_column, is_goal_list_run, is_privileged_run,
+                                              is_unsandboxed_run, read_meta, read_summary, recorded_track)
 from sgolam_cli.eval.runfolder.stamp import is_verified
 from sgolam_cli.shown_text import latex_literal, one_line
 from sgolam_cli.task.failures import FAILURE_REASONS
@@ -31,11 +33,16 @@ UNSANDBOXED_NOTE = ("the plug-in ran as the user, outside the sandbox (--no-sand
                     "it could read other runs and the evaluator's processes")
 PRIVILEGED_NOTE = ("a privileged agent reads the task's ground truth (its true pose, exact geodesics), "
                    "not only its observations: rank it apart from the others")
+GOAL_LIST_NOTE = ("the agent was handed every goal in visiting order and our category ids (the goal-list track, "
+                  "or a run of an older sgolam), where MultiON's agents get the current goal only: rank it apart")
+MARKS = {"privileged": ("privileged", PRIVILEGED_NOTE), "unsandboxed": ("unsandboxed", UNSANDBOXED_NOTE),
+         "goal_list": ("goal list", GOAL_LIST_NOTE)}  # a row's flag: its mark after the agent's name, its note
 
 
 def read_run(run_dir: Path) -> pd.DataFrame:
-    """A run's summary rows with the agent's name, its track, whether it was privileged and whether
-    it is verified (``verify_stamp``), checked for the columns this tool writes."""
+    """A run's summary rows with the agent's name, its track, its marks (MARKS: whether it was
+    privileged, unsandboxed, handed the goal list) and whether it is verified (``verify_stamp``),
+    checked for the columns this tool writes."""
     df = read_summary(run_dir)
     meta = read_meta(run_dir)
     df.insert(0, "run", Path(run_dir).name)
@@ -44,6 +51,7 @@ def read_run(run_dir: Path) -> pd.DataFrame:
     df.insert(3, "unsandboxed", is_unsandboxed_run(meta))
     df.insert(4, "verified", is_verified(run_dir))
     df.insert(5, "track", recorded_track(meta)["name"])
+    df.insert(6, "goal_list", is_goal_list_run(meta))
     return df
 
 
@@ -55,16 +63,14 @@ def ranked_runs(run_dirs: list[Path], sort: str = "ppl") -> pd.DataFrame:
 
 
 def footnotes(df: pd.DataFrame) -> list[str]:
-    """The notes that the marks of these rows need (privileged, unsandboxed)."""
-    return [f"({mark}): {note}" for mark, note, flags in (("privileged", PRIVILEGED_NOTE, df["privileged"]),
-                                                          ("unsandboxed", UNSANDBOXED_NOTE, df["unsandboxed"]))
-            if flags.any()]
+    """The notes that the marks of these rows need (MARKS)."""
+    return [f"({mark}): {note}" for flag, (mark, note) in MARKS.items() if df[flag].any()]
 
 
 def leaderboard_table(run_dirs: list[Path], sort: str = "ppl", failures: bool = False) -> tuple[pd.DataFrame, list[str]]:
     """The table's cells as text (metrics in % with their 95 % half-widths; with ``failures``, a
     count column per failure reason after the metrics), best first by the sort metric within each
-    track and k, and the footnotes its marks need (privileged, unsandboxed)."""
+    track and k, and the footnotes its marks need (MARKS)."""
     df = ranked_runs(run_dirs, sort)
     return _cells(df, failures), footnotes(df)
 
@@ -72,8 +78,9 @@ def leaderboard_table(run_dirs: list[Path], sort: str = "ppl", failures: bool = 
 def _cells(df: pd.DataFrame, failures: bool, literal: Callable[[object], str] = one_line, plus_minus: str = "±",
            missing: str = "-") -> pd.DataFrame:
     """The table's cells, users' strings shown by ``literal``, a metric as "mean ± half-width"."""
-    agents = df["agent"].where(~df["privileged"], df["agent"] + " (privileged)")
-    agents = agents.where(~df["unsandboxed"], agents + " (unsandboxed)")
+    agents = df["agent"]
+    for flag, (mark, _) in MARKS.items():
+        agents = agents.where(~df[flag], agents + f" ({mark})")
     table = pd.DataFrame({"Run": df["run"].map(literal), "Track": df["track"].map(literal),
                           "Agent": agents.map(literal),
                           "k": df["num_goals"].map(lambda k: f"{k}-ON"),
@@ -106,7 +113,7 @@ def leaderboard_rows(df: pd.DataFrame, failures: bool) -> tuple[list[str], list[
     summary.csv holds them (fractions of 1), None where no episode was scored or no count kept."""
     columns: dict[str, list] = {name: list(map(kind, df[name])) for name, kind in (
         ("run", str), ("track", str), ("agent", str), ("privileged", bool), ("unsandboxed", bool),
-        ("num_goals", int), ("episodes", int))}
+        ("goal_list", bool), ("num_goals", int), ("episodes", int))}
     columns["scored"] = _scored(df)
     for column in (c for m in CHALLENGE_ORDER for c in (m, ci_column(m))):
         columns[column] = [None if pd.isna(v) else float(v) for v in df[column]]

@@ -25,7 +25,7 @@ from gymnasium import spaces
 
 from sgolam_cli.categories import CATEGORIES
 from sgolam_cli.embodiment import MULTION_CAMERA, CameraSpec
-from sgolam_cli.task.spec import ACTIONS, as_action, gym_observation
+from sgolam_cli.task.spec import ACTIONS, GOAL_LIST_SENSOR, as_action, gym_observation
 from sgolam_cli.task.tracks import DEFAULT_TRACK, check_track_episodes, get_track
 from sgolam_cli.world.nav.distance_grid import DistanceGrid, FloorRaster
 from sgolam_cli.world.dataset.episodes import Episode, load_episodes
@@ -75,8 +75,11 @@ class MultiONEnv(gymnasium.Env):
     ``Dict`` of ``rgb`` Box(0, 255, (H, W, 3), uint8); ``depth`` Box(0, 10, (H, W, 1), float32)
     z-depth [m]; ``gps`` Box(-1000, 1000, (2,), float32), (forward, left) from the start pose in
     the start frame [m]; ``compass`` Box(-pi, pi, (1,), float32), heading from the start heading,
-    counter-clockwise [rad]; ``objectgoal`` Discrete(8), the current goal's category id (red,
-    green, blue, cyan, magenta, yellow, black, white). Every call returns new arrays.
+    counter-clockwise [rad]; ``multiobjectgoal`` Discrete(8), the current goal in MultiON's ids
+    (red 0, green 1, blue 2, yellow 3, white 4, pink 5 = our magenta, black 6, cyan 7), as
+    MultiON's sensor of that name gives it. Only on a track whose goal sensor is ``goal_list``
+    also ``objectgoal`` Discrete(8), the current goal's category id in our order (red, green,
+    blue, cyan, magenta, yellow, black, white). Every call returns new arrays.
 
     ## Rewards
 
@@ -167,7 +170,8 @@ class MultiONEnv(gymnasium.Env):
             "depth": spaces.Box(0.0, self.camera.max_depth, (h, w, 1), np.float32),
             "gps": spaces.Box(-GPS_LIMIT, GPS_LIMIT, (2,), np.float32),
             "compass": spaces.Box(-math.pi, math.pi, (1,), np.float32),
-            "objectgoal": spaces.Discrete(len(CATEGORIES)),
+            "multiobjectgoal": spaces.Discrete(len(CATEGORIES)),
+            **({"objectgoal": spaces.Discrete(len(CATEGORIES))} if rules.goal_sensor == GOAL_LIST_SENSOR else {}),
         })
         self.action_space = spaces.Discrete(len(ACTIONS))
         self._scenes: OrderedDict[str, LoadedScene] = OrderedDict()

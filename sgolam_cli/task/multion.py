@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from sgolam_cli.categories import multion_id
 from sgolam_cli.errors import InvalidAction
 from sgolam_cli.task.metrics import EpisodeMetrics, episode_metrics
 from sgolam_cli.task.noise_actuation import LoCoBotActuationNoise, Motion
@@ -20,7 +21,8 @@ from sgolam_cli.task.noise_rgb import GaussianRGBNoise
 from sgolam_cli.task.noise_seeds import (ACTUATION_STREAM, DEFAULT_NOISE_KEY, DEPTH_STREAM, RGB_STREAM, agent_seed,
                                          noise_rng, noise_seed)
 from sgolam_cli.task.scene import LoadedScene
-from sgolam_cli.task.spec import FOUND, MOVE_FORWARD, TURN_LEFT, TaskConfig, TaskInfo, is_action
+from sgolam_cli.task.spec import (FOUND, GOAL_LIST_SENSOR, MOVE_FORWARD, TURN_LEFT, Observations, TaskConfig, TaskInfo,
+                                  is_action)
 from sgolam_cli.world.dataset.episodes import Episode, Goal
 from sgolam_cli.world.nav.navigation import Disc, GoalDistance
 
@@ -83,7 +85,7 @@ class MultiONTask:
     def task_info(self) -> TaskInfo:
         ep, cfg, cam = self._episode(), self.config, self.scene.camera
         return TaskInfo(
-            goals=tuple(g.category_id for g in ep.goals), image_size=(cam.height, cam.width),
+            goals=self._goal_list(), image_size=(cam.height, cam.width),
             hfov_deg=cam.hfov_deg, camera_height=cam.height_m, max_depth=cam.max_depth,
             forward_step=cfg.forward_step, turn_angle_deg=cfg.turn_angle_deg,
             success_distance=cfg.success_distance, max_steps=cfg.max_steps,
@@ -91,6 +93,12 @@ class MultiONTask:
             rgb_noise_intensity=cfg.noise.rgb_intensity, depth_noise_multiplier=cfg.noise.depth_multiplier,
             actuation_noise_multiplier=cfg.noise.actuation_multiplier,
         )
+
+    def _goal_list(self) -> tuple[int, ...] | None:
+        """Our ids of every goal in visiting order, where the goal sensor hands them out."""
+        if self.config.goal_sensor != GOAL_LIST_SENSOR:
+            return None
+        return tuple(g.category_id for g in self._episode().goals)
 
     def _episode(self) -> Episode:
         if self.episode is None:
@@ -129,15 +137,18 @@ class MultiONTask:
         d = self.position - np.asarray(ep.start_position[:2])
         c, s = math.cos(self.start_yaw), math.sin(self.start_yaw)
         goal = ep.goals[min(self.goal_index, ep.num_goals - 1)]
-        return {
-            "rgb": rgb,
-            "depth": depth,
-            "gps": np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]], np.float32),
-            "compass": wrap_angle(self.turns * math.radians(self.config.turn_angle_deg) + self.drift),
-            "objectgoal": goal.category_id,
-            "goals": tuple(g.category_id for g in ep.goals),
-            "collided": self.collided,
-        }
+        observations = Observations(
+            rgb=rgb,
+            depth=depth,
+            gps=np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]], np.float32),
+            compass=wrap_angle(self.turns * math.radians(self.config.turn_angle_deg) + self.drift),
+            multiobjectgoal=multion_id(goal.category_id),
+            collided=self.collided,
+        )
+        goals = self._goal_list()
+        if goals is not None:
+            observations.update(objectgoal=goal.category_id, goals=goals)
+        return observations
 
     def obstacle_discs(self, goal: Goal) -> tuple[Disc, ...]:
         """Every cylinder of the episode but the given goal's, as obstacles."""

@@ -2,22 +2,28 @@
 observation keys and the privileged channel's interface. The task and the agents both import
 this small module, and agents import nothing else of world, sim or task.
 
-Observations (a dict, one per step):
+Observations (an ``Observations`` dict, one per step):
     rgb      (H, W, 3) uint8 image
     depth    (H, W) float32 z-depth [m], clipped to [0, max_depth]; max_depth means no return
              within the clip, 0 a depth hole (realistic style: windows, as Habitat reads
              Matterport3D's mesh holes)
     gps      (2,) float32: (forward, left) of the agent from its start pose, in the start frame [m]
     compass  float: heading relative to the start heading [rad], counter-clockwise, in (-pi, pi]
-    objectgoal  int: the current goal's category id (0..7)
-    goals    tuple[int, ...]: every goal's category id, in visiting order
+    multiobjectgoal  int: the current goal's id in MultiON's numbering (red 0, green 1, blue 2,
+             yellow 3, white 4, pink 5 = our magenta, black 6, cyan 7; ``categories.category_id``
+             gives ours), as MultiON's goal sensor of that name gives it; nothing of the later goals
     collided bool: the previous MOVE_FORWARD was blocked (with actuation noise, also a turn's drift)
+Only on a track whose goal sensor is ``goal_list`` (``GOAL_LIST_TRACK``), which hands out more
+than MultiON did:
+    objectgoal  int: the current goal's category id in our numbering (0..7, ``categories.COLOURS``)
+    goals    tuple[int, ...]: every goal's category id (ours), in visiting order; ``TaskInfo.goals``
+             the same
 Actions: 0 FOUND, 1 MOVE_FORWARD, 2 TURN_LEFT, 3 TURN_RIGHT.
 
 The Gymnasium env's observations (:func:`gym_observation`) differ a little:
     depth    (H, W, 1) float32 [m]
     compass  (1,) float32 [rad]
-and carry only rgb, depth, gps, compass and objectgoal.
+and carry only rgb, depth, gps, compass and multiobjectgoal (and objectgoal where the track gives it).
 """
 
 from __future__ import annotations
@@ -28,13 +34,33 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from sgolam_cli.categories import MULTION_CATEGORIES
 from sgolam_cli.embodiment import AGENT_RADIUS, MULTION_CAMERA
-from sgolam_cli.errors import InvalidAction
+from sgolam_cli.errors import InvalidAction, MissingObservation
 from sgolam_cli.field_reader import is_integer
 
 FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT = 0, 1, 2, 3
 ACTIONS = (FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT)
-OBSERVATION_KEYS = ("rgb", "depth", "gps", "compass", "objectgoal", "goals", "collided")
+OBSERVATION_KEYS = ("rgb", "depth", "gps", "compass", "multiobjectgoal", "collided")
+GOAL_LIST_KEYS = ("objectgoal", "goals")  # only where the goal sensor is "goal_list"
+# The goal sensor: MultiON's (the current goal, MultiON's ids), or ours before it, which also
+# handed out our ids and the whole list (a track that does says so, and its runs are marked).
+MULTION_SENSOR, GOAL_LIST_SENSOR = "multiobjectgoal", "goal_list"
+GOAL_SENSORS = (MULTION_SENSOR, GOAL_LIST_SENSOR)
+GOAL_LIST_TRACK = "multion2021-goal-list"  # MultiON 2021's rules with the goal list (task/tracks.py)
+MULTION_IDS_TEXT = ", ".join(f"{name.removeprefix('cylinder_')} {i}" for i, name in enumerate(MULTION_CATEGORIES))
+
+
+class Observations(dict):
+    """One step's observations: a dict whose goal-list keys, where the track gives none, raise
+    an error that says where the goal went instead of a bare KeyError."""
+
+    def __missing__(self, key: Any) -> Any:
+        if key in GOAL_LIST_KEYS:
+            raise MissingObservation(key, "the current goal is observations['multiobjectgoal'], in MultiON's ids "
+                                     f"({MULTION_IDS_TEXT}); our ids and the goal list are only on "
+                                     f"--track {GOAL_LIST_TRACK}")
+        raise KeyError(key)
 
 
 def is_action(value: Any) -> bool:
@@ -58,18 +84,22 @@ def as_action(value: Any) -> int:
     raise InvalidAction(value)
 
 
-def gym_observation(observations: Mapping[str, Any]) -> dict[str, Any]:
-    """Returns the Gymnasium env's observation dict made from the task's observations.
+def gym_observation(observations: Mapping[str, Any]) -> Observations:
+    """Returns the Gymnasium env's observation dict made from the task's observations: our
+    category id (objectgoal) only where the task's observations carry it.
 
     Every array is a fresh copy, so nothing returned shares memory with the task or a previous call.
     """
-    return {
-        "rgb": np.array(observations["rgb"], dtype=np.uint8, copy=True),
-        "depth": np.array(observations["depth"], dtype=np.float32, copy=True)[..., None],
-        "gps": np.array(observations["gps"], dtype=np.float32, copy=True).reshape(2),
-        "compass": np.array([observations["compass"]], dtype=np.float32),
-        "objectgoal": int(observations["objectgoal"]),
-    }
+    gym = Observations(
+        rgb=np.array(observations["rgb"], dtype=np.uint8, copy=True),
+        depth=np.array(observations["depth"], dtype=np.float32, copy=True)[..., None],
+        gps=np.array(observations["gps"], dtype=np.float32, copy=True).reshape(2),
+        compass=np.array([observations["compass"]], dtype=np.float32),
+        multiobjectgoal=int(observations["multiobjectgoal"]),
+    )
+    if "objectgoal" in observations:
+        gym["objectgoal"] = int(observations["objectgoal"])
+    return gym
 
 
 SUCCESS_TO = ("centre", "view_points")  # what FOUND's success distance is measured to
@@ -96,6 +126,9 @@ class TaskConfig:
 
     success_to: "centre" (the goal's centre, MultiON 2021/2022) or "view_points" (the nearest
         navigable point touching the goal, as the 2023 challenge measured to its objects' view points).
+    goal_sensor: "multiobjectgoal" (MultiON's: the current goal's MultiON id only) or "goal_list"
+        (also our ids, ``objectgoal``, and every goal in visiting order, ``goals`` and
+        ``TaskInfo.goals``), one of GOAL_SENSORS.
     """
 
     forward_step: float = 0.25  # [m]
@@ -104,6 +137,7 @@ class TaskConfig:
     max_steps: int = 2500
     success_to: str = "centre"
     noise: NoiseSpec = NoiseSpec()
+    goal_sensor: str = MULTION_SENSOR
 
 
 MULTION_RULES = TaskConfig()
@@ -114,7 +148,9 @@ class TaskInfo:
     """What an agent may know about the task before its first step (no ground truth).
 
     Args:
-        goals: category ids of the goals, in visiting order.
+        goals: our category ids of the goals, in visiting order, on a track whose goal sensor is
+            "goal_list"; None on the others (MultiON's agents are told the current goal only,
+            by ``multiobjectgoal``).
         image_size: (height, width) of rgb and depth [px].
         hfov_deg: horizontal field of view [deg].
         camera_height: camera height above the floor [m].
@@ -135,7 +171,7 @@ class TaskInfo:
             participant reads them in the challenge's config; no draw of the noise.
     """
 
-    goals: tuple[int, ...]
+    goals: tuple[int, ...] | None = None
     image_size: tuple[int, int] = (MULTION_CAMERA.height, MULTION_CAMERA.width)
     hfov_deg: float = MULTION_CAMERA.hfov_deg
     camera_height: float = MULTION_CAMERA.height_m

@@ -7,7 +7,10 @@ Sources: MultiON 2021 and 2022 from the challenge repository 3dlg-hcvc/multion-c
 5-ON, SUCCESS_DISTANCE 1.0, MAX_EPISODE_STEPS 2500, distractors, the same sensors); the noise
 recipe of the Habitat 2020 PointNav challenge (facebookresearch/habitat-challenge,
 configs/challenge_pointnav2020.local.rgbd.yaml: GaussianNoiseModel intensity_constant 0.1,
-RedwoodDepthNoiseModel, LoCoBot Proportional actuation at NOISE_MULTIPLIER 0.5).
+RedwoodDepthNoiseModel, LoCoBot Proportional actuation at NOISE_MULTIPLIER 0.5). Every MultiON
+track gives MultiON's goal sensor (saimwani/multiON, MultiGoalSensor: ``multiobjectgoal``, the
+current goal only); the one track that hands out the goal list and our ids says so in its note,
+and its runs are marked.
 A change of a track's rules is a new version of it.
 """
 
@@ -16,7 +19,7 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 
 from sgolam_cli.errors import InputError
-from sgolam_cli.task.spec import NoiseSpec, TaskConfig
+from sgolam_cli.task.spec import GOAL_LIST_SENSOR, GOAL_LIST_TRACK, NoiseSpec, TaskConfig
 from sgolam_cli.world.dataset.episodes import EpisodeSet
 
 DEFAULT_TRACK = "multion2021"
@@ -55,6 +58,10 @@ TRACKS = {t.name: t for t in (
     Track("multion2023-cylinders", 1, 3, 5, TaskConfig(success_distance=1.0, success_to="view_points"),
           "MultiON 2023 style with cylinders: 3 goals, 5 distractors, FOUND within 1.0 m of the goal's view "
           "points; the 2023 challenge used ShapeNet objects, not cylinders"),
+    Track(GOAL_LIST_TRACK, 1, 3, 0, TaskConfig(goal_sensor=GOAL_LIST_SENSOR),
+          "MultiON 2021's rules, but agents are also handed every goal in visiting order and our category ids "
+          "(objectgoal, goals, TaskInfo.goals), which MultiON's agents never got: for clients written "
+          "against them; its runs are marked (goal list)"),
 )}
 
 

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from sgolam_cli.agents.base import CATEGORY_RGB, FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT, TaskInfo
+from sgolam_cli.categories import multion_id
 
 CEILING = 2.5
 WALL_RGB = (196, 186, 170)
@@ -157,8 +158,8 @@ class ToyEpisode:
                        np.float32)
         compass = math.pi - (math.pi - (yaw - yaw0)) % (2 * math.pi)
         return {"rgb": rgb, "depth": depth, "gps": gps, "compass": compass,
-                "objectgoal": self.task.goals[min(self.found, len(self.task.goals) - 1)],
-                "goals": self.task.goals, "collided": self.collided}
+                "multiobjectgoal": multion_id(self.task.goals[min(self.found, len(self.task.goals) - 1)]),
+                "collided": self.collided}
 
     def step(self, action: int) -> None:
         x, y, yaw = self.pose

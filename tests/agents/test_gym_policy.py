@@ -18,7 +18,7 @@ REPO = Path(__file__).resolve().parents[2]
 
 def task_observation(h=6, w=8) -> dict:
     return {"rgb": np.full((h, w, 3), 7, np.uint8), "depth": np.linspace(0, 10, h * w, dtype=np.float32).reshape(h, w),
-            "gps": np.array([1.5, -0.25], np.float32), "compass": -0.5, "objectgoal": 4, "goals": (4, 1),
+            "gps": np.array([1.5, -0.25], np.float32), "compass": -0.5, "multiobjectgoal": 5,  # magenta
             "collided": False}
 
 
@@ -35,10 +35,10 @@ def isolated_imports(monkeypatch):
 def test_gym_observation_has_the_env_layout_and_copies():
     raw = task_observation()
     obs = gym_observation(raw)
-    assert set(obs) == {"rgb", "depth", "gps", "compass", "objectgoal"}
+    assert set(obs) == {"rgb", "depth", "gps", "compass", "multiobjectgoal"}
     assert obs["depth"].shape == (6, 8, 1) and obs["depth"].dtype == np.float32
     assert obs["compass"].shape == (1,) and obs["compass"][0] == np.float32(-0.5)
-    assert obs["objectgoal"] == 4 and isinstance(obs["objectgoal"], int)
+    assert obs["multiobjectgoal"] == 5 and isinstance(obs["multiobjectgoal"], int)
     for key in ("rgb", "depth", "gps"):
         assert not np.shares_memory(obs[key], raw[key])
     np.testing.assert_array_equal(obs["depth"][..., 0], raw["depth"])
@@ -69,7 +69,7 @@ def test_agent_resets_the_policy_and_feeds_it_gym_observations():
 
     policy = Recorder()
     agent = GymPolicyAgent(policy)
-    agent.reset(TaskInfo(goals=(4, 1)))
+    agent.reset(TaskInfo())
     assert agent.act(task_observation()) == TURN_RIGHT
     assert policy.resets == 1 and policy.seen[0]["depth"].shape == (6, 8, 1)
     with pytest.raises(TypeError, match="callable policy"):
@@ -104,12 +104,12 @@ def test_specs_load_from_the_current_folder(tmp_path, monkeypatch, isolated_impo
 def test_the_shipped_examples_load_from_the_checkout(monkeypatch, isolated_imports):
     monkeypatch.chdir(REPO)
     agent = load_agent("examples.my_agent:MyAgent")
-    agent.reset(TaskInfo(goals=(4, 1)))
+    agent.reset(TaskInfo())
     obs = task_observation(64, 64)
     obs["depth"][:] = 5.0
     assert agent.act(obs) in (0, 1, 2, 3)
     policy = load_agent("gym:examples.my_policy:policy")
-    policy.reset(TaskInfo(goals=(4,)))
+    policy.reset(TaskInfo())
     obs["rgb"][20:40, 28:36] = (255, 0, 255)  # magenta, the goal, straight ahead
     obs["depth"][20:40, 28:36] = 0.7  # within reach
     assert policy.act(obs) == 0  # FOUND

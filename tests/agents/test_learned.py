@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 
 from sgolam_cli.agents.learned.agent import WEIGHTS_DIR, LearnedAgent, WeightsError, resolve_weights
-from sgolam_cli.agents.learned.inputs import MapGeometry
+from sgolam_cli.agents.learned.inputs import MapGeometry, goal_input
+from sgolam_cli.agents.base import TaskInfo
 from sgolam_cli.agents.registry import config_text, load_agent
 from sgolam_cli.errors import InputError
 
@@ -92,6 +93,21 @@ def test_the_shipped_weights_run_a_minival_episode(network, realistic_scene):
     actions: list[int] = []
     record = run_episode(task, load_agent(network), episode, actions)
     assert record.end_reason in ("success", "wrong_found", "max_steps") and 1 <= len(actions) <= 30
+
+
+@pytest.mark.parametrize("network", NETWORKS)
+def test_the_network_is_fed_our_id_of_the_multion_goal(network):
+    """The embedding's rows are our category ids (the shipped weights were trained on them)."""
+    agent = load_agent(network)
+    fed = []
+    agent.net.step = lambda image, goal, previous, pose: fed.append(goal) or np.zeros(4, np.float32)
+    agent.reset(TaskInfo())
+    for multion in range(8):
+        agent.act({"rgb": np.zeros((256, 256, 3), np.uint8), "depth": np.ones((256, 256), np.float32),
+                   "gps": np.zeros(2, np.float32), "compass": 0.0, "multiobjectgoal": multion, "collided": False})
+    ours = {"red": 0, "green": 1, "blue": 2, "cyan": 3, "magenta": 4, "yellow": 5, "black": 6, "white": 7}
+    assert fed == [ours[c] for c in ("red", "green", "blue", "yellow", "white", "magenta", "black", "cyan")]
+    assert [goal_input({"multiobjectgoal": m}) for m in range(8)] == fed  # what training records
 
 
 @pytest.mark.parametrize("network", NETWORKS)

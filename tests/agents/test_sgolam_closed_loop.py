@@ -11,7 +11,7 @@ from sgolam_toyworld import ToyEpisode, ToyWorld
 from sgolam_cli.agents.base import FOUND, TaskInfo
 from sgolam_cli.agents.sgolam import SGoLAMAgent, load_config
 
-RED, BLUE = 0, 2
+RED, BLUE, CYAN, MAGENTA = 0, 2, 3, 4  # our ids; MultiON's of cyan and magenta are 7 and 5
 
 
 def two_rooms() -> ToyWorld:
@@ -71,6 +71,18 @@ def test_agent_finds_both_goals_in_order(config):
     first_found, second_found = episode.found_at[0][0], episode.found_at[1][0]
     assert second_found - first_found < 60
     assert episode.path_length < 20.0
+
+
+def test_agent_seeks_the_colour_multions_id_names():
+    """Cyan and magenta, whose MultiON ids (7, 5) are other colours' ids of ours (white, yellow)."""
+    world = ToyWorld.room(6, 5)
+    world.wall(3.0, 0, 3.1, 5)
+    world.opening(3.0, 2.0, 3.1, 3.0)
+    world.cylinder(CYAN, 5.0, 1.0)
+    world.cylinder(MAGENTA, 1.0, 4.0)
+    task = TaskInfo(goals=(CYAN, MAGENTA), image_size=(128, 128), max_steps=400, seed=5)
+    episode = ToyEpisode(world, task, start=(1.5, 1.0, math.pi)).run(SGoLAMAgent(variant()))
+    assert not episode.wrong_found and episode.found == 2, f"found {episode.found} in {episode.steps} steps"
 
 
 def test_agent_reaches_a_goal_hidden_behind_the_wall():

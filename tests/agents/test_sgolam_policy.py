@@ -36,7 +36,7 @@ def observation(blob_bearing_deg: float | None = None, blob_distance: float = 3.
         rgb[rows, cols] = (255, 0, 0)
         depth[rows, cols] = blob_distance
     return {"rgb": rgb, "depth": depth.astype(np.float32), "gps": np.array([x, y], np.float32),
-            "compass": yaw, "objectgoal": 0, "goals": TASK.goals, "collided": collided_flag}
+            "compass": yaw, "multiobjectgoal": 0, "collided": collided_flag}  # red
 
 
 def agent_without_sweep(**policy) -> SGoLAMAgent:

@@ -7,6 +7,7 @@ on the episode seeds its config file names, one ``SEED MODE`` a line, on the 5th
 makes act() raise, ``invalid`` return 7 (no action), ``none`` return None; ``exit`` makes the
 agent's process die at once with exit code 7 (as from a segfault), ``exit0`` call os._exit(0),
 ``sysexit`` call sys.exit(0), ``hang`` sleep for an hour; ``slow`` makes every step take 50 ms.
+``GoalListWalk`` is ShortWalk reading the goal-list keys (``objectgoal``, ``TaskInfo.goals``).
 Used as ``--agent tests.eval.scripted_agents:ShortWalk``.
 """
 
@@ -70,4 +71,17 @@ class FailingWalk(ShortWalk):
                 sys.exit(0)
             if self.mode == "hang":
                 time.sleep(3600)
+        return super().act(observations)
+
+
+class GoalListWalk(ShortWalk):
+    """ShortWalk that reads the goal as our sgolam did before MultiON's sensor: ``objectgoal``
+    and ``TaskInfo.goals``, which only the goal-list track gives."""
+
+    def reset(self, task_info: Any) -> None:
+        super().reset(task_info)
+        self.goals = tuple(task_info.goals or ())
+
+    def act(self, observations: dict) -> int:
+        assert observations["objectgoal"] in self.goals
         return super().act(observations)

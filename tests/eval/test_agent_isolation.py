@@ -26,6 +26,7 @@ from tests.eval.test_eval_at_scale import FAILING_WALK, MINIVAL, REPO, SCENES, W
 
 ORACLE_PLUGIN = "sgolam_cli.agents.baselines:OracleAgent"
 HUNTER = "tests.eval.hostile_agents:TaskHunter"
+GOAL_LIST_WALK = "tests.eval.scripted_agents:GoalListWalk"
 
 
 def episode(index: int):
@@ -197,3 +198,19 @@ def test_the_agents_process_ends_with_the_runner():
     proxy = runner.agent
     runner.close()
     assert proxy._proc.returncode is not None and runner.agent is None
+
+
+def test_a_plugin_that_reads_our_old_goal_key_is_told_the_new_one(tmp_path):
+    out = tmp_path / "old-key"
+    r = sgolam(*eval_args(out, "--limit", "1", "--workers", "1", agent=GOAL_LIST_WALK))
+    assert r.returncode == 3, r.stderr
+    assert pd.read_csv(out / "episodes.csv").iloc[0]["end_reason"] == "error"
+    said = (out / "errors.log").read_text()
+    assert ("the observations have no 'objectgoal' (fix: the current goal is observations['multiobjectgoal'], "
+            "in MultiON's ids (red 0, green 1, blue 2, yellow 3, white 4, pink 5, black 6, cyan 7); our ids and "
+            "the goal list are only on --track multion2021-goal-list)") in said, said
+    listed = tmp_path / "listed"
+    r = sgolam(*eval_args(listed, "--limit", "1", "--workers", "1", "--track", "multion2021-goal-list",
+                          agent=GOAL_LIST_WALK))
+    assert r.returncode == 0, r.stderr
+    assert json.loads((listed / "run.json").read_text())["track"]["goal_sensor"] == "goal_list"

@@ -15,7 +15,7 @@ from sgolam_cli.eval.isolation.agent_protocol import SharedImages, pack, unpack
 
 
 def test_observations_cross_the_wire_with_their_types_and_bits():
-    observations = {"gps": np.array([0.1, -1 / 3], np.float32), "compass": math.pi / 7, "objectgoal": 3,
+    observations = {"gps": np.array([0.1, -1 / 3], np.float32), "compass": math.pi / 7, "multiobjectgoal": 3,
                     "goals": (3, 1, 6), "collided": True, "path": np.arange(6.0).reshape(3, 2) / 7,
                     "distance": math.inf, "count": np.int64(4)}
     back = unpack(json.loads(json.dumps(pack(observations))))

@@ -12,6 +12,7 @@ from sgolam_cli.cli.terminal import out
 from sgolam_cli.eval.leaderboard import leaderboard_table
 from sgolam_cli.eval.reports import run_tables
 from sgolam_cli.eval.runfolder.folder import read_summary, write_tables
+from sgolam_cli.task.tracks import DEFAULT_TRACK, TRACKS
 from tests.test_compare import episode_row
 
 
@@ -23,7 +24,7 @@ def errored(row: dict) -> dict:
 
 def run_folder(tmp_path, rows):
     write_tables(tmp_path, *run_tables(rows))
-    (tmp_path / "run.json").write_text(json.dumps({"agent": "sgolam"}))
+    (tmp_path / "run.json").write_text(json.dumps({"agent": "sgolam", "track": TRACKS[DEFAULT_TRACK].describe()}))
     return tmp_path
 
 

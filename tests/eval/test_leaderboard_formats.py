@@ -16,10 +16,12 @@ import pytest
 from sgolam_cli.eval.leaderboard import leaderboard
 from sgolam_cli.eval.runfolder.folder import read_summary
 from sgolam_cli.shown_text import latex_literal, spreadsheet_text
+from sgolam_cli.task.tracks import DEFAULT_TRACK, TRACKS
 from tests.eval.test_errored_episodes import errored, run_folder
 from tests.test_cli_exit_codes import sgolam
 from tests.test_compare import episode_row
 
+TRACK = TRACKS[DEFAULT_TRACK].describe()
 METRIC_COLUMNS = ["progress", "progress_ci", "ppl", "ppl_ci", "spl", "spl_ci", "success", "success_ci"]
 
 
@@ -33,7 +35,7 @@ def runs(tmp_path):
              enumerate([(0, 0.9), (3, 0.3), (1, 0.7), (1, 0.5), (2, 0.2), (0, 0.4)])]
     folders = [run_folder(tmp_path / "good", good), run_folder(tmp_path / "worse", worse),
                run_folder(tmp_path / "broken", [errored(row) for row in good[:2]])]
-    (folders[2] / "run.json").write_text(json.dumps({"agent": "oracle", "privileged": True}))
+    (folders[2] / "run.json").write_text(json.dumps({"agent": "oracle", "privileged": True, "track": TRACK}))
     return folders
 
 
@@ -77,7 +79,7 @@ def test_csv_cells_of_users_strings_are_one_line_text_to_a_spreadsheet(runs, tmp
 def test_latex_escapes_every_special_character_of_a_users_string(runs, tmp_path):
     special = "a&%$#_{}~^\\b"
     named = shutil.copytree(runs[0], tmp_path / special)
-    (named / "run.json").write_text(json.dumps({"agent": "x<y>|z\n\\textbf{bold}"}))
+    (named / "run.json").write_text(json.dumps({"agent": "x<y>|z\n\\textbf{bold}", "track": TRACK}))
     escaped = r"a\&\%\$\#\_\{\}\textasciitilde{}\textasciicircum{}\textbackslash{}b"
     assert latex_literal(special) == escaped
     lines = leaderboard([named, runs[1]], fmt="latex", failures=True).splitlines()
@@ -119,6 +121,21 @@ def test_text_and_markdown_tables_are_as_before(runs):
         "broken multion2021 oracle (privileged) 3-ON      0/1        -   -   -       -       no\n\n"
         "(privileged): a privileged agent reads the task's ground truth (its true pose, exact geodesics), not only "
         "its observations: rank it apart from the others")
+
+
+@pytest.mark.parametrize("meta", [{"track": TRACKS["multion2021-goal-list"].describe()},
+                                  {"track": {k: v for k, v in TRACK.items() if k != "goal_sensor"}}, {}],
+                         ids=["goal-list track", "older track record", "older run without a track"])
+def test_a_run_handed_the_goal_list_is_marked_in_every_format(runs, meta):
+    (runs[0] / "run.json").write_text(json.dumps({"agent": "sgolam", **meta}))
+    text = leaderboard(runs[:2])
+    assert "sgolam (goal list)" in text and text.count("(goal list)") == 3  # its two rows and the note
+    assert "\n\n(goal list): the agent was handed every goal in visiting order" in text
+    rows = list(csv.DictReader(io.StringIO(leaderboard(runs[:2], fmt="csv"))))
+    assert {(r["run"], r["goal_list"]) for r in rows} == {("good", "true"), ("worse", "false")}
+    doc = json.loads(leaderboard(runs[:2], fmt="json"))
+    assert {r["run"]: r["goal_list"] for r in doc["rows"]} == {"good": True, "worse": False}
+    assert any(note.startswith("(goal list): ") for note in doc["notes"])
 
 
 def test_an_unknown_format_is_one_line_naming_the_five(runs, monkeypatch, capsys):

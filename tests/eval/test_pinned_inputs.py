@@ -112,6 +112,23 @@ def test_resume_refuses_a_run_whose_agents_were_told_the_episodes_seed(world, tm
         prepare(dataclasses.replace(req, resume=True))
 
 
+@pytest.mark.parametrize("older", ["track without the goal sensor", "no track"])
+def test_resume_refuses_a_run_whose_agents_were_handed_the_goal_list(world, tmp_path, older):
+    """An older sgolam handed every agent the goal list and our ids: resuming its run now would
+    mix runs of two goal sensors."""
+    req = request(world, tmp_path / "run", "random", selection=FIRST)
+    execute(prepare(req))
+    meta = json.loads((req.out_dir / "run.json").read_text())
+    assert meta["track"]["goal_sensor"] == "multiobjectgoal"
+    if older == "no track":
+        del meta["track"]
+    else:
+        del meta["track"]["goal_sensor"]
+    (req.out_dir / "run.json").write_text(json.dumps(meta))
+    with pytest.raises(InputError, match=r"cannot resume: the goal sensor \(goal_list -> multiobjectgoal\) changed"):
+        prepare(dataclasses.replace(req, resume=True))
+
+
 def test_resume_refuses_changed_plugin_code(world, plugin, tmp_path):
     req = request(world, tmp_path / "run", "trustwalker.agent:Walker", selection=FIRST)
     execute(prepare(req))

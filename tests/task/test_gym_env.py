@@ -54,7 +54,7 @@ def test_spaces_and_fresh_observations(env):
     assert space["rgb"].shape == (256, 256, 3) and space["rgb"].dtype == np.uint8
     assert space["depth"].shape == (256, 256, 1) and space["depth"].high.max() == 10.0
     assert space["gps"].shape == (2,) and space["compass"].shape == (1,)
-    assert space["objectgoal"].n == 8 and env.action_space.n == 4
+    assert space["multiobjectgoal"].n == 8 and "objectgoal" not in space and env.action_space.n == 4
     obs, info = env.reset(seed=0)
     assert obs in space and isinstance(env.unwrapped, MultiONEnv)
     obs2, *_ = env.step(TURN_LEFT)
@@ -62,6 +62,21 @@ def test_spaces_and_fresh_observations(env):
         assert not np.shares_memory(obs[key], obs2[key])
     frame = env.render()  # no render mode: nothing
     assert frame is None
+
+
+def test_the_goal_is_multions_id_and_our_id_only_on_the_goal_list_track(env):
+    obs, _ = env.reset(options={"episode_id": "minival-0000"})
+    want = {"red": 0, "green": 1, "blue": 2, "yellow": 3, "white": 4, "magenta": 5, "black": 6, "cyan": 7}
+    first = env.unwrapped._task.episode.goals[0].category.removeprefix("cylinder_")
+    assert obs["multiobjectgoal"] == want[first] and "objectgoal" not in obs
+    listed = MultiONEnv(EPISODES, SCENES, max_steps=5, track="multion2021-goal-list")
+    try:
+        assert listed.observation_space["objectgoal"].n == 8
+        obs, _ = listed.reset(options={"episode_id": "minival-0000"})
+        assert obs in listed.observation_space and obs["multiobjectgoal"] == want[first]
+        assert obs["objectgoal"] == listed._task.episode.goals[0].category_id
+    finally:
+        listed.close()
 
 
 def test_episode_order_is_a_seeded_permutation(env):

@@ -28,7 +28,7 @@ def test_two_spawned_envs_step_as_the_env_does_here():
     finally:
         envs.close()
     assert obs["rgb"].shape == (2, 32, 32, 3) and obs["depth"].shape == (2, 32, 32, 1)
-    assert obs["gps"].shape == (2, 2) and obs["compass"].shape == (2, 1) and obs["objectgoal"].shape == (2,)
+    assert obs["gps"].shape == (2, 2) and obs["compass"].shape == (2, 1) and obs["multiobjectgoal"].shape == (2,)
     # The 4-step limit ends both episodes at step 4; the next step resets them (the default
     # autoreset: its reward is 0 and it takes no action).
     assert steps[3][3].all() and not steps[2][3].any()

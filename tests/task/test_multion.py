@@ -38,7 +38,7 @@ def test_gps_and_compass_are_in_the_start_frame(scene):
     obs, _ = task.step(MOVE_FORWARD)
     assert obs["compass"] == pytest.approx(-math.pi / 2)
     assert obs["gps"] == pytest.approx([0.25, -0.25], abs=1e-6)
-    assert obs["objectgoal"] == 0 and obs["goals"] == (0, 2)
+    assert obs["multiobjectgoal"] == 0  # red
 
 
 def test_found_in_range_advances_then_wrong_found_ends(scene):
@@ -50,7 +50,7 @@ def test_found_in_range_advances_then_wrong_found_ends(scene):
     for _ in range(3):
         task.step(MOVE_FORWARD)  # to x = 1.75: 1.25 m from red
     obs, done = task.step(FOUND)
-    assert not done and obs["objectgoal"] == 2
+    assert not done and obs["multiobjectgoal"] == 2  # blue
     assert task.record.found_at == [pytest.approx(0.75)]
     m = task.record.metrics
     assert m.progress == 0.5 and m.success == 0.0

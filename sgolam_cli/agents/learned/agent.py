@@ -15,7 +15,7 @@ import numpy as np
 
 from sgolam_cli.agents.base import FOUND, MOVE_FORWARD, TaskInfo
 from sgolam_cli.agents.learned.blas import one_blas_thread
-from sgolam_cli.agents.learned.inputs import image_input
+from sgolam_cli.agents.learned.inputs import goal_input, image_input
 from sgolam_cli.agents.learned.networks import NETWORKS, START_ACTION, Weights
 from sgolam_cli.errors import InputError
 from sgolam_cli.user_files import MAX_CONFIG_BYTES, read_capped
@@ -95,7 +95,7 @@ class LearnedAgent:
         image = image_input(observations["rgb"], observations["depth"], self.config["image_size"], self.max_depth)
         pose = (np.asarray(observations["gps"], np.float64), float(observations["compass"]))
         with one_blas_thread():
-            logits = self.net.step(image, int(observations["objectgoal"]), self.previous, pose)
+            logits = self.net.step(image, goal_input(observations), self.previous, pose)
         action = self._choose(logits)
         self.previous = action
         return action

@@ -1,15 +1,27 @@
 """What the learned agents make of an observation before their network sees it: the image
-shrunk to the network's size, and for ProjNeuralMap where each image feature lands on the
-top-down map and which map cells the agent's egocentric crop reads. Training and the agent both
-call these, so the network learns on exactly the inputs it gets at evaluation."""
+shrunk to the network's size, the goal as the row of its goal embedding, and for ProjNeuralMap
+where each image feature lands on the top-down map and which map cells the agent's egocentric
+crop reads. Training and the agent both call these, so the network learns on exactly the inputs
+it gets at evaluation."""
 
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import cv2
 import numpy as np
+
+from sgolam_cli.agents.base import category_id
+
+
+def goal_input(observations: Mapping[str, Any]) -> int:
+    """The network's goal input: our category id (the embedding's rows are in our colour order,
+    as the shipped weights were trained) of the current goal, which the observations give in
+    MultiON's ids (``multiobjectgoal``)."""
+    return category_id(int(observations["multiobjectgoal"]))
 
 
 def image_input(rgb: np.ndarray, depth: np.ndarray, size: int, max_depth: float) -> np.ndarray:

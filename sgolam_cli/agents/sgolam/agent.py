@@ -39,7 +39,7 @@ from typing import Any
 
 import numpy as np
 
-from sgolam_cli.agents.base import CATEGORY_RGB, FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT, TaskInfo
+from sgolam_cli.agents.base import CATEGORY_RGB, FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT, TaskInfo, category_id
 from sgolam_cli.agents.sgolam.camera import PinholeCamera, Pose
 from sgolam_cli.agents.sgolam.config import SGoLAMConfig, load_config
 from sgolam_cli.agents.sgolam.costmap import CostMap
@@ -117,7 +117,7 @@ class SGoLAMAgent:
         profiler = self.profiler
         profiler.begin_step()
         pose = Pose.from_observation(observations)
-        goal_id = int(observations["objectgoal"])
+        goal_id = category_id(int(observations["multiobjectgoal"]))  # our id: the colours' index
         bumped = collided(self._previous_action, self._previous_pose, pose,
                           bool(observations.get("collided", False)), self.config.policy.collision_distance)
         self.occupancy.integrate(observations["depth"], pose)

@@ -27,6 +27,7 @@ from sgolam_cli.agents.base import TaskInfo, is_action, is_privileged
 from sgolam_cli.agents.registry import load_agent
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.isolation.agent_protocol import IMAGE_KEYS, SharedImages, receive, send, unpack
+from sgolam_cli.task.spec import Observations
 
 SHARED = "$shared"  # stands for an image of the observations that is in the shared memory file
 
@@ -88,7 +89,7 @@ class AgentHost:
     def act(self, request: dict[str, Any]) -> dict[str, Any]:
         if request.get("images") is not None:  # the first images, or images of another size
             self.images.map(request["images"])
-        observations = unpack(request["observations"])
+        observations = Observations(unpack(request["observations"]))  # a key the track lacks says so
         if any(observations.get(key) == SHARED for key in IMAGE_KEYS):
             observations.update(self.images.read())
         action = self.agent.act(observations)

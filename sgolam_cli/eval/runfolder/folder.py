@@ -35,7 +35,7 @@ import os
 import shutil
 import stat
 from collections.abc import Iterator, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import IO, Any
 
@@ -50,6 +50,7 @@ from sgolam_cli.user_files import MAX_FILE_BYTES, open_nofollow, read_capped, re
 from sgolam_cli.task.failures import FAILURE_REASONS
 from sgolam_cli.task.metrics import END_REASONS, METRICS
 from sgolam_cli.task.noise_seeds import EPISODE_SEED_RULE, key_sha256
+from sgolam_cli.task.spec import GOAL_LIST_SENSOR
 from sgolam_cli.task.tracks import DEFAULT_TRACK, TRACKS, Track, get_track
 from sgolam_cli.world.dataset.episodes import PLAIN_ID_FIX, Episode, is_plain_id
 
@@ -264,13 +265,28 @@ def read_meta(run_dir: Path, required: tuple[str, ...] = (), fix: str = RERUN) -
 
 def recorded_track(meta: dict[str, Any]) -> dict[str, Any]:
     """The rules of a run's track as its run.json records them; a run of an older sgolam, which
-    recorded none, ran MultiON 2021's."""
-    return meta.get("track") or TRACKS[DEFAULT_TRACK].describe()
+    recorded none, ran MultiON 2021's, and one whose track records no goal sensor handed its
+    agent the goal list and our ids (GOAL_LIST_SENSOR), the only sensor then."""
+    track = meta.get("track") or TRACKS[DEFAULT_TRACK].describe()
+    sensor = track.get("goal_sensor") if meta.get("track") else None
+    return {**track, "goal_sensor": sensor or GOAL_LIST_SENSOR}
+
+
+def goal_sensor_rule(meta: dict[str, Any]) -> str:
+    """Which goal sensor a run's agent read (``TaskConfig.goal_sensor``)."""
+    return str(recorded_track(meta)["goal_sensor"])
+
+
+def is_goal_list_run(meta: dict[str, Any]) -> bool:
+    """Whether a run's agent was handed the goal list and our ids, which MultiON's agents were
+    not (the goal-list track, or a run of an older sgolam)."""
+    return goal_sensor_rule(meta) == GOAL_LIST_SENSOR
 
 
 def run_track(meta: dict[str, Any], path: Path) -> Track:
-    """The track a run ran on, to replay it on the same rules."""
-    return get_track(recorded_track(meta)["name"], f"{path} (track)")
+    """The track a run ran on, with the goal sensor its agent read, to replay it on the same rules."""
+    track = get_track(recorded_track(meta)["name"], f"{path} (track)")
+    return replace(track, rules=replace(track.rules, goal_sensor=goal_sensor_rule(meta)))
 
 
 def recorded_path(meta: dict[str, Any], key: str, given: str | Path | None = None) -> Path:
@@ -339,8 +355,11 @@ def check_resumable(out_dir: Path, meta: dict[str, Any]) -> None:
         if scenes:
             changed.append(f"the files of scene{'s' if len(scenes) > 1 else ''} " + ", ".join(scenes[:5])
                            + (f" and {len(scenes) - 5} more" if len(scenes) > 5 else ""))
-    if recorded_track(old) != recorded_track(meta):
-        changed.append(f"track ({recorded_track(old)['name']} -> {recorded_track(meta)['name']})")
+    before, now = ({k: v for k, v in recorded_track(m).items() if k != "goal_sensor"} for m in (old, meta))
+    if before != now:
+        changed.append(f"track ({before['name']} -> {now['name']})")
+    if goal_sensor_rule(old) != goal_sensor_rule(meta):
+        changed.append(f"the goal sensor ({goal_sensor_rule(old)} -> {goal_sensor_rule(meta)})")
     changed += _drawing_changes(old, meta)
     if agent_seed_rule(old) != agent_seed_rule(meta):
         changed.append(f"the agents' seeds ({agent_seed_rule(old)} -> {agent_seed_rule(meta)})")
