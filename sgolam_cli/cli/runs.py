@@ -49,7 +49,8 @@ def eval_command(
                                        help="GiB of memory a plug-in agent's process may use."),
     track: str = typer.Option("multion2021", "--track", help="The challenge's rules: multion2021 (default), "
                               "multion2022 (5-ON, 1.0 m), multion2021-noisy (PointNav 2020 noise), "
-                              "multion2023-cylinders (3 goals, 5 distractors, view points)."),
+                              "multion2023-cylinders (3 goals, 5 distractors, view points), multion2021-goal-list "
+                              "(2021, but agents are also handed the goal list and our ids: its runs are marked)."),
     noise_key: str = NoiseKeyOption,
     root: Path = RootOption,
 ) -> None:
