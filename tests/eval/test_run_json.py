@@ -14,8 +14,9 @@ import pytest
 from sgolam_cli.agents.sgolam.config import CONFIG_DIR
 from sgolam_cli.errors import InputError
 from sgolam_cli.eval.evaluate import EvalRequest, execute, prepare
-from sgolam_cli.eval.runfolder.folder import read_meta, record_gl
+from sgolam_cli.eval.runfolder.folder import read_meta, record_gl, recorded_track, run_track
 from sgolam_cli.eval.selection import Selection
+from sgolam_cli.task.tracks import DEFAULT_TRACK, TRACKS
 from sgolam_cli.world.dataset.episodes import load_episodes
 from tests.eval.helpers import two_rooms_world
 
@@ -141,3 +142,15 @@ def test_gl_entries_are_kept_once_each_across_a_resume(world, tmp_path):
     assert record_gl(req.out_dir, [gpu]) == [gpu]
     assert record_gl(req.out_dir, [cpu, gpu]) == [gpu, cpu]  # a resumed run's workers on another GL; sorted
     assert read_meta(req.out_dir)["gl"] == [gpu, cpu]
+
+
+@pytest.mark.parametrize("meta, sensor", [
+    ({"track": TRACKS[DEFAULT_TRACK].describe()}, "multiobjectgoal"),
+    ({"track": TRACKS["multion2021-goal-list"].describe()}, "goal_list"),
+    ({"track": {k: v for k, v in TRACKS[DEFAULT_TRACK].describe().items() if k != "goal_sensor"}}, "goal_list"),
+    ({}, "goal_list"),
+], ids=["multion", "goal-list track", "older track record", "no track"])
+def test_a_run_is_replayed_with_the_goal_sensor_its_agent_read(tmp_path, meta, sensor):
+    """show and verify replay on run_track: an older run's agent read the goal list."""
+    assert run_track(meta, tmp_path).rules.goal_sensor == sensor
+    assert recorded_track(meta)["goal_sensor"] == sensor
