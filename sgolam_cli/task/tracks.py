@@ -16,7 +16,7 @@ A change of a track's rules is a new version of it.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 
 from sgolam_cli.errors import InputError
 from sgolam_cli.task.spec import GOAL_LIST_SENSOR, GOAL_LIST_TRACK, NoiseSpec, TaskConfig
@@ -78,14 +78,22 @@ def rule_differences(a: dict, b: dict) -> list[str]:
     return [f"{k}: {a.get(k)!r} -> {b.get(k)!r}" for k in keys if a.get(k) != b.get(k)]
 
 
+def same_episodes(a: Track, b: Track) -> bool:
+    """Whether two tracks take the same episodes and judge them alike: they differ at most in the
+    goal sensor, which changes what agents are told, not the episodes."""
+    same_rules = replace(a.rules, goal_sensor=b.rules.goal_sensor) == b.rules
+    return (a.goals, a.distractors) == (b.goals, b.distractors) and same_rules
+
+
 def check_track_episodes(track: Track, episode_set: EpisodeSet) -> None:
-    """Refuses an episode file made for another track, and, in a file made for this one, an
-    episode with more goals or another number of distractors than the track sets. A file that
-    names no track (one made before tracks) runs on any."""
+    """Refuses an episode file made for another track (one that differs only in its goal sensor
+    is this one's), and, in a file made for this one, an episode with more goals or another
+    number of distractors than the track sets. A file that names no track (one made before
+    tracks) runs on any."""
     if episode_set.track is None:
         return
-    if episode_set.track != track.name:
-        made_for = TRACKS.get(episode_set.track)
+    made_for = TRACKS.get(episode_set.track)
+    if episode_set.track != track.name and not (made_for and same_episodes(made_for, track)):
         rules = "; ".join(rule_differences(made_for.describe(), track.describe())) if made_for else "an unknown track"
         raise InputError(episode_set.path, f"made for track {episode_set.track!r}, not {track.name!r} ({rules})",
                          field="track", fix=f"pass --track {episode_set.track}, or an episode file of {track.name}")

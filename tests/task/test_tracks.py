@@ -56,6 +56,15 @@ def test_an_episode_file_of_another_track_is_refused():
     check_track_episodes(TRACKS["multion2021"], EpisodeSet("old.json", (ep,), "0"))  # names none: runs anywhere
 
 
+def test_a_file_made_for_multion2021_runs_with_the_goal_list_and_back():
+    """The goal sensor changes what agents are told, not the episodes."""
+    ep = replace(episode(), distractors=())
+    for made_for, runs_on in (("multion2021", "multion2021-goal-list"), ("multion2021-goal-list", "multion2021")):
+        check_track_episodes(TRACKS[runs_on], EpisodeSet("eps.json", (ep,), "0", track=made_for))
+    with pytest.raises(InputError, match="made for track 'multion2021-goal-list'"):
+        check_track_episodes(TRACKS["multion2021-noisy"], EpisodeSet("eps.json", (ep,), "0", track="multion2021-goal-list"))
+
+
 @pytest.mark.parametrize("path, track", [("5_ON/val.json", "multion2022"),
                                          ("2023_cylinders/val.json", "multion2023-cylinders")])
 def test_each_shipped_track_val_set_names_its_track_and_holds_its_counts(path, track):
