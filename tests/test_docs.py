@@ -62,7 +62,7 @@ def test_the_link_check_can_fail(tmp_path):
 def test_the_readme_is_a_landing_page_with_the_scores_and_links_to_every_docs_page():
     text = README.read_text()
     assert len(text.splitlines()) <= 200
-    assert "## Scores on the shipped val sets" in text and "![" in text
+    assert "## Scores, and the calibration against the paper" in text and "![" in text
     linked = {(README.parent / t.partition("#")[0]).resolve() for t in relative_links(README)}
     assert set(USER_DOCS[1:]) <= linked, "a docs page the README does not link to"
 
