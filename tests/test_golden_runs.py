@@ -92,7 +92,7 @@ def sgolam(*args: str) -> subprocess.CompletedProcess:
                           timeout=900)
 
 
-LEARNED_EPISODE = "0"  # minival-0000: short for both learned agents (a wrong FOUND ends it)
+LEARNED_EPISODE = "0"  # minival-0000: nomap is stuck there to the step limit, projneural ends on a wrong FOUND
 
 
 @pytest.mark.parametrize("agent", ["nomap", "projneural"])
