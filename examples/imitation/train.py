@@ -4,13 +4,15 @@ Round 0 is behaviour cloning: the oracle runs --bc-episodes train episodes, and 
 learns its action at every step. Each later round is DAgger (Ross et al. 2011): the last
 round's network drives --dagger-episodes episodes (the oracle's action instead with probability
 beta, halved each round), the oracle labels every state reached, the data is aggregated and the
-network trained again. After each round the weights are saved as the agent's .npz (numpy only)
-and measured on --val-episodes of the val file; the curve goes to OUT/curve.json. Install the
-extra first (torch, a CPU build)::
+network trained again. --noise and --found-noise inject random moves into every collected
+episode (DART; rollouts.Roller.run says how), each state still labelled by the oracle. After
+each round the weights are saved as the agent's .npz (numpy only) and measured on
+--val-episodes of the val file; the curve goes to OUT/curve.json. tune_found.py then chooses
+the FOUND threshold on train. Install the extra first (torch, a CPU build)::
 
     pip install -e ".[train]"
     make train-data
-    nice -n 19 python -m examples.imitation.train --network nomap --out runs/imitation/nomap
+    python -m examples.imitation.train --network nomap --out runs/imitation/nomap --noise 0.2 --found-noise 0.8
 
 It prints a line per collected episode and per epoch. Run it again with the same arguments to
 resume: finished rounds (their data, weights and val point) are kept. Seeded: the same
