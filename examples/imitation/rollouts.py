@@ -90,7 +90,8 @@ class Roller:
                 own = learner.act(obs)
                 if rng.random() >= beta and (own != FOUND or label == FOUND):
                     action = own  # a wrong FOUND is labelled but not applied: the episode goes on
-            if rng.random() < (self.found_noise if action == FOUND else self.noise):
+            chance = self.found_noise if action == FOUND else self.noise
+            if chance and rng.random() < chance:  # no draw without noise: DAgger's own draws stay as they were
                 action = int(rng.integers(MOVE_FORWARD, TURN_RIGHT + 1))
             if learner is not None:
                 learner.previous = action  # the network's next input is the action applied

@@ -6,8 +6,9 @@ probability and whether a FOUND there would count (the current goal within the s
 distance). Until the agent's first FOUND, a run with any threshold takes exactly these steps
 (the moves are drawn only when FOUND is not called), so one run per episode tells, for every
 threshold, whether its first FOUND would find the first goal or end the episode. The threshold
-that finds the most first goals (ties: the higher, fewer wrong FOUNDs) is written into a copy of
-the weights, with what it was chosen on::
+that finds the most first goals (ties: the fewer wrong first FOUNDs, then the higher) is written
+into a copy of the weights, with what it was chosen on; the script says when that is the top of
+the grid (a higher one might do better)::
 
     python -m examples.imitation.tune_found runs/imitation/nomap/round1.npz --exclude runs/imitation/nomap \\
         --out runs/imitation/nomap/tuned.npz
@@ -39,12 +40,11 @@ def found_trace(roller: Roller, agent: LearnedAgent, episode) -> tuple[np.ndarra
     task = roller.task_for(episode)
     obs = task.reset(episode)
     agent.reset(task.task_info())
-    truth = task.ground_truth()
     p_found, in_reach, done = [], [], False
     while not done:
         action = agent.act(obs)
         p_found.append(float(agent.probabilities[FOUND]))
-        in_reach.append(truth.goal_distance() <= task.config.success_distance)
+        in_reach.append(task.found_distance() <= task.config.success_distance)  # FOUND's own rule
         obs, done = task.step(action)
     return np.array(p_found), np.array(in_reach)
 
@@ -60,7 +60,7 @@ def choose(traces: list[tuple[np.ndarray, np.ndarray]]) -> tuple[float, dict]:
     for t in THRESHOLDS:
         outcomes = [first_found(p, r, t) for p, r in traces]
         table[float(t)] = {k: outcomes.count(k) for k in ("right", "wrong", "none")}
-    best = max(table, key=lambda t: (table[t]["right"], t))
+    best = max(table, key=lambda t: (table[t]["right"], -table[t]["wrong"], t))
     return best, table
 
 
@@ -80,6 +80,9 @@ def main() -> None:
     if len(held_out) < args.count:
         raise SystemExit(f"only {len(held_out)} train episodes were not trained on; lower --count")
     weights = load_weights(args.weights)
+    if weights.config.get("sampling") != "sample":
+        raise SystemExit(f"{args.weights}: its config's sampling is not \"sample\": the agent picks FOUND by argmax, "
+                         "no threshold to choose")
     agent = LearnedAgent(args.weights)
     agent.config = {**agent.config, "found_threshold": np.inf}  # FOUND held back: the trace of every threshold
     roller = Roller(args.root, weights.config, args.max_steps)
@@ -92,7 +95,8 @@ def main() -> None:
     best, table = choose(traces)
     for t, row in table.items():
         print(f"threshold {t:.2f}: first FOUND right {row['right']}, wrong {row['wrong']}, none {row['none']}")
-    print(f"chosen: {best:.2f}")
+    print(f"chosen: {best:.2f}" + (" (the top of the grid: a higher threshold was not tried)"
+                                   if best == THRESHOLDS[-1] else ""))
     config = {**weights.config, "found_threshold": best,
               "found_threshold_chosen_on": {"episodes": [e.episode_id for e in held_out], "max_steps": args.max_steps,
                                             "from_sha256": weights_sha256(args.weights), "table": table}}

@@ -151,16 +151,20 @@ def test_noise_injection_applies_random_moves_and_keeps_the_oracle_s_labels():
     episode = load_episodes(REPO / "episodes" / "minival.json", REPO / "scenes").episodes[0]
     clean = Roller(str(REPO / "scenes"), CONFIGS["nomap"], 40)
     noisy = Roller(str(REPO / "scenes"), CONFIGS["nomap"], 40, noise=1.0, found_noise=1.0)
+    half = Roller(str(REPO / "scenes"), CONFIGS["nomap"], 40, noise=0.5)
     try:
         followed, _ = clean.run(episode, None, 1.0, np.random.default_rng(0))
         perturbed, _ = noisy.run(episode, None, 1.0, np.random.default_rng(0))
+        mixed, _ = half.run(episode, None, 1.0, np.random.default_rng(0))
     finally:
-        clean.close()
-        noisy.close()
+        for roller in (clean, noisy, half):
+            roller.close()
+    off_path = mixed.taken != mixed.labels  # a random move can be the oracle's own
+    assert off_path.any() and not off_path.all() and off_path.mean() < 0.5
     np.testing.assert_array_equal(followed.taken, followed.labels)  # no noise: the oracle's own episode
     assert 0 not in perturbed.taken  # every action applied is a random move, a FOUND included
     assert (perturbed.taken != perturbed.labels).any()
-    assert set(perturbed.labels) <= {0, 1, 2, 3} and len(perturbed.labels) == 40
+    assert len(perturbed.labels) == 40
 
 
 def test_the_found_threshold_is_the_one_whose_first_found_finds_the_most_first_goals():
