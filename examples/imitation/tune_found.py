@@ -29,24 +29,33 @@ configure()  # before anything imports mujoco
 from examples.imitation.rollouts import Roller  # noqa: E402
 from sgolam_cli.agents.base import FOUND  # noqa: E402
 from sgolam_cli.agents.learned.agent import LearnedAgent, load_weights, weights_sha256  # noqa: E402
+from sgolam_cli.eval.runner import StepHook, run_episode  # noqa: E402
+from sgolam_cli.task.multion import MultiONTask  # noqa: E402
 from sgolam_cli.world.dataset.episodes import load_episodes  # noqa: E402
 
 THRESHOLDS = np.round(np.arange(0.30, 0.96, 0.05), 2)
 
 
+class FoundTrace(StepHook):
+    """FOUND's probability at each step the agent acts, and whether a FOUND there would count."""
+
+    def __init__(self, agent: LearnedAgent):
+        self.agent, self.p_found, self.in_reach = agent, [], []
+
+    def started(self, task: MultiONTask) -> None:
+        self.task = task
+
+    def acted(self, obs: dict, action: int) -> None:
+        self.p_found.append(float(self.agent.probabilities[FOUND]))
+        self.in_reach.append(self.task.found_distance() <= self.task.config.success_distance)  # FOUND's own rule
+
+
 def found_trace(roller: Roller, agent: LearnedAgent, episode) -> tuple[np.ndarray, np.ndarray]:
-    """FOUND's probability at each step of the episode run without FOUND, and whether a FOUND
-    there would count (without a FOUND the first goal stays the current one throughout)."""
-    task = roller.task_for(episode)
-    obs = task.reset(episode)
-    agent.reset(task.task_info())
-    p_found, in_reach, done = [], [], False
-    while not done:
-        action = agent.act(obs)
-        p_found.append(float(agent.probabilities[FOUND]))
-        in_reach.append(task.found_distance() <= task.config.success_distance)  # FOUND's own rule
-        obs, done = task.step(action)
-    return np.array(p_found), np.array(in_reach)
+    """The FoundTrace of the episode run, by the eval's episode loop, with the agent's FOUND held
+    back (without a FOUND the first goal stays the current one throughout)."""
+    trace = FoundTrace(agent)
+    run_episode(roller.task_for(episode), agent, episode, hook=trace)
+    return np.array(trace.p_found), np.array(trace.in_reach)
 
 
 def first_found(p_found: np.ndarray, in_reach: np.ndarray, threshold: float) -> str:
