@@ -33,7 +33,8 @@ from sgolam_cli.eval.runner import StepHook, run_episode  # noqa: E402
 from sgolam_cli.task.multion import MultiONTask  # noqa: E402
 from sgolam_cli.world.dataset.episodes import load_episodes  # noqa: E402
 
-THRESHOLDS = np.round(np.arange(0.30, 0.96, 0.05), 2)
+# 0.05 apart, then finer near 1: a network sure of few states puts FOUND there
+THRESHOLDS = np.round(np.concatenate([np.arange(0.30, 0.96, 0.05), [0.97, 0.98, 0.99]]), 2)
 
 
 class FoundTrace(StepHook):

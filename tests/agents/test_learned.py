@@ -179,3 +179,5 @@ def test_the_found_threshold_is_the_one_whose_first_found_finds_the_most_first_g
     best, table = choose(traces)
     assert best == 0.8 and table[best] == {"right": 2, "wrong": 0, "none": 0}
     assert table[0.5] == {"right": 0, "wrong": 2, "none": 0}
+    sure = [(np.array([0.96, 0.985]), np.array([False, True]))]  # wrong at 0.96, right at 0.985
+    assert choose(sure)[0] == 0.98  # the grid goes on past 0.95
