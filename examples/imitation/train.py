@@ -115,6 +115,11 @@ def val_point(weights: Path, roller: Roller, episodes) -> dict:
     return {k: float(np.mean([r[k] for r in results])) for k in ("success", "progress", "steps")}
 
 
+def seconds_so_far(curve: list[dict]) -> float:
+    """The training's seconds over the finished rounds: each round records the total at its end."""
+    return curve[-1]["seconds"] if curve else 0
+
+
 def commit() -> str:
     try:
         return subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, check=True).stdout.strip()
@@ -178,7 +183,7 @@ def main() -> None:
     roller = Roller(args.root, config, args.max_steps, args.noise, args.found_noise)
     val_roller = Roller(args.root, config, args.val_max_steps)
     data: list[Trajectory] = []
-    seconds = sum(p["seconds"] for p in curve)
+    seconds = seconds_so_far(curve)
     for round_ in range(args.rounds + 1):
         round_dir = out / "data" / f"round{round_}"
         round_dir.mkdir(exist_ok=True)

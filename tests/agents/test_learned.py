@@ -181,3 +181,12 @@ def test_the_found_threshold_is_the_one_whose_first_found_finds_the_most_first_g
     assert table[0.5] == {"right": 0, "wrong": 2, "none": 0}
     sure = [(np.array([0.96, 0.985]), np.array([False, True]))]  # wrong at 0.96, right at 0.985
     assert choose(sure)[0] == 0.98  # the grid goes on past 0.95
+
+
+def test_a_resumed_training_counts_each_finished_round_once():
+    pytest.importorskip("torch")
+    from examples.imitation.train import seconds_so_far
+
+    # each round's seconds is the run's total at its end: a resume goes on from the last one
+    assert seconds_so_far([{"seconds": 600}, {"seconds": 1000}, {"seconds": 1900}]) == 1900
+    assert seconds_so_far([]) == 0
