@@ -1,6 +1,7 @@
-"""Episodes for imitation: the oracle's own (behaviour cloning), or the learner's with the
-oracle's label at every state it reaches (DAgger). Only this module reads the ground truth;
-the learner's inputs are the observations, made into network inputs by the agent's own code."""
+"""Episodes for imitation: the teacher's own (behaviour cloning), or the learner's with the
+teacher's label at every state it reaches (DAgger). The teacher is the oracle, which reads the
+ground truth (only this module gives it that), or SGoLAM, which sees what the learner sees; the
+learner's inputs are the observations, made into network inputs by the agent's own code."""
 
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ from sgolam_cli.agents.baselines import OracleAgent
 from sgolam_cli.agents.learned.agent import LearnedAgent
 from sgolam_cli.agents.learned.inputs import MapGeometry, goal_input, image_input
 from sgolam_cli.agents.learned.networks import START_ACTION
+from sgolam_cli.agents.sgolam.agent import SGoLAMAgent
 from sgolam_cli.task.multion import MultiONTask
 from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.task.spec import FOUND, MOVE_FORWARD, MULTION_RULES, TURN_RIGHT
@@ -26,7 +28,7 @@ class Trajectory:
     images: np.ndarray  # (T, 4, S, S) float16
     goals: np.ndarray  # (T,) int64, the current goal's colour id
     taken: np.ndarray  # (T,) int64, the action applied (the previous action of the next step)
-    labels: np.ndarray  # (T,) int64, the oracle's action there
+    labels: np.ndarray  # (T,) int64, the teacher's action there
     writes: np.ndarray  # (T, n*n) int64, ProjNeuralMap's write cells
     poses: np.ndarray  # (T, 3) float64: gps forward, gps left, compass
 
@@ -40,11 +42,49 @@ def fresh_oracle(task: MultiONTask) -> OracleAgent:
     return oracle
 
 
+class OracleTeacher:
+    """The shortest path's next action. After an action that left its path, a fresh oracle
+    plans from where the agent is (no memory of the way there)."""
+
+    def start(self, task: MultiONTask) -> None:
+        self.task, self.oracle, self.deviated = task, fresh_oracle(task), False
+
+    def label(self, obs: dict) -> int:
+        if self.deviated:
+            self.oracle = fresh_oracle(self.task)
+        return self.oracle.act(obs)
+
+    def applied(self, action: int, label: int) -> None:
+        self.deviated = action != label
+
+
+class SGoLAMTeacher:
+    """The shipped SGoLAM agent, fed every observation of the episode: its label depends only on
+    what the learner could know too (the oracle's turns toward a goal nobody has seen cannot be
+    learnt from the observations: the imitation gap of Weihs et al. 2021, "Bridging the
+    Imitation Gap by Adaptive Insubordination")."""
+
+    def start(self, task: MultiONTask) -> None:
+        self.agent = SGoLAMAgent()
+        self.agent.reset(task.task_info())
+
+    def label(self, obs: dict) -> int:
+        return self.agent.act(obs)
+
+    def applied(self, action: int, label: int) -> None:
+        if action != label:
+            self.agent.applied(action)
+
+
+TEACHERS = {"oracle": OracleTeacher, "sgolam": SGoLAMTeacher}
+
+
 class Roller:
     """Runs episodes scene by scene (one renderer at a time), in the eval's 256 px frames."""
 
-    def __init__(self, root: str, config: dict, max_steps: int, noise: float = 0.0, found_noise: float = 0.0):
-        self.root, self.config = root, config
+    def __init__(self, root: str, config: dict, max_steps: int, noise: float = 0.0, found_noise: float = 0.0,
+                 teacher: str = "oracle"):
+        self.root, self.config, self.teacher = root, config, TEACHERS[teacher]()
         self.noise, self.found_noise = noise, found_noise
         self.geometry = MapGeometry(**config["map"]) if "map" in config else None
         self.rules = replace(MULTION_RULES, max_steps=max_steps)
@@ -63,14 +103,14 @@ class Roller:
 
     def run(self, episode: Episode, learner: LearnedAgent | None, beta: float,
             rng: np.random.Generator) -> tuple[Trajectory, dict]:
-        """One episode: at each step the oracle's action with probability beta, else the
-        learner's (beta = 1: the oracle's episode), except a wrong FOUND of the learner, for
-        which the oracle's action goes on (it would end the episode: nothing further to
+        """One episode: at each step the teacher's action with probability beta, else the
+        learner's (beta = 1: the teacher's episode), except a wrong FOUND of the learner, for
+        which the teacher's action goes on (it would end the episode: nothing further to
         learn); returns the trajectory and the metrics.
 
         Noise injection (DART, Laskey et al. 2017, "DART: Noise Injection for Robust Imitation
-        Learning"): with probability noise the action applied is a random move instead, and an
-        oracle's FOUND is replaced by one with probability found_noise, so the data holds the
+        Learning"): with probability noise the action applied is a random move instead, and a
+        teacher's FOUND is replaced by one with probability found_noise, so the data holds the
         states off the oracle's path and many views of a goal within reach, each labelled by
         the oracle (a FOUND is 1 label in some 60 otherwise)."""
         task = self.task_for(episode)
@@ -78,13 +118,12 @@ class Roller:
         if learner is not None:
             learner.reset(task.task_info())
         rows: dict[str, list] = {k: [] for k in ("images", "goals", "taken", "labels", "writes", "poses")}
-        oracle = fresh_oracle(task)
-        done, deviated = False, False
+        teacher = self.teacher
+        teacher.start(task)
+        done = False
         while not done:
             image = image_input(obs["rgb"], obs["depth"], self.config["image_size"], task.scene.camera.max_depth)
-            if deviated:  # the oracle's action from here, no memory of the way here
-                oracle = fresh_oracle(task)
-            label = oracle.act(obs)
+            label = teacher.label(obs)
             action = label
             if learner is not None:
                 own = learner.act(obs)
@@ -100,7 +139,7 @@ class Roller:
             rows["goals"].append(goal_input(obs))  # our id, as the agent feeds its network
             rows["taken"].append(action)
             rows["labels"].append(label)
-            deviated = action != label
+            teacher.applied(action, label)
             rows["writes"].append(self.geometry.write_cells(image[3], gps, compass) if self.geometry else np.zeros(0, int))
             rows["poses"].append((gps[0], gps[1], compass))
             obs, done = task.step(action)

@@ -1,14 +1,16 @@
-"""Train a learned MultiON baseline (NoMap or ProjNeuralMap) by imitation of the oracle, on a CPU.
+"""Train a learned MultiON baseline (NoMap or ProjNeuralMap) by imitation, on a CPU.
 
-Round 0 is behaviour cloning: the oracle runs --bc-episodes train episodes, and the network
-learns its action at every step. Each later round is DAgger (Ross et al. 2011): the last
-round's network drives --dagger-episodes episodes (the oracle's action instead with probability
-beta, halved each round), the oracle labels every state reached, the data is aggregated and the
-network trained again. --noise and --found-noise inject random moves into every collected
-episode (DART; rollouts.Roller.run says how), each state still labelled by the oracle. After
-each round the weights are saved as the agent's .npz (numpy only) and measured on
---val-episodes of the val file; the curve goes to OUT/curve.json. tune_found.py then chooses
-the FOUND threshold on train. Install the extra first (torch, a CPU build)::
+The teacher (--teacher) labels every state: the oracle (the shortest path; it reads the ground
+truth) or SGoLAM (it sees only what the learner sees). Round 0 is behaviour cloning: the teacher
+runs --bc-episodes train episodes, and the network learns its action at every step. Each later
+round is DAgger (Ross et al. 2011): the last round's network drives --dagger-episodes episodes
+(the teacher's action instead with probability beta, halved each round), the teacher labels
+every state reached, the data is aggregated and the network trained again. --noise and
+--found-noise inject random moves into every collected episode (DART; rollouts.Roller.run says
+how), each state still labelled by the teacher. After each round the weights are saved as the
+agent's .npz (numpy only) and measured on --val-episodes of the val file; the curve goes to
+OUT/curve.json. tune_found.py then chooses the FOUND threshold on train. Install the extra
+first (torch, a CPU build)::
 
     pip install -e ".[train]"
     make train-data
@@ -36,7 +38,7 @@ configure()  # the eval's GL choice, before anything imports mujoco: the frames 
 
 from examples.imitation.models import MODELS  # noqa: E402
 from examples.imitation.networks_config import CONFIGS  # noqa: E402
-from examples.imitation.rollouts import Roller, Trajectory, episodes_round_robin, previous_actions  # noqa: E402
+from examples.imitation.rollouts import TEACHERS, Roller, Trajectory, episodes_round_robin, previous_actions  # noqa: E402
 from sgolam_cli.agents.learned.agent import LearnedAgent, load_weights, weights_sha256  # noqa: E402
 from sgolam_cli.agents.learned.inputs import MapGeometry  # noqa: E402
 from sgolam_cli.eval.runner import run_episode  # noqa: E402
@@ -146,6 +148,9 @@ def main() -> None:
                         help="collection: the probability that a random move replaces the action applied (DART)")
     parser.add_argument("--found-noise", type=float, default=0.0,
                         help="collection: the probability that a random move replaces an oracle's FOUND")
+    parser.add_argument("--teacher", choices=sorted(TEACHERS), default="oracle",
+                        help="who labels the states: the oracle (reads the ground truth) or sgolam (sees what the "
+                             "learner sees)")
     parser.add_argument("--val-episodes", type=int, default=12)
     parser.add_argument("--val-max-steps", type=int, default=500)
     parser.add_argument("--init", type=Path, help="start from these weights (.npz, the same network)")
@@ -180,7 +185,7 @@ def main() -> None:
         model.load_state_dict(state["model"])
         optimiser.load_state_dict(state["optimiser"])
         log(f"resuming after round {len(curve) - 1}")
-    roller = Roller(args.root, config, args.max_steps, args.noise, args.found_noise)
+    roller = Roller(args.root, config, args.max_steps, args.noise, args.found_noise, args.teacher)
     val_roller = Roller(args.root, config, args.val_max_steps)
     data: list[Trajectory] = []
     seconds = seconds_so_far(curve)
@@ -192,7 +197,7 @@ def main() -> None:
         learner = None if round_ == 0 else LearnedAgent(out / f"round{round_ - 1}.npz")
         count = args.bc_episodes if round_ == 0 else args.dagger_episodes
         chosen = episodes_round_robin(train_set, count, np.random.default_rng([args.seed, round_]))
-        log(f"round {round_}: {count} episodes, {'the oracle' if learner is None else f'the learner, beta {beta}'}")
+        log(f"round {round_}: {count} episodes, {f'the {args.teacher}' if learner is None else f'the learner, beta {beta}'}")
         for i, episode in enumerate(chosen):
             path = round_dir / f"{episode.episode_id}.npz"  # one file an episode: a stopped run resumes there
             if path.exists():
@@ -210,7 +215,7 @@ def main() -> None:
         seconds += time.perf_counter() - start
         weights = out / f"round{round_}.npz"
         provenance = {"commit": trained_at, "round": round_, "episodes": len(data), "found_weight": args.found_weight,
-                      "noise": args.noise, "found_noise": args.found_noise,
+                      "teacher": args.teacher, "noise": args.noise, "found_noise": args.found_noise,
                       "epochs": args.epochs, "init_sha256": weights_sha256(args.init) if args.init else None,
                       "steps": int(sum(len(t.goals) for t in data)), "seed": args.seed,
                       "torch": torch.__version__, "seconds": round(seconds)}

@@ -190,3 +190,46 @@ def test_a_resumed_training_counts_each_finished_round_once():
     # each round's seconds is the run's total at its end: a resume goes on from the last one
     assert seconds_so_far([{"seconds": 600}, {"seconds": 1000}, {"seconds": 1900}]) == 1900
     assert seconds_so_far([]) == 0
+
+
+def test_the_sgolam_teacher_is_the_shipped_agent_and_reads_the_action_applied():
+    from examples.imitation.networks_config import CONFIGS
+    from examples.imitation.rollouts import Roller
+    from sgolam_cli.agents.sgolam.agent import SGoLAMAgent
+    from sgolam_cli.eval.runner import StepHook, run_episode
+    from sgolam_cli.task.spec import FOUND, TURN_LEFT
+    from sgolam_cli.world.dataset.episodes import load_episodes
+
+    class Actions(StepHook):
+        def __init__(self):
+            self.taken, self.first = [], None
+
+        def started(self, task) -> None:
+            self.task_info = task.task_info()
+
+        def acted(self, obs: dict, action: int) -> None:
+            self.taken.append(action)
+            self.first = self.first or obs
+
+        def go_on(self) -> bool:
+            return len(self.taken) < 60
+
+    episode = load_episodes(REPO / "episodes" / "minival.json", REPO / "scenes").episodes[0]
+    roller = Roller(str(REPO / "scenes"), CONFIGS["nomap"], 60, teacher="sgolam")
+    try:
+        taught, _ = roller.run(episode, None, 1.0, np.random.default_rng(0))
+        own = Actions()
+        run_episode(roller.task_for(episode), SGoLAMAgent(), episode, hook=own)
+    finally:
+        roller.close()
+    np.testing.assert_array_equal(taught.labels, own.taken)  # its own episode: the eval's sgolam
+    np.testing.assert_array_equal(taught.taken, taught.labels)
+    second = []  # the entry's rule: a TURN_LEFT after every FOUND applied
+    for apply in (False, True):
+        paper = SGoLAMAgent("paper")
+        paper.reset(own.task_info)
+        assert paper.act(own.first) != FOUND
+        if apply:
+            paper.applied(FOUND)
+        second.append(paper.act(own.first))
+    assert second[0] != TURN_LEFT and second[1] == TURN_LEFT

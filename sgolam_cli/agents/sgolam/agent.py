@@ -137,6 +137,12 @@ class SGoLAMAgent:
         self._step += 1
         return action
 
+    def applied(self, action: int) -> None:
+        """The environment applied this action instead of the one act() returned (a student's,
+        while this agent labels its states): the next step's collision check and after-FOUND
+        rule read the action that was taken."""
+        self._previous_action = action
+
     def prototypes(self) -> tuple[tuple[int, int, int], ...]:
         """The colours that pixels are matched against on 0..255: goals.colour_prototypes where
         given (rounded to 8 bits), else the category colours."""
