@@ -197,7 +197,8 @@ def main() -> None:
         learner = None if round_ == 0 else LearnedAgent(out / f"round{round_ - 1}.npz")
         count = args.bc_episodes if round_ == 0 else args.dagger_episodes
         chosen = episodes_round_robin(train_set, count, np.random.default_rng([args.seed, round_]))
-        log(f"round {round_}: {count} episodes, {f'the teacher, {args.teacher}' if learner is None else f'the learner, beta {beta}'}")
+        driver = f"the teacher, {args.teacher}" if learner is None else f"the learner, beta {beta}"
+        log(f"round {round_}: {count} episodes, {driver}")
         for i, episode in enumerate(chosen):
             path = round_dir / f"{episode.episode_id}.npz"  # one file an episode: a stopped run resumes there
             if path.exists():
