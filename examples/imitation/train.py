@@ -96,7 +96,7 @@ def train_epochs(model: torch.nn.Module, optimiser: torch.optim.Optimizer, data:
             n = int(mask.sum())
             total, steps = total + loss.item() * n, steps + n
             right += int((logits[mask].argmax(1) == batch["labels"][mask]).sum())
-        log(f"  epoch {epoch + 1}/{epochs}: loss {total / steps:.3f}, agrees with the oracle on "
+        log(f"  epoch {epoch + 1}/{epochs}: loss {total / steps:.3f}, agrees with the teacher on "
             f"{right / steps:.1%} of {steps} steps ({time.perf_counter() - start:.0f} s)")
 
 
