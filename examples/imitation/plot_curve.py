@@ -22,15 +22,18 @@ def main() -> None:
     parser.add_argument("--out", type=Path, required=True)
     args = parser.parse_args()
     figure, axes = plt.subplots(1, 2, figsize=(8, 3.2), sharex=True)
+    top = 0.0
     for run in args.runs:
         curve = json.loads((run / "curve.json").read_text())
         rounds = [p["round"] for p in curve]
         for ax, metric in zip(axes, ("success", "progress")):
-            ax.plot(rounds, [p[f"val_{metric}"] for p in curve], marker="o", label=run.name)
+            values = [p[f"val_{metric}"] for p in curve]
+            ax.plot(rounds, values, marker="o", label=run.name)
+            top = max(top, *values)
     for ax, title in zip(axes, ("Success", "Progress")):
         ax.set_title(f"val {title}")
         ax.set_xlabel("round (0: behaviour cloning; then DAgger)")
-        ax.set_ylim(0, 0.5)
+        ax.set_ylim(0, max(0.1, 1.25 * top))  # the points fill the plot, and 0 stays at the bottom
         ax.set_xticks(range(max(len(json.loads((r / "curve.json").read_text())) for r in args.runs)))
         ax.grid(alpha=0.3)
     axes[0].legend()
