@@ -111,8 +111,8 @@ class Roller:
         Noise injection (DART, Laskey et al. 2017, "DART: Noise Injection for Robust Imitation
         Learning"): with probability noise the action applied is a random move instead, and a
         teacher's FOUND is replaced by one with probability found_noise, so the data holds the
-        states off the oracle's path and many views of a goal within reach, each labelled by
-        the oracle (a FOUND is 1 label in some 60 otherwise)."""
+        states off the teacher's path and many views of a goal within reach, each labelled by
+        the teacher (a FOUND is 1 label in some 60 otherwise)."""
         task = self.task_for(episode)
         obs = task.reset(episode)
         if learner is not None:

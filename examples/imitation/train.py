@@ -14,7 +14,8 @@ first (torch, a CPU build)::
 
     pip install -e ".[train]"
     make train-data
-    python -m examples.imitation.train --network nomap --out runs/imitation/nomap --noise 0.2 --found-noise 0.8
+    python -m examples.imitation.train --network nomap --out runs/imitation/nomap --teacher sgolam \
+        --noise 0.2 --found-noise 0.8
 
 It prints a line per collected episode and per epoch. Run it again with the same arguments to
 resume: finished rounds (their data, weights and val point) are kept. Seeded: the same
@@ -78,8 +79,8 @@ def batch_of(trajectories: list[Trajectory], geometry: MapGeometry | None) -> di
 def train_epochs(model: torch.nn.Module, optimiser: torch.optim.Optimizer, data: list[Trajectory], epochs: int,
                  batch_size: int, geometry: MapGeometry | None, rng: np.random.Generator, log,
                  found_weight: float = 1.0) -> None:
-    """Epochs of cross-entropy against the oracle's labels; found_weight scales FOUND's term (1:
-    the policy's probabilities stay the oracle's frequencies, which sampling at evaluation needs)."""
+    """Epochs of cross-entropy against the teacher's labels; found_weight scales FOUND's term (1:
+    the policy's probabilities stay the teacher's frequencies, which sampling at evaluation needs)."""
     weights = torch.tensor([found_weight, 1.0, 1.0, 1.0])
     for epoch in range(epochs):
         start, total, steps, right = time.perf_counter(), 0.0, 0, 0
@@ -147,7 +148,7 @@ def main() -> None:
     parser.add_argument("--noise", type=float, default=0.0,
                         help="collection: the probability that a random move replaces the action applied (DART)")
     parser.add_argument("--found-noise", type=float, default=0.0,
-                        help="collection: the probability that a random move replaces an oracle's FOUND")
+                        help="collection: the probability that a random move replaces a teacher's FOUND")
     parser.add_argument("--teacher", choices=sorted(TEACHERS), default="oracle",
                         help="who labels the states: the oracle (reads the ground truth) or sgolam (sees what the "
                              "learner sees)")

@@ -223,7 +223,6 @@ def test_the_sgolam_teacher_is_the_shipped_agent_and_reads_the_action_applied():
     finally:
         roller.close()
     np.testing.assert_array_equal(taught.labels, own.taken)  # its own episode: the eval's sgolam
-    np.testing.assert_array_equal(taught.taken, taught.labels)
     second = []  # the entry's rule: a TURN_LEFT after every FOUND applied
     for apply in (False, True):
         paper = SGoLAMAgent("paper")

@@ -73,8 +73,8 @@ class LearnedAgent:
     ``sampling = "sample"`` in the weights' config FOUND when its probability reaches
     ``found_threshold`` and otherwise a move drawn from the others' (seeded by the agent's
     seed, ``TaskInfo.seed``, so runs repeat exactly). MultiON samples every action at evaluation; FOUND is held
-    back here because a network that learned from the oracle gives it a few percent everywhere
-    (3 labels in some 200 a episode), and one wrong FOUND ends the episode."""
+    back here because a network that learned by imitation gives it a few percent everywhere
+    (a few labels in a hundred), and one wrong FOUND ends the episode."""
 
     def __init__(self, weights: str | Path):
         self.weights_path = Path(weights)

@@ -139,8 +139,9 @@ class SGoLAMAgent:
 
     def applied(self, action: int) -> None:
         """The environment applied this action instead of the one act() returned (a student's,
-        while this agent labels its states): the next step's collision check and after-FOUND
-        rule read the action that was taken."""
+        while this agent labels its states): the next step's collision check (and with
+        ``turn_after_found``, the after-FOUND turn) reads the action that was taken. Queued
+        actions (start-up turns, a recovery, a look-around) go on as planned."""
         self._previous_action = action
 
     def prototypes(self) -> tuple[tuple[int, int, int], ...]:
