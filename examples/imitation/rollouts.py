@@ -64,16 +64,17 @@ class SGoLAMTeacher:
     learnt from the observations: the imitation gap of Weihs et al. 2021, "Bridging the
     Imitation Gap by Adaptive Insubordination")."""
 
+    def __init__(self):
+        self.agent = SGoLAMAgent()  # its configuration read once; reset() starts each episode afresh
+
     def start(self, task: MultiONTask) -> None:
-        self.agent = SGoLAMAgent()
         self.agent.reset(task.task_info())
 
     def label(self, obs: dict) -> int:
         return self.agent.act(obs)
 
     def applied(self, action: int, label: int) -> None:
-        if action != label:
-            self.agent.applied(action)
+        self.agent.applied(action)
 
 
 TEACHERS = {"oracle": OracleTeacher, "sgolam": SGoLAMTeacher}
