@@ -12,7 +12,7 @@ from sgolam_cli.agents.base import TaskInfo
 from sgolam_cli.agents.sgolam.camera import PinholeCamera
 from sgolam_cli.agents.sgolam import config
 from sgolam_cli.agents.sgolam.config import MappingConfig, PlannerConfig
-from sgolam_cli.agents.sgolam.costmap import CostMap, _block_any, _occupied_phases, kernel_shares, sampled_dilate
+from sgolam_cli.agents.sgolam.costmap import CostMap, block_any, _occupied_phases, kernel_shares, sampled_dilate
 from sgolam_cli.agents.sgolam.mapping import OccupancyMap
 from sgolam_cli.agents.sgolam.navigator import PLANNERS, Navigator
 
@@ -100,9 +100,9 @@ def test_the_sampled_dilation_is_cv2s_dilation_at_the_sampled_cells(step):
         assert np.array_equal(got, expected)
 
 
-def test_block_any_is_the_max_over_each_block():
+def testblock_any_is_the_max_over_each_block():
     cells = np.random.default_rng(0).random((12, 18)) < 0.05
-    assert np.array_equal(_block_any(cells, 3), cells.reshape(4, 3, 6, 3).max(axis=(1, 3)))
+    assert np.array_equal(block_any(cells, 3), cells.reshape(4, 3, 6, 3).max(axis=(1, 3)))
 
 
 def test_nearest_passable_and_map_cells():

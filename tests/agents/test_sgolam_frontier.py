@@ -8,7 +8,8 @@ import pytest
 import cv2
 from scipy.sparse import coo_matrix
 
-from sgolam_cli.agents.sgolam.frontier import (choose_frontier, frontier_cells, grid_edges, medoid, path_distances,
+from sgolam_cli.agents.sgolam.frontier import (choose_frontier, entry_frontier_cells, frontier_cells, grid_edges, medoid,
+                                               path_distances,
                                                reachable_from)
 
 AGENT = (20, 8)
@@ -192,3 +193,34 @@ def test_the_utility_rule_chooses_as_a_full_search_would(seed):
         choice = choose_frontier(free, unknown, start, "utility", min_cluster, excluded, through_unknown=True)
         want = utility_by_full_search(free, unknown, start, min_cluster, excluded)
         assert (choice.target if choice else None) == want
+
+
+def test_the_entrys_frontier_needs_an_unknown_side_neighbour_and_no_occupied_one():
+    free = np.zeros((7, 7), bool)
+    free[1:6, 1:6] = True
+    unknown = ~free
+    occupied = np.zeros_like(free)
+    occupied[0, 3] = True  # a wall cell above the middle of the top row
+    unknown[0, 3] = False
+    frontier = entry_frontier_cells(free, unknown, occupied)
+    assert frontier[1, 1] and frontier[3, 1]  # unknown beside them
+    assert not frontier[1, 3]  # beside the wall cell
+    assert not frontier[2, 2]  # no unknown among its 4 neighbours
+    inner = free.copy()
+    inner[2:5, 2:5] = False
+    corner_only = np.zeros_like(free)
+    corner_only[2, 2] = True  # unknown only diagonally next to (1, 1)
+    assert not entry_frontier_cells(free & ~corner_only, corner_only, np.zeros_like(free))[1, 1]
+
+
+def test_the_entrys_rule_reaches_frontiers_through_diagonal_gaps():
+    # Two free rooms joined only at a corner: 8-connected for the entry, apart for 4-connectivity.
+    free = np.zeros((12, 12), bool)
+    free[1:6, 1:6] = True
+    free[6:11, 6:11] = True
+    unknown = np.zeros_like(free)
+    unknown[6:11, 11] = True  # the only unknown edge: beside the far room
+    occupied = ~free & ~unknown
+    assert choose_frontier(free, unknown, (2, 2), "largest") is None
+    choice = choose_frontier(free, unknown, (2, 2), "largest", occupied=occupied)
+    assert choice is not None and choice.target == (8, 10)

@@ -168,3 +168,51 @@ def test_sight_lines_and_clear_runs_stop_at_occupied_cells():
     run = occupancy.clear_run(0.0, 0.0, 0.0, 2.0, 0.18)  # sampled every half cell: the wall's cell is 0.95..1.05 m
     assert 0.95 - 0.18 <= run <= 1.0 - 0.18 + 1e-9
     assert occupancy.clear_run(0.0, 0.0, math.pi / 2, 2.0, 0.18) == 2.0
+
+
+def _march_reference(depth: np.ndarray, config: MappingConfig) -> set[tuple[int, int]]:
+    """The entry's vacant points placed one by one (no binning): every pixel's points at 3 %,
+    6 %, ..., 99 % of its depth, kept where their height is within the obstacle band and their
+    ground distance within max_range; the agent at the start cell facing +x."""
+    z = depth[:, :, None] * (0.03 * np.arange(1, 34))  # (rows, columns, fractions)
+    height = CAMERA.camera_height + CAMERA.up_per_depth[:, None, None] * z
+    left = -CAMERA.right_per_depth[None, :, None] * z
+    keep = ((height >= config.obstacle_min_height) & (height <= config.obstacle_max_height) & (z > 0)
+            & (np.hypot(z, left) <= config.max_range))
+    rows = O - np.rint(left[keep] / config.cell_size).astype(int)
+    cols = O + np.rint(z[keep] / config.cell_size).astype(int)
+    return set(zip(rows.tolist(), cols.tolist()))
+
+
+def test_band_samples_mark_the_entrys_march_points_only():
+    # A wall 4 m ahead over a floor: the floor rays are free only while they are in the band
+    # (to 0.6 / 0.88 of their length), the wall rays all the way; floor points mark nothing.
+    config = MappingConfig(free_space="band_samples")
+    depth = view(wall=4.0)
+    occupancy = OccupancyMap(config, CAMERA)
+    occupancy.integrate(depth, Pose(0.0, 0.0, 0.0))
+    states = occupancy.states()
+    occupied = {tuple(cell) for cell in np.argwhere(states == OCCUPIED)}
+    free = {tuple(cell) for cell in np.argwhere(states == FREE)}
+    reference = _march_reference(depth, config) - occupied
+    assert len(free ^ reference) <= 0.01 * len(reference)  # binned every 2 mm: a few border cells move
+    # Straight on, the wall's rays leave a gap where their points are 12 cm apart: 3.84 m, 3.96 m.
+    assert states[O, O + 38] == FREE and states[O, O + 39] == UNKNOWN and states[O, O + 40] == OCCUPIED
+
+
+def test_band_samples_carry_free_space_over_low_furniture_where_the_fan_stops():
+    # A 0.5 m high box top 1.5 m ahead under the view's lower rows: rays over it (in the band)
+    # mark the floor behind it free for the entry; the fan stops at the nearest obstacle point.
+    depth = view(wall=4.0)
+    up = CAMERA.up_per_depth[:, None] * np.ones((1, CAMERA.width))
+    with np.errstate(divide="ignore"):
+        to_box_top = np.where(up < 0, (0.5 - CAMERA.camera_height) / up, np.inf)
+    box = (to_box_top >= 1.5) & (to_box_top <= 2.0)
+    depth = np.where(box, to_box_top, depth).astype(np.float32)
+    behind = (O, O + 25)  # 2.5 m ahead, straight on: past the box, before the wall
+    fan = OccupancyMap(MappingConfig(floor_max_height=0.0), CAMERA)  # the fan alone, no floor points
+    fan.integrate(depth, Pose(0.0, 0.0, 0.0))
+    entry = OccupancyMap(MappingConfig(free_space="band_samples"), CAMERA)
+    entry.integrate(depth, Pose(0.0, 0.0, 0.0))
+    assert fan.states()[behind] == UNKNOWN
+    assert entry.states()[behind] == FREE

@@ -23,10 +23,12 @@ into the goal map, and the planning grid is refreshed; then the first rule that 
   5. optionally, while the current goal is not localized, a full turn in place every
      sweep_interval metres travelled: turns cost no path length, and a look around often
      shows the goal before the agent walks to a frontier for it;
-  6. otherwise explore: plan to a frontier target chosen by frontier_rule; with no frontier
-     left, wander to a random reachable free cell and sweep there; with nowhere to plan to at
-     all (the agent stands in a pocket that the inflated map closes), escape along the
-     heading that the raw map leaves clear longest.
+  6. otherwise explore: plan to a frontier target chosen by frontier_rule (on the planning
+     cells, or as the entry on the occupancy map's own cells; kept until reached, or as the
+     entry chosen again at every step); with no frontier left, wander to a random reachable
+     free cell and sweep there; with nowhere to plan to at all (the agent stands in a pocket
+     that the inflated map closes), escape along the heading that the raw map leaves clear
+     longest.
 The agent sees observations only (agents/base.py) and imports nothing of the simulator.
 """
 
@@ -42,10 +44,10 @@ import numpy as np
 from sgolam_cli.agents.base import CATEGORY_RGB, FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT, TaskInfo, category_id
 from sgolam_cli.agents.sgolam.camera import PinholeCamera, Pose
 from sgolam_cli.agents.sgolam.config import SGoLAMConfig, load_config
-from sgolam_cli.agents.sgolam.costmap import CostMap
+from sgolam_cli.agents.sgolam.costmap import CostMap, block_any
 from sgolam_cli.agents.sgolam.frontier import FrontierChoice, choose_frontier, path_distances, reachable_from
 from sgolam_cli.agents.sgolam.goals import GoalLocalizer
-from sgolam_cli.agents.sgolam.mapping import OccupancyMap
+from sgolam_cli.agents.sgolam.mapping import FREE, OCCUPIED, UNKNOWN, OccupancyMap
 from sgolam_cli.agents.sgolam.navigator import Navigator
 from sgolam_cli.agents.sgolam.policy import (choose_waypoint, collided, found_distance, heading_number,
                                              recovery_actions, steer, steer_around, visible_prefix)
@@ -327,9 +329,12 @@ class SGoLAMAgent:
     # Exploration.
 
     def _explore(self, pose: Pose) -> int:
-        if not (self._mode in ("frontier", "wander") and self._target_still_useful(pose)):
-            self._drop_target()
+        useful = self._mode in ("frontier", "wander") and self._target_still_useful(pose)
+        if not useful or (self._mode == "frontier" and self.config.policy.frontier_every_step):
+            if not useful:
+                self._drop_target()
             if not self._choose_exploration_target(pose):
+                self._drop_target()
                 return self._escape(pose)  # nowhere to plan to: move where the raw map is open
         planned = self._waypoint(pose)
         if planned is None or planned[1]:
@@ -386,14 +391,18 @@ class SGoLAMAgent:
             return False
         local = (start[0] - r0, start[1] - c0)
         free[local] = True  # the agent stands there, whatever the map says
-        near_agent = costmap.disc(local, free.shape, policy.frontier_reached_distance)
-        through = policy.frontier_through_unknown
-        choice = choose_frontier(free, unknown, local, policy.frontier_rule, policy.frontier_min_cluster,
-                                 excluded=self._excluded[window] | near_agent, through_unknown=through)
+        if policy.frontier_grid == "map":
+            choose = self._map_frontier_chooser(pose, (r0, r1, c0, c1))
+        else:
+            near_agent = costmap.disc(local, free.shape, policy.frontier_reached_distance)
+
+            def choose(excluded: np.ndarray) -> FrontierChoice | None:
+                return choose_frontier(free, unknown, local, policy.frontier_rule, policy.frontier_min_cluster,
+                                       excluded=excluded | near_agent, through_unknown=policy.frontier_through_unknown)
+        choice = choose(self._excluded[window])
         if choice is None and self._excluded.any():
             self._excluded[:] = False  # every frontier failed once: give them another chance
-            choice = choose_frontier(free, unknown, local, policy.frontier_rule, policy.frontier_min_cluster,
-                                     excluded=near_agent, through_unknown=through)
+            choice = choose(self._excluded[window])
         if choice is not None:
             self._frontier, self._frontier_offset = choice, (r0, c0)
             self._mode = "frontier"
@@ -410,6 +419,39 @@ class SGoLAMAgent:
         self._mode = "wander"
         self.navigator.set_target((int(row) + r0, int(col) + c0))
         return True
+
+    def _map_frontier_chooser(self, pose: Pose, box: tuple[int, int, int, int]):
+        """Returns choose(excluded) for the entry's frontier on the occupancy map's own cells
+        (explore()): over the map cells of a window of planning cells, with the agent's 4 x 4
+        cells open (the entry's "make sure agent is on 'open'"), the medoid of the largest
+        cluster; the FrontierChoice it returns is in the window's planning cells."""
+        costmap, policy, factor = self.costmap, self.config.policy, self.costmap.factor
+        r0, r1, c0, c1 = box
+        window = (slice(r0 * factor, r1 * factor), slice(c0 * factor, c1 * factor))
+        states = self.occupancy.states(*window)
+        free, unknown, occupied = states == FREE, states == UNKNOWN, states == OCCUPIED
+        row, col = (int(v) for v in self.occupancy.frame.to_index(pose.x, pose.y))
+        local = (row - r0 * factor, col - c0 * factor)
+        agent = (slice(max(local[0] - 2, 0), local[0] + 2), slice(max(local[1] - 2, 0), local[1] + 2))
+        free[agent], unknown[agent], occupied[agent] = True, False, False
+        rows, cols = np.ogrid[:free.shape[0], :free.shape[1]]
+        reach = policy.frontier_reached_distance / self.occupancy.frame.cell_size
+        near_agent = np.hypot(rows - local[0], cols - local[1]) <= reach
+
+        def choose(excluded: np.ndarray) -> FrontierChoice | None:
+            on_map = np.repeat(np.repeat(excluded, factor, axis=0), factor, axis=1)
+            choice = choose_frontier(free, unknown, local, policy.frontier_rule, policy.frontier_min_cluster,
+                                     excluded=on_map | near_agent, occupied=occupied)
+            if choice is None:
+                return None
+            centre = (factor - 1) / 2
+            target = costmap.nearest_passable((choice.target[0] + r0 * factor - centre) / factor,
+                                              (choice.target[1] + c0 * factor - centre) / factor, 1)
+            if target is None:
+                return None
+            return FrontierChoice((target[0] - r0, target[1] - c0), choice.cluster // factor,
+                                  block_any(choice.frontier, factor))
+        return choose
 
     def _exclude_around(self, cell: tuple[int, int] | None) -> None:
         if cell is not None:

@@ -24,8 +24,10 @@ from sgolam_cli.user_files import MAX_CONFIG_BYTES, read_text_capped
 CONFIG_DIR = Path(__file__).parent / "configs"
 NAMED_CONFIGS = ("paper", "default")
 OCCUPANCY_UPDATES = ("sticky", "logodds")
+FREE_SPACE_RULES = ("fan", "band_samples")
 PLANNERS = ("dstar_lite", "astar", "dijkstra")
 FRONTIER_RULES = ("largest", "nearest", "utility")
+FRONTIER_GRIDS = ("planning", "map")
 GOAL_ESTIMATES = ("mean", "cluster")
 TURN_SIDES = ("left", "right")
 RECOVERY_SIDES = ("episode", "streak")
@@ -52,6 +54,12 @@ class MappingConfig:
         logodds_hit: log-odds added to a cell with an obstacle point.
         logodds_miss: log-odds subtracted from a cell a ray passed through.
         logodds_limit: log-odds are clipped to [-limit, +limit].
+        free_space: how a frame marks free cells. "fan": each image column's range from the
+            camera to its farthest return, stopped at its nearest obstacle point, and floor
+            points beyond it. "band_samples" (the entry's vacant map): the points at 3 %, 6 %,
+            ..., 99 % of each pixel's depth that lie within the obstacle height band, so free
+            space runs on over low furniture and the floor far below a ray is not marked;
+            floor points mark nothing.
     """
 
     cell_size: float = 0.1
@@ -67,6 +75,7 @@ class MappingConfig:
     logodds_hit: float = 0.85
     logodds_miss: float = 0.4
     logodds_limit: float = 4.0
+    free_space: str = "fan"
 
 
 @dataclass(frozen=True)
@@ -208,7 +217,14 @@ class PolicyConfig:
             steer along the nearest other one (not in the entry; as the oracle baseline does).
         frontier_rule: "largest" (medoid of the largest cluster, the entry), "nearest" (closest
             cluster by path, Yamauchi 1997) or "utility" (cluster size / path distance).
-        frontier_min_cluster: frontier clusters smaller than this are ignored [planning cells].
+        frontier_min_cluster: frontier clusters smaller than this are ignored [cells of the
+            frontier grid].
+        frontier_grid: "planning" (frontiers on the planning cells: open cells with an unknown
+            cell among their 8 neighbours, reachable over 4-connected open cells) or "map" (the
+            entry's explore(): on the occupancy map's own cells, free cells with an unknown and
+            no occupied cell among their 4 neighbours, reachable over 8-connected free cells).
+        frontier_every_step: choose the frontier target again at every step (the entry), not
+            only once the last one was reached or stopped being a frontier.
         frontier_through_unknown: a frontier is reachable over free and unknown cells (the
             planner's view), not over known free cells only (the entry's reachable component).
         frontier_reached_distance: a frontier target this close to the agent is done [m].
@@ -237,6 +253,8 @@ class PolicyConfig:
     frontier_rule: str = "largest"
     frontier_min_cluster: int = 2
     frontier_through_unknown: bool = False
+    frontier_grid: str = "planning"
+    frontier_every_step: bool = False
     frontier_reached_distance: float = 0.5
     wander_min_distance: float = 2.0
 
@@ -304,8 +322,10 @@ _RANGES: dict[str, tuple[float | None, float | None, bool]] = {
 }
 _CHOICES: dict[str, tuple[str, ...]] = {
     "mapping.occupancy_update": OCCUPANCY_UPDATES,
+    "mapping.free_space": FREE_SPACE_RULES,
     "planner.planner": PLANNERS,
     "policy.frontier_rule": FRONTIER_RULES,
+    "policy.frontier_grid": FRONTIER_GRIDS,
     "goals.estimate": GOAL_ESTIMATES,
     "policy.startup_side": TURN_SIDES,
     "policy.recovery_side": RECOVERY_SIDES,

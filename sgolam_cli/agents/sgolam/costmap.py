@@ -127,7 +127,7 @@ class CostMap:
         for ring in range(1, len(self._rings)):
             near.append(sampled_dilate(phases, self._shares(ring, start), near[-1].copy()))
         blocked = near[0].astype(bool)
-        known = _block_any(occupancy.seen[fr0:fr1, fc0:fc1], factor)
+        known = block_any(occupancy.seen[fr0:fr1, fc0:fc1], factor)
         cost = np.where(known, 1.0, self.config.unknown_cost)
         if len(near) > 1:
             extra = np.zeros(cost.shape)
@@ -229,7 +229,7 @@ def sampled_dilate(phases: dict[tuple[int, int], np.ndarray],
     return out
 
 
-def _block_any(cells: np.ndarray, factor: int) -> np.ndarray:
+def block_any(cells: np.ndarray, factor: int) -> np.ndarray:
     """Returns, per factor x factor block of a bool array (sides multiples of factor), whether any
     of its cells is set."""
     blocks = np.zeros((cells.shape[0] // factor, cells.shape[1] // factor), bool)

@@ -12,6 +12,8 @@ Path distances are 8-connected grid distances over the reachable free cells (sci
 for the utility rule the search first stops short of medoids too far away to win.
 Optionally reachability runs through unknown cells too (the planner's view, when it treats unknown
 as free): inflated obstacles often cut the known free space into pieces that unknown joins.
+The challenge entry's explore() defines them on its occupancy map instead: free cells with an
+unknown cell and no occupied cell among their 4 neighbours, reachable over 8-connected free cells.
 """
 
 from __future__ import annotations
@@ -26,6 +28,7 @@ from scipy.sparse.csgraph import dijkstra
 
 _MEDOID_CANDIDATES = 400  # exact medoid up to this many cells, an evenly spaced subset above
 _EIGHT = np.ones((3, 3), np.uint8)
+_CROSS = cv2.getStructuringElement(cv2.MORPH_CROSS, (3, 3))
 # The utility rule's first search reaches 1.5 times the octile distance to the most promising
 # medoid plus 5 cells: on train, it settles half the cells of a full search, and 4 % of the
 # choices need the full one after it.
@@ -52,11 +55,18 @@ def frontier_cells(free: np.ndarray, unknown: np.ndarray) -> np.ndarray:
     return free & cv2.dilate(unknown.astype(np.uint8), _EIGHT).astype(bool)
 
 
-def reachable_from(free: np.ndarray, start: tuple[int, int]) -> np.ndarray:
-    """Returns the 4-connected component of free cells holding start (empty if start is not free)."""
+def entry_frontier_cells(free: np.ndarray, unknown: np.ndarray, occupied: np.ndarray) -> np.ndarray:
+    """Returns the challenge entry's frontier (explore()): free cells with an unknown cell and no
+    occupied cell among their 4 neighbours (a disk of radius 1 around them)."""
+    return (free & cv2.dilate(unknown.astype(np.uint8), _CROSS).astype(bool)
+            & ~cv2.dilate(occupied.astype(np.uint8), _CROSS).astype(bool))
+
+
+def reachable_from(free: np.ndarray, start: tuple[int, int], connectivity: int = 4) -> np.ndarray:
+    """Returns the component of free cells holding start (empty if start is not free)."""
     if not free[start]:
         return np.zeros_like(free)
-    _, labels = cv2.connectedComponents(free.astype(np.uint8), connectivity=4)
+    _, labels = cv2.connectedComponents(free.astype(np.uint8), connectivity=connectivity)
     return labels == labels[start]
 
 
@@ -125,7 +135,7 @@ def medoid(cells: np.ndarray) -> tuple[int, int]:
 
 def choose_frontier(free: np.ndarray, unknown: np.ndarray, start: tuple[int, int], rule: str,
                     min_cluster: int = 1, excluded: np.ndarray | None = None,
-                    through_unknown: bool = False) -> FrontierChoice | None:
+                    through_unknown: bool = False, occupied: np.ndarray | None = None) -> FrontierChoice | None:
     """Returns the exploration target by a rule, or None when no frontier is reachable.
 
     Args:
@@ -137,9 +147,15 @@ def choose_frontier(free: np.ndarray, unknown: np.ndarray, start: tuple[int, int
         excluded: mask of cells never to choose (e.g. targets that failed).
         through_unknown: reach (and measure paths) over free and unknown cells, as a planner
             that treats unknown as traversable does, not over known free cells only.
+        occupied: the occupied cells, for the entry's rule: given, the frontier is
+            entry_frontier_cells and it is reached over 8-connected free cells.
     """
-    reachable = reachable_from(free | unknown if through_unknown else free, start)
-    frontier = frontier_cells(free, unknown) & reachable
+    if occupied is not None:
+        reachable = reachable_from(free, start, connectivity=8)
+        frontier = entry_frontier_cells(free, unknown, occupied) & reachable
+    else:
+        reachable = reachable_from(free | unknown if through_unknown else free, start)
+        frontier = frontier_cells(free, unknown) & reachable
     if excluded is not None:
         frontier &= ~excluded
     count, labels, stats, _ = cv2.connectedComponentsWithStats(frontier.astype(np.uint8), connectivity=8)

@@ -41,6 +41,10 @@ from sgolam_cli.agents.sgolam.config import MappingConfig
 
 UNKNOWN, FREE, OCCUPIED = 0, 1, 2
 _POLY_SHIFT = 4  # fillPoly fixed-point bits: vertices at 1/16 cell precision
+# The entry's ray march for its vacant map: depth_march_size 0.3 over depth normalised by 10 m,
+# so points at 3 %, 6 %, ..., 99 % of each pixel's depth (0 % is no point: depth 0 is invalid).
+_MARCH = np.arange(1, 34, dtype=np.float32) * np.float32(0.03)
+_MARCH_BIN = 0.002  # [m of depth] the march's points are placed to within a millimetre
 
 
 @dataclass(frozen=True)
@@ -196,14 +200,19 @@ class OccupancyMap:
 
         rows, cols = self.window_around(pose.x, pose.y, self._reach_cells)
         shape = (rows.stop - rows.start, cols.stop - cols.start)
+        if config.free_space == "band_samples":
+            floor_beyond = np.zeros_like(obstacle)  # the entry marks no floor points
         # Both kinds of points in one pass: a pixel's cell depends on its depth and column only,
         # so of a run of obstacle pixels at one depth down a column (a wall) the first will do.
         pixels = np.flatnonzero(_run_starts(obstacle, depth) | floor_beyond)
         pixels, cells = self._window_cells(depth, pixels, pose, rows, cols, shape)
         hit = np.zeros(shape, bool)
         hit.ravel()[cells[np.take(obstacle, pixels)]] = True
-        free = self._fan(z_free, pose, rows, cols, shape)
-        free.ravel()[cells[np.take(floor_beyond, pixels)]] = True
+        if config.free_space == "band_samples":
+            free = self._band_samples(depth, pose, rows, cols, shape)
+        else:
+            free = self._fan(z_free, pose, rows, cols, shape)
+            free.ravel()[cells[np.take(floor_beyond, pixels)]] = True
         free &= ~hit
         self._apply(rows, cols, hit, free)
 
@@ -242,12 +251,46 @@ class OccupancyMap:
         self.seen[row, col] = True
         self._grow_bbox(slice(row, row + 1), slice(col, col + 1), np.ones((1, 1), bool))
 
+    def _band_samples(self, depth: np.ndarray, pose: Pose, rows: slice, cols: slice,
+                      shape: tuple[int, int]) -> np.ndarray:
+        """Returns the window cells that the entry's vacant map marks for one frame: the points
+        at _MARCH fractions of each pixel's depth whose heights lie within the obstacle band and
+        whose ground distance is within max_range (update_map(): depth scaled by 0, 0.3, ...,
+        9.9 over its 10 m normalisation, projected with the obstacle band).
+
+        The points of one image column lie on one ground ray; they are binned along it every
+        _MARCH_BIN metres of depth, and each bin's centre is placed once (hundreds of thousands of
+        points a frame, a few ten thousand bins)."""
+        # Down a column, a wall's pixels repeat one depth and so one set of points: once will do.
+        depth = np.where(_run_starts(np.ones(depth.shape, bool), depth), depth, 0)
+        width, bins = depth.shape[1], int(self._z_limit.max() / _MARCH_BIN) + 2
+        column_keys = np.broadcast_to((np.arange(width, dtype=np.int32) * bins)[None, :], depth.shape)
+        marked = np.zeros(width * bins, bool)
+        # One fraction at a time: the arrays stay small (all fractions at once are a million
+        # points a frame, whose fresh memory costs more in page faults than the arithmetic).
+        for fraction in _MARCH:
+            samples = depth * fraction  # forward depths [m]
+            inside = (samples >= self._band_low) & (samples <= self._obstacle_high)
+            marked[(samples[inside] * np.float32(1 / _MARCH_BIN)).astype(np.int32) + column_keys[inside]] = True
+        column, bin_ = np.divmod(np.flatnonzero(marked), bins)
+        _, cells = self._ground_cells(((bin_ + 0.5) * _MARCH_BIN).astype(np.float32), column, pose, rows, cols, shape)
+        free = np.zeros(shape, bool)
+        free.ravel()[cells] = True
+        return free
+
     def _window_cells(self, depth: np.ndarray, pixels: np.ndarray, pose: Pose, rows: slice, cols: slice,
                       shape: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
         """Returns (pixels, cells): the flat pixels of a depth image (full rows) whose points fall
         in the window, and their window cells as flat indices into a shape array."""
-        columns = np.take(self._pixel_columns, pixels)
-        forward = np.take(depth, pixels)
+        keep, cells = self._ground_cells(np.take(depth, pixels), np.take(self._pixel_columns, pixels), pose, rows,
+                                         cols, shape)
+        return (pixels if keep is None else pixels[keep]), cells
+
+    def _ground_cells(self, forward: np.ndarray, columns: np.ndarray, pose: Pose, rows: slice, cols: slice,
+                      shape: tuple[int, int]) -> tuple[np.ndarray | None, np.ndarray]:
+        """Returns (keep, cells) for points at forward depths [m] along image columns: which
+        points fall in the window (None: all of them) and their window cells as flat indices
+        into a shape array."""
         # The agent-frame point (f, -right * f) lands on an affine function of f per image
         # column: x = x0 + f (cos + sin right), y = y0 + f (sin - cos right).
         cos, sin, per_cell = math.cos(pose.yaw), math.sin(pose.yaw), 1.0 / self.frame.cell_size
@@ -259,12 +302,13 @@ class OccupancyMap:
         r = forward * np.take(row_per_depth, columns)
         r += np.float32(origin - pose.y * per_cell - rows.start)
         c, r = np.rint(c, out=c).astype(np.intp), np.rint(r, out=r).astype(np.intp)
+        keep = None
         if shape != (2 * self._reach_cells + 1,) * 2:  # the window was clipped at the map's edge
             keep = (r >= 0) & (r < shape[0]) & (c >= 0) & (c < shape[1])
-            pixels, r, c = pixels[keep], r[keep], c[keep]
+            r, c = r[keep], c[keep]
         r *= shape[1]
         r += c
-        return pixels, r
+        return keep, r
 
     def _fan(self, z_free: np.ndarray, pose: Pose, rows: slice, cols: slice,
              shape: tuple[int, int]) -> np.ndarray:
