@@ -100,7 +100,7 @@ def test_the_sampled_dilation_is_cv2s_dilation_at_the_sampled_cells(step):
         assert np.array_equal(got, expected)
 
 
-def testblock_any_is_the_max_over_each_block():
+def test_block_any_is_the_max_over_each_block():
     cells = np.random.default_rng(0).random((12, 18)) < 0.05
     assert np.array_equal(block_any(cells, 3), cells.reshape(4, 3, 6, 3).max(axis=(1, 3)))
 

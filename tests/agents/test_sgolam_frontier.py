@@ -196,21 +196,22 @@ def test_the_utility_rule_chooses_as_a_full_search_would(seed):
 
 
 def test_the_entrys_frontier_needs_an_unknown_side_neighbour_and_no_occupied_one():
-    free = np.zeros((7, 7), bool)
-    free[1:6, 1:6] = True
-    unknown = ~free
+    # A free row between unknown rows, with one wall cell in the lower one.
+    free = np.zeros((3, 5), bool)
+    free[1] = True
     occupied = np.zeros_like(free)
-    occupied[0, 3] = True  # a wall cell above the middle of the top row
-    unknown[0, 3] = False
+    occupied[2, 3] = True
+    unknown = ~free & ~occupied
     frontier = entry_frontier_cells(free, unknown, occupied)
-    assert frontier[1, 1] and frontier[3, 1]  # unknown beside them
-    assert not frontier[1, 3]  # beside the wall cell
-    assert not frontier[2, 2]  # no unknown among its 4 neighbours
-    inner = free.copy()
-    inner[2:5, 2:5] = False
-    corner_only = np.zeros_like(free)
-    corner_only[2, 2] = True  # unknown only diagonally next to (1, 1)
-    assert not entry_frontier_cells(free & ~corner_only, corner_only, np.zeros_like(free))[1, 1]
+    assert frontier[1].tolist() == [True, True, True, False, True]  # (1, 3) stands on the wall cell
+    assert not frontier[[0, 2]].any()
+    # Unknown only diagonally next to a cell does not make it a frontier.
+    free = np.ones((3, 3), bool)
+    free[1, 1] = False
+    corner = np.zeros_like(free)
+    corner[1, 1] = True
+    assert not entry_frontier_cells(free, corner, np.zeros_like(free))[0, 0]
+    assert entry_frontier_cells(free, corner, np.zeros_like(free))[0, 1]
 
 
 def test_the_entrys_rule_reaches_frontiers_through_diagonal_gaps():

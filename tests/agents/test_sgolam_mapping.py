@@ -184,10 +184,12 @@ def _march_reference(depth: np.ndarray, config: MappingConfig) -> set[tuple[int,
     return set(zip(rows.tolist(), cols.tolist()))
 
 
-def test_band_samples_mark_the_entrys_march_points_only():
+@pytest.mark.parametrize("band_top", [0.88, 0.6, 1.2])  # at, below and above the camera
+def test_band_samples_mark_the_entrys_march_points_only(band_top):
     # A wall 4 m ahead over a floor: the floor rays are free only while they are in the band
-    # (to 0.6 / 0.88 of their length), the wall rays all the way; floor points mark nothing.
-    config = MappingConfig(free_space="band_samples")
+    # (to 0.6 / 0.88 of their length at the entry's band), the wall rays all the way; floor
+    # points mark nothing.
+    config = MappingConfig(free_space="band_samples", obstacle_max_height=band_top)
     depth = view(wall=4.0)
     occupancy = OccupancyMap(config, CAMERA)
     occupancy.integrate(depth, Pose(0.0, 0.0, 0.0))
@@ -196,8 +198,9 @@ def test_band_samples_mark_the_entrys_march_points_only():
     free = {tuple(cell) for cell in np.argwhere(states == FREE)}
     reference = _march_reference(depth, config) - occupied
     assert len(free ^ reference) <= 0.01 * len(reference)  # binned every 2 mm: a few border cells move
-    # Straight on, the wall's rays leave a gap where their points are 12 cm apart: 3.84 m, 3.96 m.
-    assert states[O, O + 38] == FREE and states[O, O + 39] == UNKNOWN and states[O, O + 40] == OCCUPIED
+    if band_top == 0.88:
+        # Straight on, the wall's rays leave a gap where their points are 12 cm apart: 3.84, 3.96 m.
+        assert states[O, O + 38] == FREE and states[O, O + 39] == UNKNOWN and states[O, O + 40] == OCCUPIED
 
 
 def test_band_samples_carry_free_space_over_low_furniture_where_the_fan_stops():

@@ -138,7 +138,7 @@ def test_start_up_sweep_turns_left_twelve_times():
     assert actions[:12] == [TURN_LEFT] * 12
     # Then it explores. (Which way is a tie: with no wall in view, the seen disc's rim is one
     # frontier cluster all round.)
-    assert agent.debug_state()["target"].size == 2
+    assert agent.debug_state()["frontier"].any()
 
 
 def test_the_papers_start_up_is_the_entrys_a_halt_then_twelve_right_turns():
@@ -147,7 +147,7 @@ def test_the_papers_start_up_is_the_entrys_a_halt_then_twelve_right_turns():
     yaws = [0, 30, 0] + [-30 * k for k in range(1, 13)]
     actions = [agent.act(observation(yaw=math.radians(yaw))) for yaw in yaws]
     assert actions[:14] == [TURN_LEFT, TURN_RIGHT] + [TURN_RIGHT] * 12
-    assert agent.debug_state()["target"].size == 2  # then it explores
+    assert agent.debug_state()["frontier"].any()  # then it explores
 
 
 @pytest.mark.parametrize("hover_steps, founds", [(3, [False] * 3 + [True] * 3), (0, [False] * 6)])

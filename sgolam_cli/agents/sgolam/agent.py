@@ -36,6 +36,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -420,11 +421,14 @@ class SGoLAMAgent:
         self.navigator.set_target((int(row) + r0, int(col) + c0))
         return True
 
-    def _map_frontier_chooser(self, pose: Pose, box: tuple[int, int, int, int]):
+    def _map_frontier_chooser(self, pose: Pose,
+                              box: tuple[int, int, int, int]) -> Callable[[np.ndarray], FrontierChoice | None]:
         """Returns choose(excluded) for the entry's frontier on the occupancy map's own cells
-        (explore()): over the map cells of a window of planning cells, with the agent's 4 x 4
-        cells open (the entry's "make sure agent is on 'open'"), the medoid of the largest
-        cluster; the FrontierChoice it returns is in the window's planning cells."""
+        (explore()): over the map cells of a window of planning cells, with the 4 x 4 cells
+        round the agent open (the entry's "make sure agent is on 'open'", 2 cells either way at
+        its 10 cm), the medoid of the largest cluster; the FrontierChoice it returns is in the
+        window's planning cells. A medoid with no open planning cell next to it (inflation
+        closes it) gives its cluster up for the next one: the entry planned to it regardless."""
         costmap, policy, factor = self.costmap, self.config.policy, self.costmap.factor
         r0, r1, c0, c1 = box
         window = (slice(r0 * factor, r1 * factor), slice(c0 * factor, c1 * factor))
@@ -439,18 +443,18 @@ class SGoLAMAgent:
         near_agent = np.hypot(rows - local[0], cols - local[1]) <= reach
 
         def choose(excluded: np.ndarray) -> FrontierChoice | None:
-            on_map = np.repeat(np.repeat(excluded, factor, axis=0), factor, axis=1)
-            choice = choose_frontier(free, unknown, local, policy.frontier_rule, policy.frontier_min_cluster,
-                                     excluded=on_map | near_agent, occupied=occupied)
-            if choice is None:
-                return None
-            centre = (factor - 1) / 2
-            target = costmap.nearest_passable((choice.target[0] + r0 * factor - centre) / factor,
-                                              (choice.target[1] + c0 * factor - centre) / factor, 1)
-            if target is None:
-                return None
-            return FrontierChoice((target[0] - r0, target[1] - c0), choice.cluster // factor,
-                                  block_any(choice.frontier, factor))
+            given_up = np.repeat(np.repeat(excluded, factor, axis=0), factor, axis=1) | near_agent
+            while True:
+                choice = choose_frontier(free, unknown, local, policy.frontier_rule, policy.frontier_min_cluster,
+                                         excluded=given_up, occupied=occupied)
+                if choice is None:
+                    return None
+                x, y = self.occupancy.frame.to_world(choice.target[0] + r0 * factor, choice.target[1] + c0 * factor)
+                target = costmap.nearest_passable(*costmap.to_cell(x, y), 1)
+                if target is not None:
+                    cluster = np.unique(choice.cluster // factor, axis=0)
+                    return FrontierChoice((target[0] - r0, target[1] - c0), cluster, block_any(choice.frontier, factor))
+                given_up[tuple(choice.cluster.T)] = True
         return choose
 
     def _exclude_around(self, cell: tuple[int, int] | None) -> None:

@@ -59,7 +59,9 @@ class MappingConfig:
             points beyond it. "band_samples" (the entry's vacant map): the points at 3 %, 6 %,
             ..., 99 % of each pixel's depth that lie within the obstacle height band, so free
             space runs on over low furniture and the floor far below a ray is not marked;
-            floor points mark nothing.
+            floor points mark nothing. Rays with no return march too, as in the entry, and
+            max_range bounds the points by ground distance (the entry's window: a square of
+            4.95 m either way).
     """
 
     cell_size: float = 0.1

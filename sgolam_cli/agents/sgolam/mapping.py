@@ -122,6 +122,11 @@ class OccupancyMap:
         self._marking_rows = slice(marking[0], marking[-1] + 1) if marking.size else slice(0, 0)
         for name in ("_band_low", "_band_high", "_obstacle_high", "_floor_low", "_floor_high"):
             setattr(self, name, getattr(self, name)[self._marking_rows])
+        # Rows whose rays start inside the band and descend: of pixels at one depth down such rows,
+        # the highest keeps in the band longest, so its march points hold the others' (see
+        # _band_samples).
+        self._nested_rows = ((up[self._marking_rows] < 0)[:, None]
+                             & (self._band_low <= np.finfo(np.float32).tiny))
         self._reach_cells = int(math.ceil(config.max_range / config.cell_size)) + 2
 
     def states(self, rows: slice = slice(None), cols: slice = slice(None)) -> np.ndarray:
@@ -183,38 +188,53 @@ class OccupancyMap:
             depth: (H, W) z-depth [m], 0 = invalid, max_depth = no return.
             pose: the agent's pose in the start frame.
         """
-        config, camera = self.config, self.camera
+        config = self.config
         depth = np.asarray(depth, np.float32)[::config.row_stride, ::config.column_stride]
-        if config.carve_no_return:
-            reach = depth.max(axis=0)  # depth is clipped to max_depth: a no-return ray reaches it
-        else:
-            reach = np.where(depth < camera.max_depth, depth, 0).max(axis=0)
-        depth = depth[self._marking_rows]
-        past_band_start = depth >= self._band_low
-        in_band = past_band_start & (depth <= self._band_high)
-        obstacle = past_band_start & (depth <= self._obstacle_high)
-        nearest_obstacle = np.min(depth, axis=0, where=in_band, initial=np.inf)
-        z_free = np.minimum(np.minimum(reach, nearest_obstacle), self._z_limit) - self._z_margin
-        np.maximum(z_free, 0, out=z_free)
-        floor_beyond = (depth > self._floor_low) & (depth > z_free) & (depth <= self._floor_high)
-
+        marking = depth[self._marking_rows]
         rows, cols = self.window_around(pose.x, pose.y, self._reach_cells)
         shape = (rows.stop - rows.start, cols.stop - cols.start)
+        obstacle = (marking >= self._band_low) & (marking <= self._obstacle_high)
         if config.free_space == "band_samples":
-            floor_beyond = np.zeros_like(obstacle)  # the entry marks no floor points
-        # Both kinds of points in one pass: a pixel's cell depends on its depth and column only,
-        # so of a run of obstacle pixels at one depth down a column (a wall) the first will do.
-        pixels = np.flatnonzero(_run_starts(obstacle, depth) | floor_beyond)
-        pixels, cells = self._window_cells(depth, pixels, pose, rows, cols, shape)
-        hit = np.zeros(shape, bool)
-        hit.ravel()[cells[np.take(obstacle, pixels)]] = True
-        if config.free_space == "band_samples":
-            free = self._band_samples(depth, pose, rows, cols, shape)
+            hit, _ = self._point_cells(marking, obstacle, None, pose, rows, cols, shape)
+            free = self._band_samples(marking, pose, rows, cols, shape)
         else:
-            free = self._fan(z_free, pose, rows, cols, shape)
-            free.ravel()[cells[np.take(floor_beyond, pixels)]] = True
+            hit, free = self._fan_free(depth, marking, obstacle, pose, rows, cols, shape)
         free &= ~hit
         self._apply(rows, cols, hit, free)
+
+    def _fan_free(self, depth: np.ndarray, marking: np.ndarray, obstacle: np.ndarray, pose: Pose, rows: slice,
+                  cols: slice, shape: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+        """Returns (hit, free) window cells of one frame for free_space "fan": each column's free
+        range as a fan, and the floor points beyond it."""
+        if self.config.carve_no_return:
+            reach = depth.max(axis=0)  # depth is clipped to max_depth: a no-return ray reaches it
+        else:
+            reach = np.where(depth < self.camera.max_depth, depth, 0).max(axis=0)
+        in_band = (marking >= self._band_low) & (marking <= self._band_high)
+        nearest_obstacle = np.min(marking, axis=0, where=in_band, initial=np.inf)
+        z_free = np.minimum(np.minimum(reach, nearest_obstacle), self._z_limit) - self._z_margin
+        np.maximum(z_free, 0, out=z_free)
+        floor_beyond = (marking > self._floor_low) & (marking > z_free) & (marking <= self._floor_high)
+        hit, floor = self._point_cells(marking, obstacle, floor_beyond, pose, rows, cols, shape)
+        free = self._fan(z_free, pose, rows, cols, shape)
+        free |= floor
+        return hit, free
+
+    def _point_cells(self, marking: np.ndarray, obstacle: np.ndarray, floor: np.ndarray | None, pose: Pose,
+                     rows: slice, cols: slice, shape: tuple[int, int]) -> tuple[np.ndarray, np.ndarray | None]:
+        """Returns the window cells of a frame's obstacle points and of its floor points (None
+        when floor is None)."""
+        # Both kinds of points in one pass: a pixel's cell depends on its depth and column only,
+        # so of a run of obstacle pixels at one depth down a column (a wall) the first will do.
+        points = _run_starts(obstacle, marking) if floor is None else _run_starts(obstacle, marking) | floor
+        pixels, cells = self._window_cells(marking, np.flatnonzero(points), pose, rows, cols, shape)
+        hit = np.zeros(shape, bool)
+        hit.ravel()[cells[np.take(obstacle, pixels)]] = True
+        if floor is None:
+            return hit, None
+        floor_cells = np.zeros(shape, bool)
+        floor_cells.ravel()[cells[np.take(floor, pixels)]] = True
+        return hit, floor_cells
 
     def take_dirty(self) -> tuple[slice, slice]:
         """Returns the map window changed since the last call (empty slices if none), and resets it."""
@@ -261,8 +281,10 @@ class OccupancyMap:
         The points of one image column lie on one ground ray; they are binned along it every
         _MARCH_BIN metres of depth, and each bin's centre is placed once (hundreds of thousands of
         points a frame, a few ten thousand bins)."""
-        # Down a column, a wall's pixels repeat one depth and so one set of points: once will do.
-        depth = np.where(_run_starts(np.ones(depth.shape, bool), depth), depth, 0)
+        # Down a column, a wall's pixels repeat one depth; where their rays start in the band and
+        # descend, the first pixel's points hold the others': it alone will do.
+        nested = np.broadcast_to(self._nested_rows, depth.shape)
+        depth = np.where(nested & ~_run_starts(nested, depth), 0, depth)
         width, bins = depth.shape[1], int(self._z_limit.max() / _MARCH_BIN) + 2
         column_keys = np.broadcast_to((np.arange(width, dtype=np.int32) * bins)[None, :], depth.shape)
         marked = np.zeros(width * bins, bool)
