@@ -45,7 +45,7 @@ import numpy as np
 from sgolam_cli.agents.base import CATEGORY_RGB, FOUND, MOVE_FORWARD, TURN_LEFT, TURN_RIGHT, TaskInfo, category_id
 from sgolam_cli.agents.sgolam.camera import PinholeCamera, Pose
 from sgolam_cli.agents.sgolam.config import SGoLAMConfig, load_config
-from sgolam_cli.agents.sgolam.costmap import CostMap, block_any
+from sgolam_cli.agents.sgolam.costmap import CostMap, block_any, disc_mask
 from sgolam_cli.agents.sgolam.frontier import FrontierChoice, choose_frontier, path_distances, reachable_from
 from sgolam_cli.agents.sgolam.goals import GoalLocalizer
 from sgolam_cli.agents.sgolam.mapping import FREE, OCCUPIED, UNKNOWN, OccupancyMap
@@ -438,9 +438,7 @@ class SGoLAMAgent:
         local = (row - r0 * factor, col - c0 * factor)
         agent = (slice(max(local[0] - 2, 0), local[0] + 2), slice(max(local[1] - 2, 0), local[1] + 2))
         free[agent], unknown[agent], occupied[agent] = True, False, False
-        rows, cols = np.ogrid[:free.shape[0], :free.shape[1]]
-        reach = policy.frontier_reached_distance / self.occupancy.frame.cell_size
-        near_agent = np.hypot(rows - local[0], cols - local[1]) <= reach
+        near_agent = disc_mask(local, free.shape, policy.frontier_reached_distance / self.occupancy.frame.cell_size)
 
         def choose(excluded: np.ndarray) -> FrontierChoice | None:
             given_up = np.repeat(np.repeat(excluded, factor, axis=0), factor, axis=1) | near_agent

@@ -98,9 +98,7 @@ class CostMap:
 
     def disc(self, cell: tuple[int, int], shape: tuple[int, int], radius: float) -> np.ndarray:
         """Returns a mask of shape (planning cells) that is True within radius [m] of cell."""
-        rows, cols = np.ogrid[:shape[0], :shape[1]]
-        reach = radius / self.cell_size
-        return (rows - cell[0]) ** 2 + (cols - cell[1]) ** 2 <= reach ** 2
+        return disc_mask(cell, shape, radius / self.cell_size)
 
     def refresh(self, occupancy: OccupancyMap, rows: slice, cols: slice) -> tuple[np.ndarray, np.ndarray]:
         """Recomputes the planning cells over a map window; returns (rows, cols) whose cost changed.
@@ -227,6 +225,12 @@ def sampled_dilate(phases: dict[tuple[int, int], np.ndarray],
         if part.size:
             np.maximum(out, cv2.dilate(part, share, anchor=anchor)[:shape[0], :shape[1]], out=out)
     return out
+
+
+def disc_mask(cell: tuple[int, int], shape: tuple[int, int], reach: float) -> np.ndarray:
+    """Returns a mask of shape that is True within reach [cells] of cell."""
+    rows, cols = np.ogrid[:shape[0], :shape[1]]
+    return (rows - cell[0]) ** 2 + (cols - cell[1]) ** 2 <= reach ** 2
 
 
 def block_any(cells: np.ndarray, factor: int) -> np.ndarray:

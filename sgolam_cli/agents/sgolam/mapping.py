@@ -226,7 +226,9 @@ class OccupancyMap:
         when floor is None)."""
         # Both kinds of points in one pass: a pixel's cell depends on its depth and column only,
         # so of a run of obstacle pixels at one depth down a column (a wall) the first will do.
-        points = _run_starts(obstacle, marking) if floor is None else _run_starts(obstacle, marking) | floor
+        points = _run_starts(obstacle, marking)
+        if floor is not None:
+            points |= floor
         pixels, cells = self._window_cells(marking, np.flatnonzero(points), pose, rows, cols, shape)
         hit = np.zeros(shape, bool)
         hit.ravel()[cells[np.take(obstacle, pixels)]] = True
