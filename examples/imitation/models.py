@@ -45,6 +45,10 @@ class RecurrentCore(nn.Module):
         out, _ = self.gru(x)
         return self.head(out)
 
+    def forward(self, batch: dict[str, torch.Tensor]) -> torch.Tensor:
+        """Logits (B, T, 4) of a batch of images (B, T, 4, S, S), goals and previous actions (B, T)."""
+        return self.core(self.features(batch), batch["goals"], batch["previous"])
+
 
 class NoMap(RecurrentCore):
     def __init__(self, config: dict):
@@ -54,12 +58,11 @@ class NoMap(RecurrentCore):
         self.cnn = conv_stack([4] + c["cnn_channels"], c["cnn_kernels"], c["cnn_strides"], last_relu=False)
         self.visual_fc = nn.Linear(c["cnn_channels"][-1] * grid * grid, c["visual"])
 
-    def forward(self, batch: dict[str, torch.Tensor]) -> torch.Tensor:
-        """Logits (B, T, 4) of a batch of images (B, T, 4, S, S), goals and previous actions (B, T)."""
+    def features(self, batch: dict[str, torch.Tensor]) -> torch.Tensor:
+        """The step's features (B, T, F), which do not depend on the goal."""
         b, t = batch["goals"].shape
         grid = self.cnn(batch["images"].flatten(0, 1))
-        visual = torch.relu(self.visual_fc(grid.flatten(1))).view(b, t, -1)
-        return self.core(visual, batch["goals"], batch["previous"])
+        return torch.relu(self.visual_fc(grid.flatten(1))).view(b, t, -1)
 
 
 class ProjNeural(RecurrentCore):
@@ -104,14 +107,14 @@ class ProjNeural(RecurrentCore):
         r = int(reads.shape[1] ** 0.5)
         return crop.transpose(1, 2).reshape(t_len, channels, r, r)
 
-    def forward(self, batch: dict[str, torch.Tensor]) -> torch.Tensor:
+    def features(self, batch: dict[str, torch.Tensor]) -> torch.Tensor:
         b, t = batch["goals"].shape
         grid = self.cnn(batch["images"].flatten(0, 1))
         visual = self.visual_fc(grid.flatten(1)).view(b, t, -1)
         grids = grid.view(b, t, *grid.shape[1:])
         crops = torch.cat([self.crops(grids[i], batch["writes"][i], batch["reads"][i]) for i in range(b)])
         map_features = torch.relu(self.map_fc(self.map_cnn(crops).flatten(1))).view(b, t, -1)
-        return self.core(torch.cat([visual, map_features], dim=2), batch["goals"], batch["previous"])
+        return torch.cat([visual, map_features], dim=2)
 
 
 MODELS = {"nomap": NoMap, "projneural": ProjNeural}

@@ -15,6 +15,7 @@ from sgolam_cli.agents.learned.agent import LearnedAgent
 from sgolam_cli.agents.learned.inputs import MapGeometry, goal_input, image_input
 from sgolam_cli.agents.learned.networks import START_ACTION
 from sgolam_cli.agents.sgolam.agent import SGoLAMAgent
+from sgolam_cli.categories import CATEGORIES
 from sgolam_cli.task.multion import MultiONTask
 from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.task.spec import FOUND, MOVE_FORWARD, MULTION_RULES, TURN_RIGHT
@@ -31,6 +32,7 @@ class Trajectory:
     labels: np.ndarray  # (T,) int64, the teacher's action there
     writes: np.ndarray  # (T, n*n) int64, ProjNeuralMap's write cells
     poses: np.ndarray  # (T, 3) float64: gps forward, gps left, compass
+    absent: tuple[int, ...] = ()  # the colour ids of no cylinder of the episode (from its file, not saved)
 
     def arrays(self) -> dict[str, np.ndarray]:
         return {k: getattr(self, k) for k in ("images", "goals", "taken", "labels", "writes", "poses")}
@@ -146,7 +148,13 @@ class Roller:
             obs, done = task.step(action)
         m = task.record.metrics
         arrays = {k: np.asarray(v) for k, v in rows.items()}
-        return Trajectory(**arrays), {"success": m.success, "progress": m.progress, "steps": task.record.steps}
+        return Trajectory(**arrays, absent=absent_colours(episode)), {"success": m.success, "progress": m.progress, "steps": task.record.steps}
+
+
+def absent_colours(episode: Episode) -> tuple[int, ...]:
+    """Our ids of the colours that no cylinder of the episode has: a goal that is not in the house."""
+    present = {c.category_id for c in episode.cylinders}
+    return tuple(c for c in range(len(CATEGORIES)) if c not in present)
 
 
 def previous_actions(taken: np.ndarray) -> np.ndarray:

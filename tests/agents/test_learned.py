@@ -82,6 +82,36 @@ def test_training_a_few_hundred_steps_learns_the_labels():
     assert last < 0.2 * first, lines
 
 
+@pytest.mark.parametrize("absent_weight", [0.0, 1.0])
+def test_the_absent_goal_loss_teaches_that_found_depends_on_the_goal(absent_weight):
+    """Every label FOUND, the goals of colours 0-3, colours 4-7 in no house: cross-entropy alone
+    learns FOUND for any goal; with the absent-goal term, FOUND only for the goals in the house."""
+    torch = pytest.importorskip("torch")
+    from examples.imitation.models import MODELS
+    from examples.imitation.networks_config import CONFIGS
+    from examples.imitation.train import batch_of, train_epochs
+
+    config = CONFIGS["nomap"]
+    torch.manual_seed(0)
+    model = MODELS["nomap"](config)
+    data = []
+    for s in range(6):
+        t = synthetic_trajectory(config, 40, seed=s)
+        own = s % 4
+        data.append(replace(t, goals=np.full(40, own), labels=np.zeros(40, np.int64),
+                            absent=(4, 5, 6, 7)))
+    optimiser = torch.optim.Adam(model.parameters(), lr=3e-3)
+    train_epochs(model, optimiser, data, 15, 2, None, np.random.default_rng(0), lambda line: None,
+                 absent_weight=absent_weight)
+    batch = batch_of(data, None)
+    with torch.no_grad():
+        own_found = torch.softmax(model(batch), 2)[..., 0].mean().item()
+        batch["goals"] = (batch["goals"] + 4) % 8  # a colour no cylinder of these episodes has
+        absent_found = torch.softmax(model(batch), 2)[..., 0].mean().item()
+    assert own_found > 0.9
+    assert (absent_found < 0.1) if absent_weight else (absent_found > 0.5), (own_found, absent_found)
+
+
 @pytest.mark.parametrize("network", NETWORKS)
 def test_the_shipped_weights_run_a_minival_episode(network, realistic_scene):
     from sgolam_cli.eval.runner import run_episode
