@@ -13,7 +13,7 @@ import pytest
 
 from sgolam_cli.agents.learned.agent import WEIGHTS_DIR, LearnedAgent, WeightsError, resolve_weights
 from sgolam_cli.agents.learned.inputs import MapGeometry, goal_input
-from sgolam_cli.agents.base import TaskInfo
+from sgolam_cli.agents.base import FOUND, TaskInfo
 from sgolam_cli.agents.registry import config_text, load_agent
 from sgolam_cli.errors import InputError
 
@@ -98,7 +98,7 @@ def test_the_absent_goal_loss_teaches_that_found_depends_on_the_goal(absent_weig
     for s in range(6):
         t = synthetic_trajectory(config, 40, seed=s)
         own = s % 4
-        data.append(replace(t, goals=np.full(40, own), labels=np.zeros(40, np.int64),
+        data.append(replace(t, goals=np.full(40, own), labels=np.full(40, FOUND),
                             absent=(4, 5, 6, 7)))
     optimiser = torch.optim.Adam(model.parameters(), lr=3e-3)
     train_epochs(model, optimiser, data, 15, 2, None, np.random.default_rng(0), lambda line: None,
@@ -110,6 +110,44 @@ def test_the_absent_goal_loss_teaches_that_found_depends_on_the_goal(absent_weig
         absent_found = torch.softmax(model(batch), 2)[..., 0].mean().item()
     assert own_found > 0.9
     assert (absent_found < 0.1) if absent_weight else (absent_found > 0.5), (own_found, absent_found)
+
+
+def test_the_absent_colours_are_those_of_no_cylinder_of_the_episode():
+    from examples.imitation.rollouts import absent_colours
+    from sgolam_cli.world.dataset.episodes import load_episodes
+
+    episode = load_episodes(REPO / "episodes" / "minival.json", REPO / "scenes").episodes[0]
+    present = {c.category_id for c in episode.cylinders}
+    absent = absent_colours(episode)
+    assert len(present) == episode.num_goals and len(absent) == 8 - len(present)
+    assert set(absent) | present == set(range(8)) and not set(absent) & present
+
+
+def test_a_wrong_found_at_another_goal_is_told_from_one_at_none():
+    """The oracle walks to the second goal as if it were the first: replayed on the episode as
+    it is, its FOUND there is a wrong FOUND at goal 2; a FOUND at the start is at no goal."""
+    from examples.imitation.wrong_found_sites import ANOTHER_GOAL, NO_GOAL, site_of_wrong_found
+    from sgolam_cli.agents.baselines import OracleAgent
+    from sgolam_cli.eval.runner import run_episode
+    from sgolam_cli.task.multion import MultiONTask
+    from sgolam_cli.task.scene import LoadedScene
+    from sgolam_cli.world.dataset.episodes import load_episodes
+
+    episode = load_episodes(REPO / "episodes" / "minival.json", REPO / "scenes").episodes[0]
+    swapped = replace(episode, goals=(episode.goals[1], episode.goals[0], *episode.goals[2:]))
+    scene = LoadedScene.from_disk(REPO / "scenes", episode.scene_id, render=False)
+    try:
+        task, actions = MultiONTask(scene), []
+        run_episode(task, OracleAgent(), swapped, actions)
+        to_second = actions[: actions.index(FOUND) + 1]
+        assert site_of_wrong_found(task, episode, to_second) == (ANOTHER_GOAL, 1)
+        task.reset(episode)
+        start_far = all(task.goal_distance(i) > task.config.success_distance for i in range(episode.num_goals))
+        assert start_far and site_of_wrong_found(task, episode, [FOUND]) == (NO_GOAL, None)
+        with pytest.raises(ValueError, match="not a wrong FOUND"):
+            site_of_wrong_found(task, episode, [1, 2])
+    finally:
+        scene.close()
 
 
 @pytest.mark.parametrize("network", NETWORKS)
