@@ -40,12 +40,13 @@ configure()  # the eval's GL choice, before anything imports mujoco: the frames 
 
 from examples.imitation.models import MODELS  # noqa: E402
 from examples.imitation.networks_config import CONFIGS  # noqa: E402
-from examples.imitation.rollouts import (TEACHERS, Roller, Trajectory, absent_colours, episodes_round_robin,  # noqa: E402
+from examples.imitation.rollouts import (TEACHERS, Roller, Trajectory, cylinder_sites, episodes_round_robin,  # noqa: E402
                                         previous_actions)
 from sgolam_cli.agents.learned.agent import LearnedAgent, load_weights, weights_sha256  # noqa: E402
 from sgolam_cli.agents.learned.inputs import MapGeometry  # noqa: E402
 from sgolam_cli.eval.runner import run_episode  # noqa: E402
-from sgolam_cli.task.spec import FOUND  # noqa: E402
+from sgolam_cli.categories import CATEGORIES  # noqa: E402
+from sgolam_cli.task.spec import FOUND, MULTION_RULES  # noqa: E402
 from sgolam_cli.world.dataset.episodes import load_episodes  # noqa: E402
 
 
@@ -79,31 +80,45 @@ def batch_of(trajectories: list[Trajectory], geometry: MapGeometry | None) -> di
     return batch
 
 
-def absent_goal_loss(model: torch.nn.Module, features: torch.Tensor, batch: dict[str, torch.Tensor],
-                     trajectories: list[Trajectory], rng: np.random.Generator) -> torch.Tensor:
-    """-log(1 - P(FOUND)) summed over the steps of each episode seen again with a goal that no
-    cylinder of its house has (one drawn per episode): wherever the network would call FOUND at
-    the cylinders it passes, this teaches it that a cylinder of another colour is not its goal.
-    The features do not depend on the goal, so only the recurrent core runs again. (The learner's
-    wrong FOUNDs were mostly at another goal's cylinder: it had learnt "a cylinder is near", not
-    which colour.)"""
-    goals = torch.stack([torch.full_like(batch["goals"][0], int(rng.choice(t.absent))) for t in trajectories])
+def other_goal_steps(trajectory: Trajectory, colour: int, reach: float) -> np.ndarray:
+    """(T,) the steps at which the teacher called FOUND for a goal of another colour than colour,
+    with no cylinder of colour within reach [m] (straight-line: FOUND's geodesic is no shorter):
+    there, a FOUND for colour would be wrong."""
+    others = trajectory.cylinders[trajectory.cylinders[:, 0] == colour, 1:]
+    gaps = np.linalg.norm(trajectory.poses[:, None, :2] - others[None], axis=2)
+    far = (gaps > reach).all(axis=1)
+    return (trajectory.labels == FOUND) & (trajectory.goals != colour) & far
+
+
+def other_goal_loss(model: torch.nn.Module, features: torch.Tensor, batch: dict[str, torch.Tensor],
+                    trajectories: list[Trajectory], rng: np.random.Generator) -> torch.Tensor:
+    """-log(1 - P(FOUND)) at the teacher's FOUND views of each episode, seen again with the goal
+    of another colour (one drawn per episode, held the whole episode, as in an episode that looks
+    for it): the same frames ask for FOUND with one goal and forbid it with another, which only
+    the goal's colour against the frame's can tell apart. (The learner's wrong FOUNDs were mostly
+    at another goal's cylinder: it had learnt "a cylinder is near", not which colour.) The
+    features do not depend on the goal, so only the recurrent core runs again."""
+    colours = rng.integers(0, len(CATEGORIES), len(trajectories))
+    length = batch["goals"].shape[1]
+    steps = torch.from_numpy(np.stack([np.pad(other_goal_steps(t, int(c), MULTION_RULES.success_distance),
+                                              (0, length - len(t.goals))) for t, c in zip(trajectories, colours)]))
+    goals = torch.from_numpy(np.repeat(colours[:, None], length, axis=1))
     logits = model.core(features, goals, batch["previous"])
     others = [a for a in range(logits.shape[2]) if a != FOUND]
     log_not_found = torch.logsumexp(logits[..., others], dim=2) - torch.logsumexp(logits, dim=2)  # log(1 - P(FOUND))
-    return -log_not_found[batch["mask"]].sum()
+    return -log_not_found[steps].sum()
 
 
 def train_epochs(model: torch.nn.Module, optimiser: torch.optim.Optimizer, data: list[Trajectory], epochs: int,
                  batch_size: int, geometry: MapGeometry | None, rng: np.random.Generator, log,
-                 found_weight: float = 1.0, absent_weight: float = 0.0) -> None:
+                 found_weight: float = 1.0, other_goal_weight: float = 0.0) -> None:
     """Epochs of cross-entropy against the teacher's labels; found_weight scales FOUND's term (1:
     the policy's probabilities stay the teacher's frequencies, which sampling at evaluation needs);
-    absent_weight scales absent_goal_loss (1: each step counts once with its own goal and once
-    with an absent one)."""
+    other_goal_weight scales other_goal_loss (1: a FOUND view counts once with its own goal and
+    once with another)."""
     weights = torch.tensor([found_weight, 1.0, 1.0, 1.0])
     for epoch in range(epochs):
-        start, total, absent_total, steps, right = time.perf_counter(), 0.0, 0.0, 0, 0
+        start, total, other_total, steps, right = time.perf_counter(), 0.0, 0.0, 0, 0
         order = rng.permutation(len(data))
         for i in range(0, len(order), batch_size):
             chosen = [data[j] for j in order[i:i + batch_size]]
@@ -113,18 +128,18 @@ def train_epochs(model: torch.nn.Module, optimiser: torch.optim.Optimizer, data:
             mask = batch["mask"]
             n = int(mask.sum())
             loss = torch.nn.functional.cross_entropy(logits[mask], batch["labels"][mask], weight=weights)
-            if absent_weight:
-                absent = absent_goal_loss(model, features, batch, chosen, rng) / n
-                loss = loss + absent_weight * absent
-                absent_total += absent.item() * n
+            if other_goal_weight:
+                other = other_goal_loss(model, features, batch, chosen, rng) / n
+                loss = loss + other_goal_weight * other
+                other_total += other.item() * n
             optimiser.zero_grad()
             loss.backward()
             torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)
             optimiser.step()
             total, steps = total + loss.item() * n, steps + n
             right += int((logits[mask].argmax(1) == batch["labels"][mask]).sum())
-        absent_part = f" (absent goals {absent_total / steps:.3f})" if absent_weight else ""
-        log(f"  epoch {epoch + 1}/{epochs}: loss {total / steps:.3f}{absent_part}, agrees with the teacher on "
+        other_part = f" (other goals {other_total / steps:.3f})" if other_goal_weight else ""
+        log(f"  epoch {epoch + 1}/{epochs}: loss {total / steps:.3f}{other_part}, agrees with the teacher on "
             f"{right / steps:.1%} of {steps} steps ({time.perf_counter() - start:.0f} s)")
 
 
@@ -171,9 +186,9 @@ def main() -> None:
     parser.add_argument("--batch", type=int, default=8, help="episodes per batch")
     parser.add_argument("--lr", type=float, default=1e-3)
     parser.add_argument("--found-weight", type=float, default=1.0, help="the loss weight of FOUND labels")
-    parser.add_argument("--absent-weight", type=float, default=0.0,
-                        help="the loss weight of each episode seen again with a goal colour that is not in its house, "
-                             "where FOUND is wrong at every step (0: off)")
+    parser.add_argument("--other-goal-weight", type=float, default=0.0,
+                        help="the loss weight of the teacher's FOUND views seen again with a goal of another colour, "
+                             "where FOUND is wrong (0: off)")
     parser.add_argument("--max-steps", type=int, default=400, help="step cap of the collected episodes")
     parser.add_argument("--noise", type=float, default=0.0,
                         help="collection: the probability that a random move replaces the action applied (DART)")
@@ -233,7 +248,7 @@ def main() -> None:
         for i, episode in enumerate(chosen):
             path = round_dir / f"{episode.episode_id}.npz"  # one file an episode: a stopped run resumes there
             if path.exists():
-                data.append(replace(load_trajectory(path), absent=absent_colours(episode)))
+                data.append(replace(load_trajectory(path), cylinders=cylinder_sites(episode)))
                 continue
             trajectory, m = roller.run(episode, learner, beta, np.random.default_rng([args.seed, round_, i]))
             save_trajectory(path, trajectory)
@@ -244,11 +259,11 @@ def main() -> None:
         if round_ < len(curve):
             continue  # trained and measured before
         train_epochs(model, optimiser, data, args.epochs, args.batch, geometry, rng, log, args.found_weight,
-                     args.absent_weight)
+                     args.other_goal_weight)
         seconds += time.perf_counter() - start
         weights = out / f"round{round_}.npz"
         provenance = {"commit": trained_at, "round": round_, "episodes": len(data), "found_weight": args.found_weight,
-                      "absent_weight": args.absent_weight,
+                      "other_goal_weight": args.other_goal_weight,
                       "teacher": args.teacher, "noise": args.noise, "found_noise": args.found_noise,
                       "epochs": args.epochs, "init_sha256": weights_sha256(args.init) if args.init else None,
                       "steps": int(sum(len(t.goals) for t in data)), "seed": args.seed,

@@ -82,10 +82,15 @@ def test_training_a_few_hundred_steps_learns_the_labels():
     assert last < 0.2 * first, lines
 
 
-@pytest.mark.parametrize("absent_weight", [0.0, 1.0])
-def test_the_absent_goal_loss_teaches_that_found_depends_on_the_goal(absent_weight):
-    """Every label FOUND, the goals of colours 0-3, colours 4-7 in no house: cross-entropy alone
-    learns FOUND for any goal; with the absent-goal term, FOUND only for the goals in the house."""
+def labelled_found_everywhere(config: dict, seed: int, goal: int, cylinders: np.ndarray):
+    t = synthetic_trajectory(config, 40, seed=seed)
+    return replace(t, goals=np.full(40, goal), labels=np.full(40, FOUND), cylinders=cylinders)
+
+
+@pytest.mark.parametrize("other_goal_weight", [0.0, 1.0])
+def test_the_other_goal_loss_teaches_that_found_depends_on_the_goal(other_goal_weight):
+    """Every label FOUND, for goals of colour 1, every cylinder far away: cross-entropy alone
+    learns FOUND whatever the goal; with the other-goal term, FOUND for colour 1 only."""
     torch = pytest.importorskip("torch")
     from examples.imitation.models import MODELS
     from examples.imitation.networks_config import CONFIGS
@@ -94,33 +99,52 @@ def test_the_absent_goal_loss_teaches_that_found_depends_on_the_goal(absent_weig
     config = CONFIGS["nomap"]
     torch.manual_seed(0)
     model = MODELS["nomap"](config)
-    data = []
-    for s in range(6):
-        t = synthetic_trajectory(config, 40, seed=s)
-        own = s % 4
-        data.append(replace(t, goals=np.full(40, own), labels=np.full(40, FOUND),
-                            absent=(4, 5, 6, 7)))
+    far = np.array([[c, 1e3, 1e3] for c in range(8)], float)
+    data = [labelled_found_everywhere(config, s, 1, far) for s in range(6)]
     optimiser = torch.optim.Adam(model.parameters(), lr=3e-3)
     train_epochs(model, optimiser, data, 15, 2, None, np.random.default_rng(0), lambda line: None,
-                 absent_weight=absent_weight)
+                 other_goal_weight=other_goal_weight)
     batch = batch_of(data, None)
     with torch.no_grad():
-        own_found = torch.softmax(model(batch), 2)[..., 0].mean().item()
-        batch["goals"] = (batch["goals"] + 4) % 8  # a colour no cylinder of these episodes has
-        absent_found = torch.softmax(model(batch), 2)[..., 0].mean().item()
+        own_found = torch.softmax(model(batch), 2)[..., FOUND].mean().item()
+        batch["goals"] = (torch.arange(6)[:, None] + 2).expand(6, 40)  # colours 2-7: FOUND for none of them
+        other_found = torch.softmax(model(batch), 2)[..., FOUND].mean().item()
     assert own_found > 0.9
-    assert (absent_found < 0.1) if absent_weight else (absent_found > 0.5), (own_found, absent_found)
+    assert (other_found < 0.1) if other_goal_weight else (other_found > 0.5), (own_found, other_found)
 
 
-def test_the_absent_colours_are_those_of_no_cylinder_of_the_episode():
-    from examples.imitation.rollouts import absent_colours
+def test_another_goal_s_found_is_wrong_only_at_the_teacher_s_founds_away_from_its_colour():
+    pytest.importorskip("torch")
+    from examples.imitation.networks_config import CONFIGS
+    from examples.imitation.train import other_goal_steps
+
+    cylinders = np.array([[2, 0.0, 0.0], [5, 10.0, 0.0]])  # colour 2 at the start, 5 ten metres ahead
+    t = replace(labelled_found_everywhere(CONFIGS["nomap"], 0, 2, cylinders),
+                poses=np.column_stack([np.linspace(0, 10, 40), np.zeros(40), np.zeros(40)]))
+    t.labels[::2] = 1  # every other step the teacher moves on: no FOUND view there
+    near_five = t.poses[:, 0] >= 10 - 1.5
+    np.testing.assert_array_equal(other_goal_steps(t, 5, 1.5), (t.labels == FOUND) & ~near_five)
+    assert not other_goal_steps(t, 2, 1.5).any()  # the goal itself
+    np.testing.assert_array_equal(other_goal_steps(t, 7, 1.5), t.labels == FOUND)  # a colour not in the house
+
+
+def test_the_cylinder_sites_are_where_the_gps_puts_an_agent_at_each_cylinder():
+    from examples.imitation.rollouts import cylinder_sites
+    from sgolam_cli.task.multion import MultiONTask
+    from sgolam_cli.task.scene import LoadedScene
     from sgolam_cli.world.dataset.episodes import load_episodes
 
     episode = load_episodes(REPO / "episodes" / "minival.json", REPO / "scenes").episodes[0]
-    present = {c.category_id for c in episode.cylinders}
-    absent = absent_colours(episode)
-    assert len(present) == episode.num_goals and len(absent) == 8 - len(present)
-    assert set(absent) | present == set(range(8)) and not set(absent) & present
+    scene = LoadedScene.from_disk(REPO / "scenes", episode.scene_id, render=False)
+    try:
+        task = MultiONTask(scene)
+        task.reset(episode)
+        for cylinder, site in zip(episode.cylinders, cylinder_sites(episode)):
+            task.position = np.asarray(cylinder.position[:2], float)
+            assert site[0] == cylinder.category_id
+            np.testing.assert_allclose(site[1:], task.observe()["gps"], atol=1e-5)
+    finally:
+        scene.close()
 
 
 def test_a_wrong_found_at_another_goal_is_told_from_one_at_none():
