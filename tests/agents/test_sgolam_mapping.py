@@ -130,11 +130,11 @@ def test_the_first_pixel_of_each_equal_depth_run_gives_every_cell_of_the_run(x):
         mask = generator.random(depth.shape) < 0.6
         pose = Pose(x, generator.uniform(-1, 1), generator.uniform(-math.pi, math.pi))
         rows, cols = occupancy.window_around(pose.x, pose.y, occupancy._reach_cells)
-        shape = (rows.stop - rows.start, cols.stop - cols.start)
-        _, all_cells = occupancy._window_cells(depth, np.flatnonzero(mask), pose, rows, cols, shape)
+        raster = occupancy._map_raster(pose, rows, cols, (rows.stop - rows.start, cols.stop - cols.start))
+        _, all_cells = occupancy._window_cells(depth, np.flatnonzero(mask), raster)
         starts = np.flatnonzero(_run_starts(mask, depth))
         assert starts.size < mask.sum()
-        _, start_cells = occupancy._window_cells(depth, starts, pose, rows, cols, shape)
+        _, start_cells = occupancy._window_cells(depth, starts, raster)
         assert np.array_equal(np.unique(start_cells), np.unique(all_cells))
 
 

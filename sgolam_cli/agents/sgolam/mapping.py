@@ -78,6 +78,20 @@ class MapFrame:
         return (rows >= 0) & (rows < self.size) & (cols >= 0) & (cols < self.size)
 
 
+@dataclass(frozen=True)
+class _Raster:
+    """Where a frame's ground points land: a grid of shape cells with the camera at fractional
+    cell (row0, col0), its forward along (-sin, cos) in (row, col) per cell (cos, sin of the yaw
+    in the map); clip: whether points may fall outside the grid."""
+
+    cos: float
+    sin: float
+    row0: float
+    col0: float
+    shape: tuple[int, int]
+    clip: bool
+
+
 class OccupancyMap:
     """The global M x M occupancy map, updated from one depth image per step.
 
@@ -191,19 +205,28 @@ class OccupancyMap:
         config = self.config
         depth = np.asarray(depth, np.float32)[::config.row_stride, ::config.column_stride]
         marking = depth[self._marking_rows]
+        obstacle = (marking >= self._band_low) & (marking <= self._obstacle_high)
         rows, cols = self.window_around(pose.x, pose.y, self._reach_cells)
         shape = (rows.stop - rows.start, cols.stop - cols.start)
-        obstacle = (marking >= self._band_low) & (marking <= self._obstacle_high)
+        raster = self._map_raster(pose, rows, cols, shape)
         if config.free_space == "band_samples":
-            hit, _ = self._point_cells(marking, obstacle, None, pose, rows, cols, shape)
-            free = self._band_samples(marking, pose, rows, cols, shape)
+            hit, _ = self._point_cells(marking, obstacle, None, raster)
+            free = self._band_samples(marking, raster)
         else:
-            hit, free = self._fan_free(depth, marking, obstacle, pose, rows, cols, shape)
+            hit, free = self._fan_free(depth, marking, obstacle, pose, rows, cols, raster)
         free &= ~hit
         self._apply(rows, cols, hit, free)
 
+    def _map_raster(self, pose: Pose, rows: slice, cols: slice, shape: tuple[int, int]) -> _Raster:
+        """Returns the placement of a frame taken at pose in the map window (rows, cols) of shape."""
+        per_cell = 1.0 / self.frame.cell_size
+        origin = self.frame.origin
+        return _Raster(math.cos(pose.yaw), math.sin(pose.yaw), origin - pose.y * per_cell - rows.start,
+                       origin + pose.x * per_cell - cols.start, shape,
+                       clip=shape != (2 * self._reach_cells + 1,) * 2)  # clipped at the map's edge
+
     def _fan_free(self, depth: np.ndarray, marking: np.ndarray, obstacle: np.ndarray, pose: Pose, rows: slice,
-                  cols: slice, shape: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+                  cols: slice, raster: _Raster) -> tuple[np.ndarray, np.ndarray]:
         """Returns (hit, free) window cells of one frame for free_space "fan": each column's free
         range as a fan, and the floor points beyond it."""
         if self.config.carve_no_return:
@@ -215,26 +238,26 @@ class OccupancyMap:
         z_free = np.minimum(np.minimum(reach, nearest_obstacle), self._z_limit) - self._z_margin
         np.maximum(z_free, 0, out=z_free)
         floor_beyond = (marking > self._floor_low) & (marking > z_free) & (marking <= self._floor_high)
-        hit, floor = self._point_cells(marking, obstacle, floor_beyond, pose, rows, cols, shape)
-        free = self._fan(z_free, pose, rows, cols, shape)
+        hit, floor = self._point_cells(marking, obstacle, floor_beyond, raster)
+        free = self._fan(z_free, pose, rows, cols, raster.shape)
         free |= floor
         return hit, free
 
-    def _point_cells(self, marking: np.ndarray, obstacle: np.ndarray, floor: np.ndarray | None, pose: Pose,
-                     rows: slice, cols: slice, shape: tuple[int, int]) -> tuple[np.ndarray, np.ndarray | None]:
-        """Returns the window cells of a frame's obstacle points and of its floor points (None
+    def _point_cells(self, marking: np.ndarray, obstacle: np.ndarray, floor: np.ndarray | None,
+                     raster: _Raster) -> tuple[np.ndarray, np.ndarray | None]:
+        """Returns the raster cells of a frame's obstacle points and of its floor points (None
         when floor is None)."""
         # Both kinds of points in one pass: a pixel's cell depends on its depth and column only,
         # so of a run of obstacle pixels at one depth down a column (a wall) the first will do.
         points = _run_starts(obstacle, marking)
         if floor is not None:
             points |= floor
-        pixels, cells = self._window_cells(marking, np.flatnonzero(points), pose, rows, cols, shape)
-        hit = np.zeros(shape, bool)
+        pixels, cells = self._window_cells(marking, np.flatnonzero(points), raster)
+        hit = np.zeros(raster.shape, bool)
         hit.ravel()[cells[np.take(obstacle, pixels)]] = True
         if floor is None:
             return hit, None
-        floor_cells = np.zeros(shape, bool)
+        floor_cells = np.zeros(raster.shape, bool)
         floor_cells.ravel()[cells[np.take(floor, pixels)]] = True
         return hit, floor_cells
 
@@ -273,9 +296,8 @@ class OccupancyMap:
         self.seen[row, col] = True
         self._grow_bbox(slice(row, row + 1), slice(col, col + 1), np.ones((1, 1), bool))
 
-    def _band_samples(self, depth: np.ndarray, pose: Pose, rows: slice, cols: slice,
-                      shape: tuple[int, int]) -> np.ndarray:
-        """Returns the window cells that the entry's vacant map marks for one frame: the points
+    def _band_samples(self, depth: np.ndarray, raster: _Raster) -> np.ndarray:
+        """Returns the raster cells that the entry's vacant map marks for one frame: the points
         at _MARCH fractions of each pixel's depth whose heights lie within the obstacle band and
         whose ground distance is within max_range (update_map(): depth scaled by 0, 0.3, ...,
         9.9 over its 10 m normalisation, projected with the obstacle band).
@@ -297,37 +319,36 @@ class OccupancyMap:
             inside = (samples >= self._band_low) & (samples <= self._obstacle_high)
             marked[(samples[inside] * np.float32(1 / _MARCH_BIN)).astype(np.int32) + column_keys[inside]] = True
         column, bin_ = np.divmod(np.flatnonzero(marked), bins)
-        _, cells = self._ground_cells(((bin_ + 0.5) * _MARCH_BIN).astype(np.float32), column, pose, rows, cols, shape)
-        free = np.zeros(shape, bool)
+        _, cells = self._ground_cells(((bin_ + 0.5) * _MARCH_BIN).astype(np.float32), column, raster)
+        free = np.zeros(raster.shape, bool)
         free.ravel()[cells] = True
         return free
 
-    def _window_cells(self, depth: np.ndarray, pixels: np.ndarray, pose: Pose, rows: slice, cols: slice,
-                      shape: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+    def _window_cells(self, depth: np.ndarray, pixels: np.ndarray,
+                      raster: _Raster) -> tuple[np.ndarray, np.ndarray]:
         """Returns (pixels, cells): the flat pixels of a depth image (full rows) whose points fall
-        in the window, and their window cells as flat indices into a shape array."""
-        keep, cells = self._ground_cells(np.take(depth, pixels), np.take(self._pixel_columns, pixels), pose, rows,
-                                         cols, shape)
+        in the raster, and their raster cells as flat indices into a raster.shape array."""
+        keep, cells = self._ground_cells(np.take(depth, pixels), np.take(self._pixel_columns, pixels), raster)
         return (pixels if keep is None else pixels[keep]), cells
 
-    def _ground_cells(self, forward: np.ndarray, columns: np.ndarray, pose: Pose, rows: slice, cols: slice,
-                      shape: tuple[int, int]) -> tuple[np.ndarray | None, np.ndarray]:
+    def _ground_cells(self, forward: np.ndarray, columns: np.ndarray,
+                      raster: _Raster) -> tuple[np.ndarray | None, np.ndarray]:
         """Returns (keep, cells) for points at forward depths [m] along image columns: which
-        points fall in the window (None: all of them) and their window cells as flat indices
-        into a shape array."""
+        points fall in the raster (None: all of them) and their raster cells as flat indices
+        into a raster.shape array."""
         # The agent-frame point (f, -right * f) lands on an affine function of f per image
         # column: x = x0 + f (cos + sin right), y = y0 + f (sin - cos right).
-        cos, sin, per_cell = math.cos(pose.yaw), math.sin(pose.yaw), 1.0 / self.frame.cell_size
+        cos, sin, per_cell = raster.cos, raster.sin, 1.0 / self.frame.cell_size
         col_per_depth = ((cos + sin * self._right) * per_cell).astype(np.float32)
         row_per_depth = ((cos * self._right - sin) * per_cell).astype(np.float32)
-        origin = self.frame.origin
         c = forward * np.take(col_per_depth, columns)
-        c += np.float32(origin + pose.x * per_cell - cols.start)
+        c += np.float32(raster.col0)
         r = forward * np.take(row_per_depth, columns)
-        r += np.float32(origin - pose.y * per_cell - rows.start)
+        r += np.float32(raster.row0)
         c, r = np.rint(c, out=c).astype(np.intp), np.rint(r, out=r).astype(np.intp)
         keep = None
-        if shape != (2 * self._reach_cells + 1,) * 2:  # the window was clipped at the map's edge
+        shape = raster.shape
+        if raster.clip:
             keep = (r >= 0) & (r < shape[0]) & (c >= 0) & (c < shape[1])
             r, c = r[keep], c[keep]
         r *= shape[1]
