@@ -55,6 +55,7 @@ def test_unknown_section_is_refused():
     ("policy", "frontier_rule", "random", r"unknown value 'random'.*largest, nearest, utility"),
     ("planner", "planner", "wavefront", r"use one of: dstar_lite, astar, dijkstra"),
     ("mapping", "occupancy_update", "max", r"use one of: sticky, logodds"),
+    ("mapping", "registration", "bilinear", r"use one of: exact, entry_warp"),
     ("goals", "min_component", 0, r"out of range.*>= 1"),
     ("goals", "epsilon", 0.9, r"out of range.*<= 0.5"),
     ("goals", "cache_all_colours", 1, r"expected bool"),
@@ -81,6 +82,17 @@ def test_inconsistent_values_are_refused():
     with pytest.raises(InputError, match="odd size") as caught:
         config_from_dict({"goals": {"rgb_denoise_kernel": 4}})
     assert caught.value.field == "goals.rgb_denoise_kernel"
+
+
+@pytest.mark.parametrize("mapping", [{"free_space": "fan"}, {"free_space": "band_samples", "occupancy_update": "logodds"}])
+def test_entry_warp_registration_needs_the_entrys_vacant_map_and_sticky_cells(mapping):
+    with pytest.raises(InputError, match=r"registration 'entry_warp' needs free_space 'band_samples' and "
+                       r"occupancy_update 'sticky'") as caught:
+        config_from_dict({"mapping": {"registration": "entry_warp", **mapping}})
+    assert caught.value.field == "mapping.registration"
+    config = config_from_dict({"mapping": {"registration": "entry_warp", "free_space": "band_samples"}})
+    assert config.mapping.registration == "entry_warp"
+    assert load_config("paper").mapping.registration == "exact"
 
 
 def test_missing_and_broken_files(tmp_path):

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import cv2
 import numpy as np
 import pytest
 
@@ -219,3 +220,145 @@ def test_band_samples_carry_free_space_over_low_furniture_where_the_fan_stops():
     entry.integrate(depth, Pose(0.0, 0.0, 0.0))
     assert fan.states()[behind] == UNKNOWN
     assert entry.states()[behind] == FREE
+
+
+# Registration "entry_warp": the entry's egocentric grids (100 x 100 cells of 10 cm, rows backward
+# and columns to the right of the camera, which sits at the corner between the centre cells),
+# turned by the heading with bilinear interpolation and quantised into the map.
+WARP = MappingConfig(free_space="band_samples", registration="entry_warp")
+
+
+# (agent, camera [m], camera [cells]): at (0.123, -0.234) the agent is in cell (277, 276), and
+# entry_warp puts the camera at that cell's forward-left corner; at (0.25, 0.25) the agent is on
+# a corner already, where the camera stays (the entry's floor of a whole number of cells).
+CORNERS = [((0.123, -0.234), (0.15, -0.15), (276.5, 276.5)), ((0.25, 0.25), (0.25, 0.25), (272.5, 277.5))]
+
+
+@pytest.mark.parametrize("agent, camera, corner", CORNERS)
+@pytest.mark.parametrize("yaw, stray", [(0.0, (49.5, -49.5)), (math.pi / 2, (49.5, 49.5)), (math.pi, (-49.5, 49.5)),
+                                        (-math.pi / 2, (-49.5, -49.5))])
+def test_entry_warp_at_right_angles_is_the_exact_map_seen_from_the_cells_corner(agent, camera, corner, yaw, stray):
+    # A turn by a right angle keeps every egocentric cell on a map cell: the map is the exact
+    # one, taken from the camera's corner.
+    depth = view(wall=3.03)  # all within 5 m of ground distance: the disc and the square agree
+    warped = OccupancyMap(WARP, CAMERA)
+    warped.integrate(depth, Pose(*agent, yaw))
+    exact = OccupancyMap(MappingConfig(free_space="band_samples"), CAMERA)
+    exact.integrate(depth, Pose(*camera, yaw))
+    want = exact.states()
+    assert (want == OCCUPIED).sum() > 40 and (want == FREE).sum() > 500
+    # And the entry's stray vacant cell, the grid's last: 4.95 m behind and to the right.
+    cell = (int(corner[0] + stray[0]), int(corner[1] + stray[1]))
+    assert want[cell] == UNKNOWN
+    want[cell] = FREE
+    assert np.array_equal(warped.states(), want)
+
+
+def test_entry_warp_samples_as_torchs_grid_sample_at_30_degrees():
+    # One occupied egocentric cell, (40, 55): 9.5 cells ahead of the camera and 5.5 to its right.
+    # The agent at the start, turned 30 degrees left: the camera at the corner (274.5, 275.5).
+    # Want: F.grid_sample's values (bilinear, zeros padding, align_corners False) through the
+    # entry's Registration.forward (gps (0, 0), compass pi / 6), run once with torch 2.x on a CPU;
+    # by hand for (275, 286), 0.5 cells right of the camera and 10.5 ahead: grid row 49.5 + 0.5 *
+    # 0.5 - cos 30 * 10.5 = 40.6567, column 49.5 + cos 30 * 0.5 + 0.5 * 10.5 = 55.1830, so the
+    # weight of (40, 55) is (1 - 0.6567) * (1 - 0.1830) = 0.2804.
+    occupancy = OccupancyMap(WARP, CAMERA)
+    occupied = np.zeros(occupancy._ego.shape, bool)
+    occupied[40, 55] = True
+    rows, cols, vacant, values = occupancy._warped(np.zeros_like(occupied), occupied, Pose(0.0, 0.0, math.pi / 6))
+    assert not vacant.any()
+    got = {(int(r) + rows.start, int(c) + cols.start): float(values[r, c]) for r, c in np.argwhere(values > 1e-3)}
+    want = {(274, 287): 0.2375, (275, 287): 0.2506, (274, 286): 0.2673, (275, 286): 0.2804}
+    assert got.keys() == want.keys()
+    assert [got[cell] for cell in want] == pytest.approx(list(want.values()), abs=2e-4)
+
+
+def _wall_at_30_degrees(occupancy: OccupancyMap, vacant: np.ndarray | None = None) -> None:
+    """Registers a one-cell wall across the egocentric grid (row 19, 3.05 m ahead; columns 20
+    to 79), with the agent at the start turned 30 degrees left."""
+    wall = np.zeros(occupancy._ego.shape, bool)
+    wall[19, 20:80] = True
+    occupancy._register_warped(np.zeros_like(wall) if vacant is None else vacant, wall, Pose(0.0, 0.0, math.pi / 6))
+
+
+def test_entry_warp_breaks_a_one_cell_wall_at_30_degrees_where_the_quantisation_says():
+    occupancy = OccupancyMap(WARP, CAMERA)
+    _wall_at_30_degrees(occupancy)
+    states = occupancy.states()
+    # The map cell (row, col) is read at grid row 49.5 + right / 2 - cos 30 * ahead and column
+    # 49.5 + cos 30 * right + ahead / 2, where right = row - 274.5 and ahead = col - 275.5 cells;
+    # along the wall a full grid row gives the tent 1 - |grid row - 19|: above 0.6 occupied,
+    # from 0.3 free, below unknown.
+    rows, cols = np.mgrid[0:550, 0:550]
+    right, ahead = rows - 274.5, cols - 275.5
+    grid_row = 49.5 + right / 2 - math.cos(math.pi / 6) * ahead
+    grid_col = 49.5 + math.cos(math.pi / 6) * right + ahead / 2
+    tent = np.maximum(1 - np.abs(grid_row - 19), 0)
+    along = (grid_col >= 20) & (grid_col <= 79)
+    want = np.where(tent > 0.6, OCCUPIED, np.where(tent >= 0.3, FREE, UNKNOWN))
+    assert np.array_equal(states[along], want[along])
+    assert not states[(grid_col < 19) | (grid_col > 80)].any()
+    # By hand: at row 236 the wall passes between two cells, each at 0.58 and 0.56 of it (grid
+    # rows 19.4247 and 18.5587): a hole, free; at row 238 a cell at 0.69 holds it, its neighbour
+    # at 0.44 is free beside it; at row 237 a cell at 0.94 holds it, the cells either side (0.08,
+    # 0.19) stay unknown.
+    assert states[236, 287:291].tolist() == [UNKNOWN, FREE, FREE, UNKNOWN]
+    assert states[238, 288:292].tolist() == [UNKNOWN, FREE, OCCUPIED, UNKNOWN]
+    assert states[237, 287:291].tolist() == [UNKNOWN, UNKNOWN, OCCUPIED, UNKNOWN]
+    # So the wall's occupied cells fall apart into pieces, bridged by free cells: holes that the
+    # exact map of a straight wall never has.
+    occupied = (states == OCCUPIED).astype(np.uint8)
+    assert cv2.connectedComponents(occupied, connectivity=8)[0] - 1 == 5
+    assert cv2.connectedComponents((states != UNKNOWN).astype(np.uint8), connectivity=8)[0] - 1 == 1
+    exact = OccupancyMap(MappingConfig(free_space="band_samples"), CAMERA)
+    exact.integrate(view(wall=3.03), Pose(0.0, 0.0, math.pi / 6))
+    assert cv2.connectedComponents((exact.states() == OCCUPIED).astype(np.uint8), connectivity=8)[0] - 1 == 1
+
+
+def test_entry_warp_takes_the_largest_of_map_vacant_and_occupied_then_quantises_at_0_3_and_0_6():
+    occupancy = OccupancyMap(WARP, CAMERA)
+    occupancy.mark_occupied(1.3, 3.9)  # (236, 288): this frame gives it 0.58 of the wall
+    occupancy.clear_disc(1.4, 3.8, 0.0)  # (237, 289): free; this frame's wall is 0.94 there
+    occupancy.clear_disc(-1.5, 3.5, 0.0)  # (240, 260): free; this frame gives it nothing
+    vacant = np.zeros(occupancy._ego.shape, bool)
+    vacant[20:50, 20:80] = True  # the floor between the camera and the wall
+    _wall_at_30_degrees(occupancy, vacant)
+    states = occupancy.states()
+    # (cell): state, (vacant, occupied) values, worked out as in the test above.
+    want = {
+        (240, 290): FREE,  # (0.346, 0.307): the larger, free; their sum (0.65) would be occupied
+        (239, 291): FREE,  # (0, 0.327): a blurred wall cell; swapped thresholds would occupy it
+        (251, 298): UNKNOWN,  # (0, 0.264)
+        (250, 297): OCCUPIED,  # (0, 0.631)
+        (260, 280): FREE,  # (0.5, 0): open floor; swapped thresholds would leave it unknown
+        (242, 272): FREE,  # (0.302, 0): the floor's edge
+        (246, 265): UNKNOWN,  # (0.284, 0): the floor's edge erodes
+        (236, 288): OCCUPIED,  # kept: the map's 1 is the largest
+        (237, 289): OCCUPIED,  # free before, the wall now
+        (240, 260): FREE,  # kept
+    }
+    assert {cell: int(states[cell]) for cell in want} == want
+
+
+def test_entry_warp_bounds_the_points_by_its_square_not_by_ground_distance():
+    # No return anywhere: the band's rays march to the edge of the view. The exact map stops at
+    # 5 m of ground distance, the entry's grid at 5 m ahead, out to 6.4 m at the view's edges.
+    nothing = np.full((256, 256), CAMERA.max_depth, np.float32)
+    distances = {}
+    for config in (MappingConfig(free_space="band_samples"), WARP):
+        occupancy = OccupancyMap(config, CAMERA)
+        occupancy.integrate(nothing, Pose(0.0, 0.0, 0.0))
+        rows, cols = np.nonzero(occupancy.states() == FREE)
+        x, y = MapFrame(0.1, 550).to_world(rows, cols)
+        ahead = x > 0  # leaves out the entry's stray cell behind
+        distances[config.registration] = (np.hypot(x, y)[ahead].max(), x.max())
+    assert distances["exact"][0] <= 5.0 + 0.1
+    assert distances["entry_warp"][0] > 6.0 and distances["entry_warp"][1] <= 5.0 + 0.05 + 0.1
+
+
+def test_entry_warp_turns_the_whole_grid_into_the_map():
+    # At 45 degrees the grid's corners are 70 cells from the camera: all of it lands in the map.
+    occupancy = OccupancyMap(WARP, CAMERA)
+    vacant = np.ones(occupancy._ego.shape, bool)
+    occupancy._register_warped(vacant, np.zeros_like(vacant), Pose(0.0, 0.0, math.pi / 4))
+    assert abs(int(occupancy.seen.sum()) - vacant.size) < 0.02 * vacant.size

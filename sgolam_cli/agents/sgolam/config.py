@@ -25,6 +25,7 @@ CONFIG_DIR = Path(__file__).parent / "configs"
 NAMED_CONFIGS = ("paper", "default")
 OCCUPANCY_UPDATES = ("sticky", "logodds")
 FREE_SPACE_RULES = ("fan", "band_samples")
+REGISTRATIONS = ("exact", "entry_warp")
 PLANNERS = ("dstar_lite", "astar", "dijkstra")
 FRONTIER_RULES = ("largest", "nearest", "utility")
 FRONTIER_GRIDS = ("planning", "map")
@@ -62,6 +63,22 @@ class MappingConfig:
             floor points mark nothing. Rays with no return march too, as in the entry, and
             max_range bounds the points by ground distance (the entry's window: a square of
             4.95 m either way).
+        registration: how a frame's cells join the global map. "exact": every point is placed
+            at its own start-frame cell (no resampling). "entry_warp" (the challenge entry's
+            Registration in utils/geometry.py, called twice by update_map() in
+            agents/dstar_sgolam_walker.py, after ComputeSpatialLocs and ProjectToGroundPlane):
+            the frame's obstacle and band-sample cells are first rasterised in a
+            heading-aligned egocentric square of 2 * max_range on a side (the entry's 100
+            cells of 10 cm; so max_range bounds the points forward and sideways, not by ground
+            distance), the camera at the corner between its four centre cells; the two rasters
+            (1 occupied, 0.5 vacant, and 0.5 at the raster's last cell, where the entry's
+            slice for its centre cells lands) are rotated by the compass with bilinear
+            interpolation and zero padding (get_grid() and F.grid_sample), the camera placed at
+            the forward-left corner of the agent's cell (to_grid's floor: the sub-cell position
+            is dropped); each cell then takes max(map, vacant, occupied) over unknown 0, free
+            0.5 and occupied 1, quantised: below 0.3 unknown, up to 0.6 free, above occupied.
+            So a blurred wall cell can come out free or unknown, and thin free strips fade.
+            Needs free_space "band_samples" and occupancy_update "sticky".
     """
 
     cell_size: float = 0.1
@@ -78,6 +95,7 @@ class MappingConfig:
     logodds_miss: float = 0.4
     logodds_limit: float = 4.0
     free_space: str = "fan"
+    registration: str = "exact"
 
 
 @dataclass(frozen=True)
@@ -325,6 +343,7 @@ _RANGES: dict[str, tuple[float | None, float | None, bool]] = {
 _CHOICES: dict[str, tuple[str, ...]] = {
     "mapping.occupancy_update": OCCUPANCY_UPDATES,
     "mapping.free_space": FREE_SPACE_RULES,
+    "mapping.registration": REGISTRATIONS,
     "planner.planner": PLANNERS,
     "policy.frontier_rule": FRONTIER_RULES,
     "policy.frontier_grid": FRONTIER_GRIDS,
@@ -445,6 +464,13 @@ def _check_consistency(config: SGoLAMConfig, source: str) -> None:
         raise InputError(source, f"floor_max_height {mapping.floor_max_height} is above "
                          f"obstacle_min_height {mapping.obstacle_min_height}",
                          field="mapping.floor_max_height", fix="keep the floor below the obstacle band")
+    needs = {"free_space": "band_samples", "occupancy_update": "sticky"}
+    got = {key: getattr(mapping, key) for key in needs}
+    if mapping.registration == "entry_warp" and got != needs:
+        wanted = " and ".join(f"{key} '{value}'" for key, value in needs.items())
+        raise InputError(source, f"registration 'entry_warp' needs {wanted}, got "
+                         + " and ".join(f"{key} '{value}'" for key, value in got.items()),
+                         field="mapping.registration", fix=f"use {wanted}, or registration 'exact'")
     if config.goals.min_height >= config.goals.max_height:
         raise InputError(source, f"min_height {config.goals.min_height} is not below max_height "
                          f"{config.goals.max_height}", field="goals.min_height", fix="make the goal height band non-empty")

@@ -2,10 +2,12 @@
 map tells about straight lines through it (line of sight, a body's clear run along a heading).
 
 SGoLAM's Mapping module (Kim et al. 2021): project the depth image to a top-down grid and overlay
-it on a global allocentric map O of M x M cells, registered with GPS and compass. Here the
-egocentric grid and its rotation into the global map are fused: every point and ray is
-transformed to the start frame and rasterised once, which is the same map without resampling
-blur.
+it on a global allocentric map O of M x M cells, registered with GPS and compass. By default
+(registration "exact") the egocentric grid and its rotation into the global map are fused:
+every point and ray is transformed to the start frame and rasterised once, which is the same
+map without resampling blur. Registration "entry_warp" keeps the challenge entry's blur: its
+egocentric grids are rotated into the map bilinearly, and the map is quantised after each frame
+(OccupancyMap._integrate_warped).
 
 Per frame, in one image column all hits lie on one ground ray (the column's bearing is fixed for
 a level camera), so free space is carved per column, vectorised:
@@ -45,6 +47,9 @@ _POLY_SHIFT = 4  # fillPoly fixed-point bits: vertices at 1/16 cell precision
 # so points at 3 %, 6 %, ..., 99 % of each pixel's depth (0 % is no point: depth 0 is invalid).
 _MARCH = np.arange(1, 34, dtype=np.float32) * np.float32(0.03)
 _MARCH_BIN = 0.002  # [m of depth] the march's points are placed to within a millimetre
+# The entry's quantisation of its map after each frame (update_map()): below 0.3 unknown, above
+# 0.6 occupied, vacant between (a value of exactly 0.3 or 0.6 it leaves as it is; here free).
+_QUANT_KNOWN, _QUANT_OCCUPIED = np.float32(0.3), np.float32(0.6)
 
 
 @dataclass(frozen=True)
@@ -82,7 +87,8 @@ class MapFrame:
 class _Raster:
     """Where a frame's ground points land: a grid of shape cells with the camera at fractional
     cell (row0, col0), its forward along (-sin, cos) in (row, col) per cell (cos, sin of the yaw
-    in the map); clip: whether points may fall outside the grid."""
+    in the map; cos 0, sin 1 for an egocentric raster whose rows run backward and columns
+    right); clip: whether points may fall outside the grid."""
 
     cos: float
     sin: float
@@ -115,6 +121,11 @@ class OccupancyMap:
         self._pixel_columns = np.tile(np.arange(len(self._right), dtype=np.intp), len(up))  # of flat pixels
         ground_per_depth = np.sqrt(1 + self._right.astype(np.float64) ** 2)  # ground metres per z metre
         z_limit = config.max_range / ground_per_depth
+        if config.registration == "entry_warp":
+            # The egocentric square bounds the points (its raster's edges clip them), not their
+            # ground distance: every column reaches past its far side (the square's half side is
+            # max_range to within half a cell).
+            z_limit = np.full_like(ground_per_depth, config.max_range + config.cell_size)
         self._z_limit = z_limit.astype(np.float32)
         self._z_margin = (config.cell_size / ground_per_depth).astype(np.float32)
         # A level camera turns height tests into per-row depth intervals (height = h0 + up * z):
@@ -142,6 +153,14 @@ class OccupancyMap:
         self._nested_rows = ((up[self._marking_rows] < 0)[:, None]
                              & (self._band_low <= np.finfo(np.float32).tiny))
         self._reach_cells = int(math.ceil(config.max_range / config.cell_size)) + 2
+        if config.registration == "entry_warp":
+            # The entry's egocentric grid: 2 * half cells a side, rows backward and columns to the
+            # right of the camera, which sits at the corner point between the four centre cells.
+            half = int(round(config.max_range / config.cell_size))
+            centre = half - 0.5
+            self._ego = _Raster(0.0, 1.0, centre, centre, (2 * half, 2 * half), clip=True)
+            # The rotated grid's reach from the agent's cell (its corners are half * sqrt 2 away).
+            self._warp_reach = int(math.ceil(half * math.sqrt(2))) + 2
 
     def states(self, rows: slice = slice(None), cols: slice = slice(None)) -> np.ndarray:
         """Returns UNKNOWN / FREE / OCCUPIED (uint8) for a window of the map (all by default)."""
@@ -206,6 +225,9 @@ class OccupancyMap:
         depth = np.asarray(depth, np.float32)[::config.row_stride, ::config.column_stride]
         marking = depth[self._marking_rows]
         obstacle = (marking >= self._band_low) & (marking <= self._obstacle_high)
+        if config.registration == "entry_warp":
+            self._integrate_warped(marking, obstacle, pose)
+            return
         rows, cols = self.window_around(pose.x, pose.y, self._reach_cells)
         shape = (rows.stop - rows.start, cols.stop - cols.start)
         raster = self._map_raster(pose, rows, cols, shape)
@@ -224,6 +246,59 @@ class OccupancyMap:
         return _Raster(math.cos(pose.yaw), math.sin(pose.yaw), origin - pose.y * per_cell - rows.start,
                        origin + pose.x * per_cell - cols.start, shape,
                        clip=shape != (2 * self._reach_cells + 1,) * 2)  # clipped at the map's edge
+
+    def _integrate_warped(self, marking: np.ndarray, obstacle: np.ndarray, pose: Pose) -> None:
+        """Adds a frame by registration "entry_warp": the entry's egocentric grids of occupied
+        and vacant cells (update_map()), registered by _register_warped()."""
+        occupied, _ = self._point_cells(marking, obstacle, None, self._ego)
+        vacant = self._band_samples(marking, self._ego)
+        # update_map() sets ego_vacant[..., S - 1:S + 1, S - 1:S + 1] = 0.5 for an S-cell grid:
+        # meant for the four centre cells, it marks the grid's last cell alone (S - 0.5 cells
+        # behind and to the right of the camera).
+        vacant[-1, -1] = True
+        self._register_warped(vacant, occupied, pose)
+
+    def _register_warped(self, vacant: np.ndarray, occupied: np.ndarray, pose: Pose) -> None:
+        """Registers egocentric grids of vacant and occupied cells (the egocentric raster's
+        shape, bool) taken at pose as the entry did: each cell of the map takes max(map, vacant,
+        occupied) over unknown 0, free 0.5 and occupied 1, quantised (update_map())."""
+        rows, cols, vacant_value, occupied_value = self._warped(vacant, occupied, pose)
+        # The map's own cells are 0, 0.5 or 1 already (and sticky), so only the frame's values
+        # move a cell: above 0.6 to occupied, from 0.3 to free if it was unknown.
+        hit = occupied_value > _QUANT_OCCUPIED
+        free = (np.maximum(vacant_value, occupied_value) >= _QUANT_KNOWN) & ~hit
+        self._apply(rows, cols, hit, free)
+
+    def _warped(self, vacant: np.ndarray, occupied: np.ndarray,
+                pose: Pose) -> tuple[slice, slice, np.ndarray, np.ndarray]:
+        """Returns the map window (rows, cols) round the agent and, in it, the values of the
+        egocentric grids of vacant (0.5) and occupied (1) cells rotated by the heading and
+        placed at the agent's cell, as the entry's Registration.forward() does with get_grid()
+        and F.grid_sample (bilinear, zero padding; the rotation's centre is the camera)."""
+        side = self._ego.shape[0]
+        rasters = np.zeros((2, side + 2, side + 2), np.float32)  # a ring of zeros: the padding
+        rasters[0, 1:-1, 1:-1] = np.float32(0.5) * vacant
+        rasters[1, 1:-1, 1:-1] = occupied
+        # The camera goes to the forward-left corner of the agent's cell, as the entry's floor of
+        # its position puts it at a cell corner (to_grid: the sub-cell position is dropped). Our
+        # cell centres are whole cells from the start, the entry's are half a cell off (its start
+        # is a cell corner); a corner of our own cells keeps the egocentric cell centres on our
+        # cell centres, so that a heading of 0 or 90 degrees is a shift of whole cells, and the
+        # camera lies 0 to 1 cell forward and 0 to 1 cell left of the agent, as in the entry.
+        row, col = self.frame.to_cell(pose.x, pose.y)  # forward is +col, left is -row
+        corner_row, corner_col = math.floor(row + 0.5) - 0.5, math.ceil(col - 0.5) + 0.5
+        rows, cols = self.window_around(pose.x, pose.y, self._warp_reach)
+        # Each cell centre's offset from the camera [cells] to the right and ahead in the start
+        # frame; grid_sample reads the egocentric grid at that offset rotated by the heading
+        # (get_grid's theta), as (backward, right) cells from the camera at the grid's centre.
+        right = (np.arange(rows.start, rows.stop) - corner_row)[:, None]
+        ahead = (np.arange(cols.start, cols.stop) - corner_col)[None, :]
+        cos, sin = math.cos(pose.yaw), math.sin(pose.yaw)
+        centre = (side - 1) / 2
+        sample_rows = (centre + sin * right - cos * ahead).astype(np.float32)
+        sample_cols = (centre + cos * right + sin * ahead).astype(np.float32)
+        vacant_value, occupied_value = _bilinear(rasters, sample_rows, sample_cols)
+        return rows, cols, vacant_value, occupied_value
 
     def _fan_free(self, depth: np.ndarray, marking: np.ndarray, obstacle: np.ndarray, pose: Pose, rows: slice,
                   cols: slice, raster: _Raster) -> tuple[np.ndarray, np.ndarray]:
@@ -299,7 +374,8 @@ class OccupancyMap:
     def _band_samples(self, depth: np.ndarray, raster: _Raster) -> np.ndarray:
         """Returns the raster cells that the entry's vacant map marks for one frame: the points
         at _MARCH fractions of each pixel's depth whose heights lie within the obstacle band and
-        whose ground distance is within max_range (update_map(): depth scaled by 0, 0.3, ...,
+        whose ground distance is within max_range (with registration "entry_warp": within the
+        egocentric square, the raster's edges) (update_map(): depth scaled by 0, 0.3, ...,
         9.9 over its 10 m normalisation, projected with the obstacle band).
 
         The points of one image column lie on one ground ray; they are binned along it every
@@ -388,6 +464,31 @@ class OccupancyMap:
         box = (rows.start + row, rows.start + row + height, cols.start + col, cols.start + col + width)
         self.bbox = _union(self.bbox, box)
         self._dirty = box if self._dirty is None else _union(self._dirty, box)
+
+
+def _bilinear(padded: np.ndarray, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
+    """Returns (k, *rows.shape) samples of k rasters at fractional (row, col), cell centres at
+    whole numbers: bilinear, and zero off the rasters (torch's grid_sample, zeros padding).
+
+    Args:
+        padded: (k, H + 2, W + 2) rasters of H x W cells within a ring of zeros.
+        rows, cols: where to sample [cells of the H x W rasters].
+    """
+    count, height, width = padded.shape[0], padded.shape[1] - 2, padded.shape[2] - 2
+    inside = (rows > -1) & (rows < height) & (cols > -1) & (cols < width)
+    rows, cols = rows[inside], cols[inside]
+    top, left = np.floor(rows), np.floor(cols)
+    down, across = rows - top, cols - left  # the weights of the next row and column
+    stride = width + 2
+    corner = (top.astype(np.intp) + 1) * stride + left.astype(np.intp) + 1  # in the padded rasters
+    samples = np.zeros((count,) + inside.shape, padded.dtype)
+    for raster, out in zip(padded.reshape(count, -1), samples):
+        upper_left, upper_right = raster[corner], raster[corner + 1]
+        lower_left, lower_right = raster[corner + stride], raster[corner + stride + 1]
+        upper = upper_left + (upper_right - upper_left) * across
+        lower = lower_left + (lower_right - lower_left) * across
+        out[inside] = upper + (lower - upper) * down
+    return samples
 
 
 def _run_starts(mask: np.ndarray, values: np.ndarray) -> np.ndarray:
