@@ -5,7 +5,6 @@ learner's inputs are the observations, made into network inputs by the agent's o
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, replace
 from typing import Iterator
 
@@ -16,7 +15,7 @@ from sgolam_cli.agents.learned.agent import LearnedAgent
 from sgolam_cli.agents.learned.inputs import MapGeometry, goal_input, image_input
 from sgolam_cli.agents.learned.networks import START_ACTION
 from sgolam_cli.agents.sgolam.agent import SGoLAMAgent
-from sgolam_cli.task.multion import MultiONTask
+from sgolam_cli.task.multion import MultiONTask, to_gps
 from sgolam_cli.task.scene import LoadedScene
 from sgolam_cli.task.spec import FOUND, MOVE_FORWARD, MULTION_RULES, TURN_RIGHT
 from sgolam_cli.world.dataset.episodes import Episode
@@ -32,8 +31,7 @@ class Trajectory:
     labels: np.ndarray  # (T,) int64, the teacher's action there
     writes: np.ndarray  # (T, n*n) int64, ProjNeuralMap's write cells
     poses: np.ndarray  # (T, 3) float64: gps forward, gps left, compass
-    cylinders: np.ndarray | None = None  # (n, 3): each cylinder's colour id, gps forward, gps left (from the
-    # episode's file, not saved)
+    cylinders: np.ndarray | None = None  # (n, 3) cylinder_sites(): from the episode's file, not saved
 
     def arrays(self) -> dict[str, np.ndarray]:
         return {k: getattr(self, k) for k in ("images", "goals", "taken", "labels", "writes", "poses")}
@@ -153,13 +151,10 @@ class Roller:
 
 
 def cylinder_sites(episode: Episode) -> np.ndarray:
-    """(n, 3): each cylinder's colour (our id) and position in the GPS frame (forward, left of the
-    start pose, as MultiONTask.observe gives the agent's), to compare with a trajectory's poses."""
-    start, yaw = np.asarray(episode.start_position[:2], float), episode.start_yaw
-    c, s = math.cos(yaw), math.sin(yaw)
-    d = np.array([cylinder.position[:2] for cylinder in episode.cylinders], float) - start
+    """(n, 3): each cylinder's colour (our id) and GPS reading (forward, left of the start), to
+    compare with a trajectory's poses."""
     ids = [cylinder.category_id for cylinder in episode.cylinders]
-    return np.column_stack([ids, c * d[:, 0] + s * d[:, 1], -s * d[:, 0] + c * d[:, 1]])
+    return np.column_stack([ids, to_gps(episode, [cylinder.position[:2] for cylinder in episode.cylinders])])
 
 
 def previous_actions(taken: np.ndarray) -> np.ndarray:

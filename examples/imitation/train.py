@@ -84,6 +84,8 @@ def other_goal_steps(trajectory: Trajectory, colour: int, reach: float) -> np.nd
     """(T,) the steps at which the teacher called FOUND for a goal of another colour than colour,
     with no cylinder of colour within reach [m] (straight-line: FOUND's geodesic is no shorter):
     there, a FOUND for colour would be wrong."""
+    if trajectory.cylinders is None:
+        raise ValueError("the trajectory has no cylinder sites: give it cylinder_sites(episode)")
     others = trajectory.cylinders[trajectory.cylinders[:, 0] == colour, 1:]
     gaps = np.linalg.norm(trajectory.poses[:, None, :2] - others[None], axis=2)
     far = (gaps > reach).all(axis=1)
@@ -92,9 +94,10 @@ def other_goal_steps(trajectory: Trajectory, colour: int, reach: float) -> np.nd
 
 def other_goal_loss(model: torch.nn.Module, features: torch.Tensor, batch: dict[str, torch.Tensor],
                     trajectories: list[Trajectory], rng: np.random.Generator) -> torch.Tensor:
-    """-log(1 - P(FOUND)) at the teacher's FOUND views of each episode, seen again with the goal
-    of another colour (one drawn per episode, held the whole episode, as in an episode that looks
-    for it): the same frames ask for FOUND with one goal and forbid it with another, which only
+    """-log(1 - P(FOUND)) at the teacher's FOUND views of each episode, seen again with a goal
+    colour drawn from all eight (one per episode, held the whole episode, as in an episode that
+    looks for it; the steps whose own goal it is, or near a cylinder of it, do not count): the
+    same frames ask for FOUND with one goal and forbid it with another, which only
     the goal's colour against the frame's can tell apart. (The learner's wrong FOUNDs were mostly
     at another goal's cylinder: it had learnt "a cylinder is near", not which colour.) The
     features do not depend on the goal, so only the recurrent core runs again."""
@@ -114,8 +117,9 @@ def train_epochs(model: torch.nn.Module, optimiser: torch.optim.Optimizer, data:
                  found_weight: float = 1.0, other_goal_weight: float = 0.0) -> None:
     """Epochs of cross-entropy against the teacher's labels; found_weight scales FOUND's term (1:
     the policy's probabilities stay the teacher's frequencies, which sampling at evaluation needs);
-    other_goal_weight scales other_goal_loss (1: a FOUND view counts once with its own goal and
-    once with another)."""
+    other_goal_weight scales other_goal_loss, summed over the steps and divided by their number
+    (with found_weight 1 too, a FOUND view counts once with its own goal and once with another).
+    The loss logged is the total; the other-goal part is also logged alone."""
     weights = torch.tensor([found_weight, 1.0, 1.0, 1.0])
     for epoch in range(epochs):
         start, total, other_total, steps, right = time.perf_counter(), 0.0, 0.0, 0, 0

@@ -63,6 +63,14 @@ class EpisodeRecord:
         return episode_metrics(self.legs, self.found_at, self.path_length)
 
 
+def to_gps(episode: Episode, points: np.ndarray) -> np.ndarray:
+    """The GPS sensor's reading at world points (..., 2) [m]: forward and left of the episode's
+    start pose."""
+    d = np.asarray(points, float) - np.asarray(episode.start_position[:2])
+    c, s = math.cos(episode.start_yaw), math.sin(episode.start_yaw)
+    return np.stack([c * d[..., 0] + s * d[..., 1], -s * d[..., 0] + c * d[..., 1]], axis=-1)
+
+
 def wrap_angle(a: float) -> float:
     """Angle in (-pi, pi]."""
     a = math.fmod(a + math.pi, 2 * math.pi)
@@ -134,13 +142,11 @@ class MultiONTask:
             rgb = self.rgb_noise.apply(rgb, noise_rng(self.noise_seed, step, RGB_STREAM))
         if self.depth_noise is not None and depth is not None:
             depth = self.depth_noise.apply(depth, self.scene.camera.max_depth, noise_rng(self.noise_seed, step, DEPTH_STREAM))
-        d = self.position - np.asarray(ep.start_position[:2])
-        c, s = math.cos(self.start_yaw), math.sin(self.start_yaw)
         goal = ep.goals[min(self.goal_index, ep.num_goals - 1)]
         observations = Observations(
             rgb=rgb,
             depth=depth,
-            gps=np.array([c * d[0] + s * d[1], -s * d[0] + c * d[1]], np.float32),
+            gps=to_gps(ep, self.position).astype(np.float32),
             compass=wrap_angle(self.turns * math.radians(self.config.turn_angle_deg) + self.drift),
             multiobjectgoal=multion_id(goal.category_id),
             collided=self.collided,
@@ -154,15 +160,16 @@ class MultiONTask:
         """Every cylinder of the episode but the given goal's, as obstacles."""
         return tuple(Disc(c.position[0], c.position[1], c.radius) for c in self._episode().cylinders if c is not goal)
 
-    def found_distance(self) -> float:
-        """The distance FOUND's rule measures [m]: to the current goal's centre, or with
-        ``success_to = "view_points"`` to its view points, the navigable points touching the
-        cylinder. The shortest path to the centre (its own cylinder not counted) ends in a
-        straight segment through that ring, so the view points are exactly goal radius + agent
-        radius nearer."""
-        distance = self.goal_distance()
+    def found_distance(self, index: int | None = None) -> float:
+        """The distance FOUND's rule measures [m] to the current goal (or goal index): to its
+        centre, or with ``success_to = "view_points"`` to its view points, the navigable points
+        touching the cylinder. The shortest path to the centre (its own cylinder not counted)
+        ends in a straight segment through that ring, so the view points are exactly goal radius
+        + agent radius nearer."""
+        index = self.goal_index if index is None else index
+        distance = self.goal_distance(index)
         if self.config.success_to == "view_points":
-            goal = self._episode().goals[self.goal_index]
+            goal = self._episode().goals[index]
             distance = max(0.0, distance - goal.radius - self.scene.nav.agent_radius)
         return distance
 

@@ -13,7 +13,7 @@ import pytest
 
 from sgolam_cli.agents.learned.agent import WEIGHTS_DIR, LearnedAgent, WeightsError, resolve_weights
 from sgolam_cli.agents.learned.inputs import MapGeometry, goal_input
-from sgolam_cli.agents.base import FOUND, TaskInfo
+from sgolam_cli.agents.base import FOUND, MOVE_FORWARD, TURN_LEFT, TaskInfo
 from sgolam_cli.agents.registry import config_text, load_agent
 from sgolam_cli.errors import InputError
 
@@ -82,9 +82,9 @@ def test_training_a_few_hundred_steps_learns_the_labels():
     assert last < 0.2 * first, lines
 
 
-def labelled_found_everywhere(config: dict, seed: int, goal: int, cylinders: np.ndarray):
-    t = synthetic_trajectory(config, 40, seed=seed)
-    return replace(t, goals=np.full(40, goal), labels=np.full(40, FOUND), cylinders=cylinders)
+def labelled_found_everywhere(config: dict, seed: int, goal: int, cylinders: np.ndarray, steps: int = 40):
+    t = synthetic_trajectory(config, steps, seed=seed)
+    return replace(t, goals=np.full(steps, goal), labels=np.full(steps, FOUND), cylinders=cylinders)
 
 
 @pytest.mark.parametrize("other_goal_weight", [0.0, 1.0])
@@ -100,15 +100,15 @@ def test_the_other_goal_loss_teaches_that_found_depends_on_the_goal(other_goal_w
     torch.manual_seed(0)
     model = MODELS["nomap"](config)
     far = np.array([[c, 1e3, 1e3] for c in range(8)], float)
-    data = [labelled_found_everywhere(config, s, 1, far) for s in range(6)]
+    data = [labelled_found_everywhere(config, s, 1, far, steps=40 - 4 * s) for s in range(6)]  # padded batches
     optimiser = torch.optim.Adam(model.parameters(), lr=3e-3)
     train_epochs(model, optimiser, data, 15, 2, None, np.random.default_rng(0), lambda line: None,
                  other_goal_weight=other_goal_weight)
     batch = batch_of(data, None)
     with torch.no_grad():
-        own_found = torch.softmax(model(batch), 2)[..., FOUND].mean().item()
+        own_found = torch.softmax(model(batch), 2)[..., FOUND][batch["mask"]].mean().item()
         batch["goals"] = (torch.arange(6)[:, None] + 2).expand(6, 40)  # colours 2-7: FOUND for none of them
-        other_found = torch.softmax(model(batch), 2)[..., FOUND].mean().item()
+        other_found = torch.softmax(model(batch), 2)[..., FOUND][batch["mask"]].mean().item()
     assert own_found > 0.9
     assert (other_found < 0.1) if other_goal_weight else (other_found > 0.5), (own_found, other_found)
 
@@ -121,7 +121,7 @@ def test_another_goal_s_found_is_wrong_only_at_the_teacher_s_founds_away_from_it
     cylinders = np.array([[2, 0.0, 0.0], [5, 10.0, 0.0]])  # colour 2 at the start, 5 ten metres ahead
     t = replace(labelled_found_everywhere(CONFIGS["nomap"], 0, 2, cylinders),
                 poses=np.column_stack([np.linspace(0, 10, 40), np.zeros(40), np.zeros(40)]))
-    t.labels[::2] = 1  # every other step the teacher moves on: no FOUND view there
+    t.labels[::2] = MOVE_FORWARD  # every other step the teacher moves on: no FOUND view there
     near_five = t.poses[:, 0] >= 10 - 1.5
     np.testing.assert_array_equal(other_goal_steps(t, 5, 1.5), (t.labels == FOUND) & ~near_five)
     assert not other_goal_steps(t, 2, 1.5).any()  # the goal itself
@@ -169,7 +169,7 @@ def test_a_wrong_found_at_another_goal_is_told_from_one_at_none():
         start_far = all(task.goal_distance(i) > task.config.success_distance for i in range(episode.num_goals))
         assert start_far and site_of_wrong_found(task, episode, [FOUND]) == (NO_GOAL, None)
         with pytest.raises(ValueError, match="not a wrong FOUND"):
-            site_of_wrong_found(task, episode, [1, 2])
+            site_of_wrong_found(task, episode, [MOVE_FORWARD, TURN_LEFT])
     finally:
         scene.close()
 

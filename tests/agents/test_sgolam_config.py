@@ -93,6 +93,9 @@ def test_entry_warp_registration_needs_the_entrys_vacant_map_and_sticky_cells(ma
     config = config_from_dict({"mapping": {"registration": "entry_warp", "free_space": "band_samples"}})
     assert config.mapping.registration == "entry_warp"
     assert load_config("paper").mapping.registration == "exact"
+    with pytest.raises(InputError, match="under half a cell") as caught:
+        config_from_dict({"mapping": {"registration": "entry_warp", "free_space": "band_samples", "max_range": 0.04}})
+    assert caught.value.field == "mapping.max_range"
 
 
 def test_missing_and_broken_files(tmp_path):

@@ -471,6 +471,10 @@ def _check_consistency(config: SGoLAMConfig, source: str) -> None:
         raise InputError(source, f"registration 'entry_warp' needs {wanted}, got "
                          + " and ".join(f"{key} '{value}'" for key, value in got.items()),
                          field="mapping.registration", fix=f"use {wanted}, or registration 'exact'")
+    if mapping.registration == "entry_warp" and round(mapping.max_range / mapping.cell_size) < 1:
+        raise InputError(source, f"max_range {mapping.max_range} is under half a cell: registration 'entry_warp' "
+                         "would have no egocentric grid", field="mapping.max_range",
+                         fix="make max_range at least one cell_size")
     if config.goals.min_height >= config.goals.max_height:
         raise InputError(source, f"min_height {config.goals.min_height} is not below max_height "
                          f"{config.goals.max_height}", field="goals.min_height", fix="make the goal height band non-empty")

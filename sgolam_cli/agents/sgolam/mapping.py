@@ -7,7 +7,7 @@ it on a global allocentric map O of M x M cells, registered with GPS and compass
 every point and ray is transformed to the start frame and rasterised once, which is the same
 map without resampling blur. Registration "entry_warp" keeps the challenge entry's blur: its
 egocentric grids are rotated into the map bilinearly, and the map is quantised after each frame
-(OccupancyMap._integrate_warped).
+(entry_warp.py).
 
 Per frame, in one image column all hits lie on one ground ray (the column's bearing is fixed for
 a level camera), so free space is carved per column, vectorised:
@@ -40,6 +40,7 @@ import numpy as np
 
 from sgolam_cli.agents.sgolam.camera import PinholeCamera, Pose
 from sgolam_cli.agents.sgolam.config import MappingConfig
+from sgolam_cli.agents.sgolam.entry_warp import camera_corner, quantised, turned_grids
 
 UNKNOWN, FREE, OCCUPIED = 0, 1, 2
 _POLY_SHIFT = 4  # fillPoly fixed-point bits: vertices at 1/16 cell precision
@@ -47,9 +48,6 @@ _POLY_SHIFT = 4  # fillPoly fixed-point bits: vertices at 1/16 cell precision
 # so points at 3 %, 6 %, ..., 99 % of each pixel's depth (0 % is no point: depth 0 is invalid).
 _MARCH = np.arange(1, 34, dtype=np.float32) * np.float32(0.03)
 _MARCH_BIN = 0.002  # [m of depth] the march's points are placed to within a millimetre
-# The entry's quantisation of its map after each frame (update_map()): below 0.3 unknown, above
-# 0.6 occupied, vacant between (a value of exactly 0.3 or 0.6 it leaves as it is; here free).
-_QUANT_KNOWN, _QUANT_OCCUPIED = np.float32(0.3), np.float32(0.6)
 
 
 @dataclass(frozen=True)
@@ -253,7 +251,7 @@ class OccupancyMap:
         occupied, _ = self._point_cells(marking, obstacle, None, self._ego)
         vacant = self._band_samples(marking, self._ego)
         # update_map() sets ego_vacant[..., S - 1:S + 1, S - 1:S + 1] = 0.5 for an S-cell grid:
-        # meant for the four centre cells, it marks the grid's last cell alone (S - 0.5 cells
+        # meant for the four centre cells, it marks the grid's last cell alone (S / 2 - 0.5 cells
         # behind and to the right of the camera).
         vacant[-1, -1] = True
         self._register_warped(vacant, occupied, pose)
@@ -263,42 +261,15 @@ class OccupancyMap:
         shape, bool) taken at pose as the entry did: each cell of the map takes max(map, vacant,
         occupied) over unknown 0, free 0.5 and occupied 1, quantised (update_map())."""
         rows, cols, vacant_value, occupied_value = self._warped(vacant, occupied, pose)
-        # The map's own cells are 0, 0.5 or 1 already (and sticky), so only the frame's values
-        # move a cell: above 0.6 to occupied, from 0.3 to free if it was unknown.
-        hit = occupied_value > _QUANT_OCCUPIED
-        free = (np.maximum(vacant_value, occupied_value) >= _QUANT_KNOWN) & ~hit
-        self._apply(rows, cols, hit, free)
+        self._apply(rows, cols, *quantised(vacant_value, occupied_value))
 
     def _warped(self, vacant: np.ndarray, occupied: np.ndarray,
                 pose: Pose) -> tuple[slice, slice, np.ndarray, np.ndarray]:
-        """Returns the map window (rows, cols) round the agent and, in it, the values of the
-        egocentric grids of vacant (0.5) and occupied (1) cells rotated by the heading and
-        placed at the agent's cell, as the entry's Registration.forward() does with get_grid()
-        and F.grid_sample (bilinear, zero padding; the rotation's centre is the camera)."""
-        side = self._ego.shape[0]
-        rasters = np.zeros((2, side + 2, side + 2), np.float32)  # a ring of zeros: the padding
-        rasters[0, 1:-1, 1:-1] = np.float32(0.5) * vacant
-        rasters[1, 1:-1, 1:-1] = occupied
-        # The camera goes to the forward-left corner of the agent's cell, as the entry's floor of
-        # its position puts it at a cell corner (to_grid: the sub-cell position is dropped). Our
-        # cell centres are whole cells from the start, the entry's are half a cell off (its start
-        # is a cell corner); a corner of our own cells keeps the egocentric cell centres on our
-        # cell centres, so that a heading of 0 or 90 degrees is a shift of whole cells, and the
-        # camera lies 0 to 1 cell forward and 0 to 1 cell left of the agent, as in the entry.
-        row, col = self.frame.to_cell(pose.x, pose.y)  # forward is +col, left is -row
-        corner_row, corner_col = math.floor(row + 0.5) - 0.5, math.ceil(col - 0.5) + 0.5
+        """Returns the map window (rows, cols) round the agent and, in it, the turned values of
+        the egocentric grids (entry_warp.turned_grids), the camera at camera_corner()."""
         rows, cols = self.window_around(pose.x, pose.y, self._warp_reach)
-        # Each cell centre's offset from the camera [cells] to the right and ahead in the start
-        # frame; grid_sample reads the egocentric grid at that offset rotated by the heading
-        # (get_grid's theta), as (backward, right) cells from the camera at the grid's centre.
-        right = (np.arange(rows.start, rows.stop) - corner_row)[:, None]
-        ahead = (np.arange(cols.start, cols.stop) - corner_col)[None, :]
-        cos, sin = math.cos(pose.yaw), math.sin(pose.yaw)
-        centre = (side - 1) / 2
-        sample_rows = (centre + sin * right - cos * ahead).astype(np.float32)
-        sample_cols = (centre + cos * right + sin * ahead).astype(np.float32)
-        vacant_value, occupied_value = _bilinear(rasters, sample_rows, sample_cols)
-        return rows, cols, vacant_value, occupied_value
+        corner = camera_corner(*self.frame.to_cell(pose.x, pose.y))
+        return rows, cols, *turned_grids(vacant, occupied, pose.yaw, corner, rows, cols)
 
     def _fan_free(self, depth: np.ndarray, marking: np.ndarray, obstacle: np.ndarray, pose: Pose, rows: slice,
                   cols: slice, raster: _Raster) -> tuple[np.ndarray, np.ndarray]:
@@ -464,31 +435,6 @@ class OccupancyMap:
         box = (rows.start + row, rows.start + row + height, cols.start + col, cols.start + col + width)
         self.bbox = _union(self.bbox, box)
         self._dirty = box if self._dirty is None else _union(self._dirty, box)
-
-
-def _bilinear(padded: np.ndarray, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
-    """Returns (k, *rows.shape) samples of k rasters at fractional (row, col), cell centres at
-    whole numbers: bilinear, and zero off the rasters (torch's grid_sample, zeros padding).
-
-    Args:
-        padded: (k, H + 2, W + 2) rasters of H x W cells within a ring of zeros.
-        rows, cols: where to sample [cells of the H x W rasters].
-    """
-    count, height, width = padded.shape[0], padded.shape[1] - 2, padded.shape[2] - 2
-    inside = (rows > -1) & (rows < height) & (cols > -1) & (cols < width)
-    rows, cols = rows[inside], cols[inside]
-    top, left = np.floor(rows), np.floor(cols)
-    down, across = rows - top, cols - left  # the weights of the next row and column
-    stride = width + 2
-    corner = (top.astype(np.intp) + 1) * stride + left.astype(np.intp) + 1  # in the padded rasters
-    samples = np.zeros((count,) + inside.shape, padded.dtype)
-    for raster, out in zip(padded.reshape(count, -1), samples):
-        upper_left, upper_right = raster[corner], raster[corner + 1]
-        lower_left, lower_right = raster[corner + stride], raster[corner + stride + 1]
-        upper = upper_left + (upper_right - upper_left) * across
-        lower = lower_left + (lower_right - lower_left) * across
-        out[inside] = upper + (lower - upper) * down
-    return samples
 
 
 def _run_starts(mask: np.ndarray, values: np.ndarray) -> np.ndarray:
