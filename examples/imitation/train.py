@@ -38,6 +38,7 @@ from sgolam_cli.sim.gl_backend import configure
 
 configure()  # the eval's GL choice, before anything imports mujoco: the frames it renders
 
+from examples.imitation.colour_labels import REACHES, colour_targets  # noqa: E402
 from examples.imitation.models import MODELS  # noqa: E402
 from examples.imitation.networks_config import CONFIGS  # noqa: E402
 from examples.imitation.rollouts import (TEACHERS, Roller, Trajectory, cylinder_sites, episodes_round_robin,  # noqa: E402
@@ -112,17 +113,37 @@ def other_goal_loss(model: torch.nn.Module, features: torch.Tensor, batch: dict[
     return -log_not_found[steps].sum()
 
 
+def colour_head_for(model: torch.nn.Module) -> torch.nn.Linear:
+    """The auxiliary colour head: from a step's features to colour_targets' logits."""
+    return torch.nn.Linear(model.gru.input_size - 2 * model.goal_embedding.embedding_dim, len(REACHES) * len(CATEGORIES))
+
+
+def colour_loss(head: torch.nn.Linear, features: torch.Tensor, batch: dict[str, torch.Tensor],
+                trajectories: list[Trajectory]) -> torch.Tensor:
+    """Binary cross-entropy of the head's logits against colour_targets, summed over the targets
+    and the unpadded steps."""
+    length = batch["goals"].shape[1]
+    targets = torch.from_numpy(np.stack([
+        np.pad(colour_targets(t.poses, t.cylinders, t.images[:, 3].astype(np.float32)), ((0, length - len(t.goals)), (0, 0)))
+        for t in trajectories]))
+    logits = head(features)
+    mask = batch["mask"]
+    return torch.nn.functional.binary_cross_entropy_with_logits(logits[mask], targets[mask], reduction="sum")
+
+
 def train_epochs(model: torch.nn.Module, optimiser: torch.optim.Optimizer, data: list[Trajectory], epochs: int,
                  batch_size: int, geometry: MapGeometry | None, rng: np.random.Generator, log,
-                 found_weight: float = 1.0, other_goal_weight: float = 0.0) -> None:
+                 found_weight: float = 1.0, other_goal_weight: float = 0.0,
+                 colour_head: torch.nn.Linear | None = None, colour_weight: float = 0.0) -> None:
     """Epochs of cross-entropy against the teacher's labels; found_weight scales FOUND's term (1:
     the policy's probabilities stay the teacher's frequencies, which sampling at evaluation needs);
-    other_goal_weight scales other_goal_loss, summed over the steps and divided by their number
+    other_goal_weight scales other_goal_loss and colour_weight colour_loss (through colour_head,
+    which the optimiser must hold too), each summed over the steps and divided by their number
     (with found_weight 1 too, a FOUND view counts once with its own goal and once with another).
-    The loss logged is the total; the other-goal part is also logged alone."""
+    The loss logged is the total; the auxiliary parts are also logged alone."""
     weights = torch.tensor([found_weight, 1.0, 1.0, 1.0])
     for epoch in range(epochs):
-        start, total, other_total, steps, right = time.perf_counter(), 0.0, 0.0, 0, 0
+        start, total, other_total, colour_total, steps, right = time.perf_counter(), 0.0, 0.0, 0.0, 0, 0
         order = rng.permutation(len(data))
         for i in range(0, len(order), batch_size):
             chosen = [data[j] for j in order[i:i + batch_size]]
@@ -136,6 +157,10 @@ def train_epochs(model: torch.nn.Module, optimiser: torch.optim.Optimizer, data:
                 other = other_goal_loss(model, features, batch, chosen, rng) / n
                 loss = loss + other_goal_weight * other
                 other_total += other.item() * n
+            if colour_weight:
+                colour = colour_loss(colour_head, features, batch, chosen) / n
+                loss = loss + colour_weight * colour
+                colour_total += colour.item() * n
             optimiser.zero_grad()
             loss.backward()
             torch.nn.utils.clip_grad_norm_(model.parameters(), 1.0)
@@ -143,6 +168,7 @@ def train_epochs(model: torch.nn.Module, optimiser: torch.optim.Optimizer, data:
             total, steps = total + loss.item() * n, steps + n
             right += int((logits[mask].argmax(1) == batch["labels"][mask]).sum())
         other_part = f" (other goals {other_total / steps:.3f})" if other_goal_weight else ""
+        other_part += f" (colours {colour_total / steps:.3f})" if colour_weight else ""
         log(f"  epoch {epoch + 1}/{epochs}: loss {total / steps:.3f}{other_part}, agrees with the teacher on "
             f"{right / steps:.1%} of {steps} steps ({time.perf_counter() - start:.0f} s)")
 
@@ -193,6 +219,9 @@ def main() -> None:
     parser.add_argument("--other-goal-weight", type=float, default=0.0,
                         help="the loss weight of the teacher's FOUND views seen again with a goal of another colour, "
                              "where FOUND is wrong (0: off)")
+    parser.add_argument("--colour-weight", type=float, default=0.0,
+                        help="the loss weight of an auxiliary head that tells from each step's image features which "
+                             "goal colours stand in view nearby (0: off); the head is not part of the weights")
     parser.add_argument("--max-steps", type=int, default=400, help="step cap of the collected episodes")
     parser.add_argument("--noise", type=float, default=0.0,
                         help="collection: the probability that a random move replaces the action applied (DART)")
@@ -226,13 +255,17 @@ def main() -> None:
     model = MODELS[args.network](config)
     if args.init is not None:
         model.load_state_dict({k: torch.from_numpy(v) for k, v in load_weights(args.init).params.items()})
-    optimiser = torch.optim.Adam(model.parameters(), lr=args.lr)
+    colour_head = colour_head_for(model) if args.colour_weight else None
+    trained = list(model.parameters()) + (list(colour_head.parameters()) if colour_head else [])
+    optimiser = torch.optim.Adam(trained, lr=args.lr)
     checkpoint = out / "checkpoint.pt"
     curve_path = out / "curve.json"
     curve = json.loads(curve_path.read_text()) if curve_path.exists() else []
     if checkpoint.exists():
         state = torch.load(checkpoint)
         model.load_state_dict(state["model"])
+        if colour_head is not None:
+            colour_head.load_state_dict(state["colour_head"])
         optimiser.load_state_dict(state["optimiser"])
         log(f"resuming after round {len(curve) - 1}")
     roller = Roller(args.root, config, args.max_steps, args.noise, args.found_noise, args.teacher)
@@ -263,17 +296,18 @@ def main() -> None:
         if round_ < len(curve):
             continue  # trained and measured before
         train_epochs(model, optimiser, data, args.epochs, args.batch, geometry, rng, log, args.found_weight,
-                     args.other_goal_weight)
+                     args.other_goal_weight, colour_head, args.colour_weight)
         seconds += time.perf_counter() - start
         weights = out / f"round{round_}.npz"
         provenance = {"commit": trained_at, "round": round_, "episodes": len(data), "found_weight": args.found_weight,
-                      "other_goal_weight": args.other_goal_weight,
+                      "other_goal_weight": args.other_goal_weight, "colour_weight": args.colour_weight,
                       "teacher": args.teacher, "noise": args.noise, "found_noise": args.found_noise,
                       "epochs": args.epochs, "init_sha256": weights_sha256(args.init) if args.init else None,
                       "steps": int(sum(len(t.goals) for t in data)), "seed": args.seed,
                       "torch": torch.__version__, "seconds": round(seconds)}
         export(model, config, weights, provenance)
-        torch.save({"model": model.state_dict(), "optimiser": optimiser.state_dict()}, checkpoint)
+        torch.save({"model": model.state_dict(), "optimiser": optimiser.state_dict(),
+                    **({"colour_head": colour_head.state_dict()} if colour_head else {})}, checkpoint)
         point = val_point(weights, val_roller, val_set)
         curve.append({"round": round_, **provenance, **{f"val_{k}": v for k, v in point.items()}, "val_episodes": len(val_set),
                       "val_max_steps": args.val_max_steps})

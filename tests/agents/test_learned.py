@@ -128,6 +128,65 @@ def test_another_goal_s_found_is_wrong_only_at_the_teacher_s_founds_away_from_it
     np.testing.assert_array_equal(other_goal_steps(t, 7, 1.5), t.labels == FOUND)  # a colour not in the house
 
 
+def shown(poses, cylinders, depth_m: float = 10.0, size: int = 64) -> np.ndarray:
+    from examples.imitation.colour_labels import colour_targets
+
+    depth = np.full((len(poses), size, size), depth_m / 10.0, np.float32)
+    return colour_targets(np.asarray(poses, float), np.asarray(cylinders, float), depth).reshape(len(poses), 2, 8)
+
+
+def test_a_colour_is_shown_ahead_within_the_view_and_reach_and_not_behind_a_wall():
+    red_ahead, pink_at_3m = [0, 1.0, 0.0], [5, 3.0, 0.3]
+    at_start = [[0.0, 0.0, 0.0]]
+    got = shown(at_start, [red_ahead, pink_at_3m])[0]
+    assert got[0].tolist() == [1, 0, 0, 0, 0, 0, 0, 0]  # FOUND's reach: red only
+    assert got[1].tolist() == [1, 0, 0, 0, 0, 1, 0, 0]  # the approach's: pink too
+    assert not shown(at_start, [red_ahead], depth_m=0.4).any()  # a wall 0.4 m ahead hides it
+    assert not shown([[2.0, 0.0, 0.0]], [red_ahead]).any()  # behind the agent
+    assert not shown(at_start, [[0, 0.5, 0.9]]).any()  # 61 degrees left: outside the 79 degree view
+    assert shown([[0.0, 0.0, np.pi / 2]], [[0, 0.0, 1.0]])[0, 0, 0] == 1  # turned left, it faces the left
+
+
+def test_the_wall_that_hides_a_colour_is_the_one_in_its_own_column():
+    from examples.imitation.colour_labels import colour_targets
+
+    depth = np.full((1, 64, 64), 1.0, np.float32)
+    depth[:, :, 32:] = 0.04  # a wall 0.4 m ahead on the right half of the frame only
+    left, right = [1, 1.0, 0.3], [2, 1.0, -0.3]
+    got = colour_targets(np.zeros((1, 3)), np.array([left, right]), depth).reshape(2, 8)
+    assert got[0, 1] == 1 and got[0, 2] == 0
+
+
+def test_the_colour_head_learns_which_colour_the_frames_show():
+    """Frames whose colour labels follow their red channel: the head, through the features, learns it."""
+    torch = pytest.importorskip("torch")
+    from examples.imitation.models import MODELS
+    from examples.imitation.networks_config import CONFIGS
+    from examples.imitation.train import batch_of, colour_head_for, colour_loss, train_epochs
+
+    config = CONFIGS["nomap"]
+    torch.manual_seed(0)
+    model = MODELS["nomap"](config)
+    ahead = np.column_stack([np.zeros(40), np.zeros(40), np.zeros(40)])
+    data = []
+    for s in range(6):
+        colour = s % 2 * 3  # red (0) or yellow (3), 1 m ahead in open space
+        t = replace(synthetic_trajectory(config, 40, seed=s), poses=ahead, cylinders=np.array([[colour, 1.0, 0.0]]))
+        t.images[:, 3] = 1.0
+        t.images[:, 0] = float(colour == 0)
+        data.append(t)
+    head = colour_head_for(model)
+    optimiser = torch.optim.Adam(list(model.parameters()) + list(head.parameters()), lr=3e-3)
+    batch = batch_of(data, None)
+    before = colour_loss(head, model.features(batch), batch, data).item()
+    lines: list[str] = []
+    train_epochs(model, optimiser, data, 30, 2, None, np.random.default_rng(0), lines.append,
+                 colour_head=head, colour_weight=1.0)
+    after = colour_loss(head, model.features(batch), batch, data).item()
+    assert "colours" in lines[-1]
+    assert after < 0.02 * before, (before, after)  # a bias alone leaves an eighth of it
+
+
 def test_the_cylinder_sites_are_where_the_gps_puts_an_agent_at_each_cylinder():
     from examples.imitation.rollouts import cylinder_sites
     from sgolam_cli.task.multion import MultiONTask
