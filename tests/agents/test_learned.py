@@ -187,6 +187,29 @@ def test_the_colour_head_learns_which_colour_the_frames_show():
     assert after < 0.02 * before, (before, after)  # a bias alone leaves an eighth of it
 
 
+@pytest.mark.parametrize("encoded", [True, False])
+def test_the_colour_probe_finds_a_colour_only_where_the_features_hold_it(encoded):
+    pytest.importorskip("torch")
+    from examples.imitation.colour_probe import probe, roc_auc
+
+    assert roc_auc(np.array([0, 0, 1, 1]), np.array([0.1, 0.2, 0.3, 0.4])) == 1.0
+    assert roc_auc(np.array([0, 1, 0, 1]), np.array([0.1, 0.2, 0.3, 0.4])) == 0.75
+    rng = np.random.default_rng(0)
+    features, targets = [], []
+    for _ in range(8):
+        colour = rng.integers(0, 8, 200)
+        y = np.zeros((200, 16), np.float32)
+        y[np.arange(200), colour] = y[np.arange(200), 8 + colour] = 1
+        x = rng.normal(size=(200, 32)).astype(np.float32)
+        if encoded:
+            x[np.arange(200), colour] += 4.0
+        features.append(x)
+        targets.append(y)
+    m = probe(features, targets)
+    assert m["near_steps"] == 400
+    assert (m["top_colour_right"] > 0.9) if encoded else (m["top_colour_right"] < 0.3), m
+
+
 def test_the_cylinder_sites_are_where_the_gps_puts_an_agent_at_each_cylinder():
     from examples.imitation.rollouts import cylinder_sites
     from sgolam_cli.task.multion import MultiONTask
