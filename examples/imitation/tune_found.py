@@ -8,7 +8,7 @@ distance). Until the agent's first FOUND, a run with any threshold takes exactly
 threshold, whether its first FOUND would find the first goal or end the episode. The threshold
 that finds the most first goals (ties: the fewer wrong first FOUNDs, then the higher) is written
 into a copy of the weights, with what it was chosen on; the script says when that is the top of
-the grid (a higher one might do better)::
+the grid or its bottom (one beyond might do better)::
 
     python -m examples.imitation.tune_found runs/imitation/nomap/round1.npz --exclude runs/imitation/nomap \\
         --out runs/imitation/nomap/tuned.npz
@@ -33,8 +33,9 @@ from sgolam_cli.eval.runner import StepHook, run_episode  # noqa: E402
 from sgolam_cli.task.multion import MultiONTask  # noqa: E402
 from sgolam_cli.world.dataset.episodes import load_episodes  # noqa: E402
 
-# 0.05 apart, then finer near 1: a network sure of few states puts FOUND there
-THRESHOLDS = np.round(np.concatenate([np.arange(0.30, 0.96, 0.05), [0.97, 0.98, 0.99]]), 2)
+# 0.05 apart, then finer near 1: a network sure of few states puts FOUND there; from 0.10, as
+# a network trained with auxiliary terms can be right with FOUND the likeliest of four at 0.3
+THRESHOLDS = np.round(np.concatenate([np.arange(0.10, 0.96, 0.05), [0.97, 0.98, 0.99]]), 2)
 
 
 class FoundTrace(StepHook):
@@ -105,8 +106,9 @@ def main() -> None:
     best, table = choose(traces)
     for t, row in table.items():
         print(f"threshold {t:.2f}: first FOUND right {row['right']}, wrong {row['wrong']}, none {row['none']}")
-    print(f"chosen: {best:.2f}" + (" (the top of the grid: a higher threshold was not tried)"
-                                   if best == THRESHOLDS[-1] else ""))
+    edge = {THRESHOLDS[-1]: " (the top of the grid: a higher threshold was not tried)",
+            THRESHOLDS[0]: " (the bottom of the grid: a lower threshold was not tried)"}
+    print(f"chosen: {best:.2f}" + edge.get(best, ""))
     config = {**weights.config, "found_threshold": best,
               "found_threshold_chosen_on": {"episodes": [e.episode_id for e in held_out], "max_steps": args.max_steps,
                                             "from_sha256": weights_sha256(args.weights), "table": table}}
