@@ -131,6 +131,17 @@ def colour_loss(head: torch.nn.Linear, features: torch.Tensor, batch: dict[str, 
     return torch.nn.functional.binary_cross_entropy_with_logits(logits[mask], targets[mask], reduction="sum")
 
 
+def resume_colour_head(state: dict, colour_head: torch.nn.Linear | None, checkpoint: Path) -> None:
+    """Loads the checkpoint's colour head; refuses a resume that adds or drops the head (the
+    optimiser's parameters would not match)."""
+    if ("colour_head" in state) != (colour_head is not None):
+        had = "with" if "colour_head" in state else "without"
+        raise SystemExit(f"{checkpoint}: this run was trained {had} the colour head; resume it {had} "
+                         "--colour-weight, or start a new --out with --init from its last round's weights")
+    if colour_head is not None:
+        colour_head.load_state_dict(state["colour_head"])
+
+
 def train_epochs(model: torch.nn.Module, optimiser: torch.optim.Optimizer, data: list[Trajectory], epochs: int,
                  batch_size: int, geometry: MapGeometry | None, rng: np.random.Generator, log,
                  found_weight: float = 1.0, other_goal_weight: float = 0.0,
@@ -264,8 +275,7 @@ def main() -> None:
     if checkpoint.exists():
         state = torch.load(checkpoint)
         model.load_state_dict(state["model"])
-        if colour_head is not None:
-            colour_head.load_state_dict(state["colour_head"])
+        resume_colour_head(state, colour_head, checkpoint)
         optimiser.load_state_dict(state["optimiser"])
         log(f"resuming after round {len(curve) - 1}")
     roller = Roller(args.root, config, args.max_steps, args.noise, args.found_noise, args.teacher)

@@ -210,6 +210,20 @@ def test_the_colour_probe_finds_a_colour_only_where_the_features_hold_it(encoded
     assert (m["top_colour_right"] > 0.9) if encoded else (m["top_colour_right"] < 0.3), m
 
 
+def test_a_resume_that_adds_or_drops_the_colour_head_is_refused_in_one_line(tmp_path):
+    torch = pytest.importorskip("torch")
+    from examples.imitation.train import resume_colour_head
+
+    head = torch.nn.Linear(3, 16)
+    with pytest.raises(SystemExit, match="trained without the colour head; resume it without --colour-weight"):
+        resume_colour_head({"model": {}}, head, tmp_path / "checkpoint.pt")
+    with pytest.raises(SystemExit, match="trained with the colour head; resume it with --colour-weight"):
+        resume_colour_head({"colour_head": head.state_dict()}, None, tmp_path / "checkpoint.pt")
+    other = torch.nn.Linear(3, 16)
+    resume_colour_head({"colour_head": head.state_dict()}, other, tmp_path / "checkpoint.pt")
+    assert torch.equal(other.weight, head.weight)
+
+
 def test_the_cylinder_sites_are_where_the_gps_puts_an_agent_at_each_cylinder():
     from examples.imitation.rollouts import cylinder_sites
     from sgolam_cli.task.multion import MultiONTask
