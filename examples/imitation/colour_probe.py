@@ -9,7 +9,7 @@ sees only "a cylinder is near" scores about what guessing scores), and each colo
 against the others there::
 
     python -m examples.imitation.colour_probe sgolam_cli/agents/learned/weights/nomap.npz \\
-        runs/imitation/nomap/data/round0
+        runs/imitation/nomap-round2/data/round2     # episodes the weights were not trained on
 """
 
 from __future__ import annotations
@@ -49,9 +49,16 @@ def features_and_targets(weights: Path, data: Path, episodes: str, root: str) ->
     model.load_state_dict({k: torch.from_numpy(v) for k, v in loaded.params.items()})
     geometry = MapGeometry(**loaded.config["map"]) if "map" in loaded.config else None
     by_id = {e.episode_id: e for e in load_episodes(episodes, root).episodes}
+    paths = sorted(data.glob("*.npz"))
+    if len(paths) < 4:
+        raise SystemExit(f"{data}: {len(paths)} episode files; the probe needs at least 4 (3/4 to fit, 1/4 to measure)")
+    unknown = [p.stem for p in paths if p.stem not in by_id]
+    if unknown:
+        raise SystemExit(f"{data}: episode {unknown[0]} is not in {episodes}; give the episodes file it was collected "
+                         "from (--episodes)")
     features, targets = [], []
     with torch.no_grad():
-        for path in sorted(data.glob("*.npz")):
+        for path in paths:
             t = replace(load_trajectory(path), cylinders=cylinder_sites(by_id[path.stem]))
             features.append(model.features(batch_of([t], geometry))[0].numpy())
             targets.append(colour_targets(t.poses, t.cylinders, t.images[:, 3].astype(np.float32)))
@@ -75,23 +82,28 @@ def fit_probe(x: np.ndarray, y: np.ndarray, steps: int = 2000, batch: int = 1024
     return head
 
 
-def probe(features: list, targets: list) -> dict:
-    """The probe's measures on the last quarter of the episodes, fitted on the rest."""
+def probe(features: list, targets: list, steps: int = 2000) -> dict:
+    """The probe's measures on the last quarter of the episodes, fitted on the rest (steps:
+    fit_probe's)."""
     split = len(features) * 3 // 4
     x, y = np.concatenate(features[:split]), np.concatenate(targets[:split])
     xv, yv = np.concatenate(features[split:]), np.concatenate(targets[split:])
-    mean, scale = x.mean(0), x.std(0) + 1e-6
-    head = fit_probe((x - mean) / scale, y)
+    mean, spread = x.mean(0), x.std(0)
+    scale = np.where(spread > 1e-6, spread, 1.0)  # a unit silent while fitting is not blown up when measured
+    head = fit_probe((x - mean) / scale, y, steps)
     with torch.no_grad():
         scores = head(torch.from_numpy(((xv - mean) / scale).astype(np.float32))).numpy()[:, :COLOURS]
     shown = yv[:, :COLOURS]
     near = shown.sum(1) > 0
+    if not near.any():
+        raise SystemExit("no held-out step has a cylinder in view within FOUND's reach: nothing to measure")
     top = scores[near].argmax(1)
     aucs = {CATEGORIES[c]: roc_auc(shown[near, c], scores[near, c]) for c in range(COLOURS)
             if 0 < shown[near, c].sum() < near.sum()}
     return {"steps": int(len(yv)), "near_steps": int(near.sum()),
             "top_colour_right": float(shown[near][np.arange(len(top)), top].mean()),
-            "guess_right": float(shown[near].mean(0).max()), "auc": aucs}
+            "guess_right": float(shown[near].mean(0).max()),  # the held-out steps' own commonest colour
+            "auc": aucs}
 
 
 def main() -> None:

@@ -164,6 +164,7 @@ def test_the_colour_head_learns_which_colour_the_frames_show():
     from examples.imitation.networks_config import CONFIGS
     from examples.imitation.train import batch_of, colour_head_for, colour_loss, train_epochs
 
+    torch.set_num_threads(1)  # small batches: threads only contend on a busy machine
     config = CONFIGS["nomap"]
     torch.manual_seed(0)
     model = MODELS["nomap"](config)
@@ -184,14 +185,15 @@ def test_the_colour_head_learns_which_colour_the_frames_show():
                  colour_head=head, colour_weight=1.0)
     after = colour_loss(head, model.features(batch), batch, data).item()
     assert "colours" in lines[-1]
-    assert after < 0.02 * before, (before, after)  # a bias alone leaves an eighth of it
+    assert after < 0.02 * before, (before, after)  # a bias alone leaves about a quarter of it
 
 
 @pytest.mark.parametrize("encoded", [True, False])
 def test_the_colour_probe_finds_a_colour_only_where_the_features_hold_it(encoded):
-    pytest.importorskip("torch")
+    torch = pytest.importorskip("torch")
     from examples.imitation.colour_probe import probe, roc_auc
 
+    torch.set_num_threads(1)  # a linear layer: threads only contend on a busy machine
     assert roc_auc(np.array([0, 0, 1, 1]), np.array([0.1, 0.2, 0.3, 0.4])) == 1.0
     assert roc_auc(np.array([0, 1, 0, 1]), np.array([0.1, 0.2, 0.3, 0.4])) == 0.75
     rng = np.random.default_rng(0)
@@ -205,7 +207,7 @@ def test_the_colour_probe_finds_a_colour_only_where_the_features_hold_it(encoded
             x[np.arange(200), colour] += 4.0
         features.append(x)
         targets.append(y)
-    m = probe(features, targets)
+    m = probe(features, targets, steps=500)
     assert m["near_steps"] == 400
     assert (m["top_colour_right"] > 0.9) if encoded else (m["top_colour_right"] < 0.3), m
 
