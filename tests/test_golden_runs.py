@@ -92,7 +92,7 @@ def sgolam(*args: str) -> subprocess.CompletedProcess:
                           timeout=900)
 
 
-LEARNED_EPISODE = "0"  # minival-0000: both end on a wrong FOUND, nomap at step 2075 after 1587 collisions, projneural at 60
+LEARNED_EPISODE = "0"  # minival-0000: both end on a wrong FOUND, nomap at step 113 after 5 collisions, projneural at 60
 
 
 @pytest.mark.parametrize("agent", ["nomap", "projneural"])
