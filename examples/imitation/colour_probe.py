@@ -8,7 +8,7 @@ share of those steps at which the probe's most likely colour is one in view (a n
 sees only "a cylinder is near" scores about what guessing scores), and each colour's ROC AUC
 against the others there::
 
-    python -m examples.imitation.colour_probe sgolam_cli/agents/learned/weights/nomap.npz \\
+    python -m examples.imitation.colour_probe runs/imitation/nomap/round1.npz \\
         runs/imitation/nomap-round2/data/round2     # episodes the weights were not trained on
 """
 
