@@ -10,7 +10,7 @@ import pytest
 
 from sgolam_cli.agents.base import TaskInfo
 from sgolam_cli.agents.sgolam.camera import PinholeCamera, Pose
-from sgolam_cli.agents.sgolam.config import MappingConfig
+from sgolam_cli.agents.sgolam.config import MappingConfig, load_config
 from sgolam_cli.agents.sgolam.mapping import FREE, OCCUPIED, UNKNOWN, MapFrame, OccupancyMap, _run_starts
 
 CAMERA = PinholeCamera.from_task(TaskInfo(goals=(0,)))  # 256 x 256, 79 deg, 0.88 m, 10 m
@@ -362,3 +362,18 @@ def test_entry_warp_turns_the_whole_grid_into_the_map():
     vacant = np.ones(occupancy._ego.shape, bool)
     occupancy._register_warped(vacant, np.zeros_like(vacant), Pose(0.0, 0.0, math.pi / 4))
     assert abs(int(occupancy.seen.sum()) - vacant.size) < 0.02 * vacant.size
+
+
+def test_the_default_band_maps_a_toy_that_the_entrys_band_misses():
+    # A block 0.2 m tall whose face stands 1.5 m ahead: floor cushions and toys are 0.06-0.25 m.
+    depth = view(ceiling=None)
+    height = CAMERA.camera_height + CAMERA.up_per_depth[:, None] * 1.5
+    depth = np.where((height <= 0.2) & (depth > 1.5), 1.5, depth).astype(np.float32)
+    occupied = {}
+    for name in ("default", "paper"):
+        occupancy = OccupancyMap(load_config(name).mapping, CAMERA)
+        occupancy.integrate(depth, Pose(0.0, 0.0, 0.0))
+        x, _ = occupancy.frame.to_world(*np.nonzero(occupancy.states() == OCCUPIED))
+        occupied[name] = x
+    assert occupied["default"].size and np.abs(occupied["default"] - 1.5).max() <= 0.1
+    assert occupied["paper"].size == 0  # the entry's band starts at 0.28 m
