@@ -116,26 +116,26 @@ def test_the_default_agent_finds_both_goals_in_order():
     assert episode.path_length < 15.0
 
 
-def low_clutter_room(sill: float) -> ToyWorld:
-    """6 x 5 m split at x = 3 by a wall with two doors: the near one (y 0.4-1.6) holds a toy 0.2 m
-    tall in its middle and, along its far jamb, a sill of the given height [m]; the far door (y
-    3.5-4.5) is open. Red stands beyond, level with the near door."""
+def cluttered_door_room(height: float) -> ToyWorld:
+    """6 x 5 m split at x = 3 by a wall with two doors: the near one (y 0.4-1.6) is shut to the
+    body (0.1 m radius) by a low block of the given height [m] across it, leaving 5 cm gaps at
+    its jambs; the far door (y 3.5-4.5) is open. Red stands beyond, level with the near door."""
     world = ToyWorld.room(6, 5)
     world.wall(3.0, 0, 3.1, 5)
     world.opening(3.0, 0.4, 3.1, 1.6)
     world.opening(3.0, 3.5, 3.1, 4.5)
-    world.wall(2.85, 0.85, 3.15, 1.15, height=0.2)  # a toy: under the entry's 0.28 m band
-    world.wall(3.0, 0.4, 3.1, 1.6, height=sill)
+    world.wall(2.9, 0.45, 3.2, 1.55, height=height)
     world.cylinder(RED, 5.0, 1.0)
     return world
 
 
-@pytest.mark.parametrize("sill", [0.0, 0.06], ids=["toy", "toy-and-sill"])
-def test_the_default_agent_gets_past_clutter_lower_than_the_entrys_band(sill):
-    """A toy 0.2 m tall is mapped (the band starts at 0.12 m); a sill under the floor band (0.1 m),
-    which no depth frame tells from the floor, is mapped where it stopped the body. Either way the
-    agent finds its way round instead of driving into them for the rest of the episode."""
+@pytest.mark.parametrize("height", [0.2, 0.06], ids=["toy", "sill"])
+def test_the_default_agent_gets_past_clutter_lower_than_the_entrys_band(height):
+    """A toy 0.2 m tall, under the entry's 0.28 m band, is mapped (the band starts at 0.12 m); a
+    sill of 6 cm, under the floor band (0.1 m), which no depth frame tells from the floor, is
+    mapped where it stopped the body. Either way the agent goes round by the far door instead
+    of driving into the near one for the rest of the episode."""
     task = TaskInfo(goals=(RED,), image_size=(128, 128), max_steps=500, seed=3)
-    episode = ToyEpisode(low_clutter_room(sill), task, start=(1.0, 1.0, 0.0)).run(SGoLAMAgent(load_config("default")))
+    episode = ToyEpisode(cluttered_door_room(height), task, start=(1.0, 1.0, 0.0)).run(SGoLAMAgent(load_config("default")))
     assert not episode.wrong_found
     assert episode.found == 1, f"found {episode.found} in {episode.steps} steps"

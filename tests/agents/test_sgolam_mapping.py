@@ -365,7 +365,8 @@ def test_entry_warp_turns_the_whole_grid_into_the_map():
 
 
 def test_the_default_band_maps_a_toy_that_the_entrys_band_misses():
-    # A block 0.2 m tall whose face stands 1.5 m ahead: floor cushions and toys are 0.06-0.25 m.
+    # A kerb 0.2 m tall across the whole view, its face 1.5 m ahead: floor cushions and toys are
+    # 0.06-0.25 m.
     depth = view(ceiling=None)
     height = CAMERA.camera_height + CAMERA.up_per_depth[:, None] * 1.5
     depth = np.where((height <= 0.2) & (depth > 1.5), 1.5, depth).astype(np.float32)
@@ -377,3 +378,6 @@ def test_the_default_band_maps_a_toy_that_the_entrys_band_misses():
         occupied[name] = x
     assert occupied["default"].size and np.abs(occupied["default"] - 1.5).max() <= 0.1
     assert occupied["paper"].size == 0  # the entry's band starts at 0.28 m
+    floor_only = OccupancyMap(load_config("default").mapping, CAMERA)
+    floor_only.integrate(view(ceiling=None), Pose(0.0, 0.0, 0.0))
+    assert not (floor_only.states() == OCCUPIED).any()  # 2 cm over floor_max_height: the floor stays free
