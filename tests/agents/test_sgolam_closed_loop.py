@@ -8,8 +8,9 @@ import math
 import pytest
 from sgolam_toyworld import ToyEpisode, ToyWorld
 
-from sgolam_cli.agents.base import FOUND, TaskInfo
+from sgolam_cli.agents.base import FOUND, MOVE_FORWARD, TaskInfo
 from sgolam_cli.agents.sgolam import SGoLAMAgent, load_config
+from sgolam_cli.agents.sgolam.mapping import OCCUPIED
 
 RED, BLUE, CYAN, MAGENTA = 0, 2, 3, 4  # our ids; MultiON's of cyan and magenta are 7 and 5
 
@@ -139,3 +140,24 @@ def test_the_default_agent_gets_past_clutter_lower_than_the_entrys_band(height):
     episode = ToyEpisode(cluttered_door_room(height), task, start=(1.0, 1.0, 0.0)).run(SGoLAMAgent(load_config("default")))
     assert not episode.wrong_found
     assert episode.found == 1, f"found {episode.found} in {episode.steps} steps"
+
+
+def test_a_single_graze_marks_nothing_and_a_repeated_bump_marks_the_cell_ahead():
+    """A door jamb grazed once must not close the door on the map; a bump that repeats where it
+    happened is an obstacle the map misses, marked just ahead of the body."""
+    task = TaskInfo(goals=(RED,), image_size=(64, 64), max_steps=50, seed=0)
+    episode = ToyEpisode(ToyWorld.room(6, 5), task, start=(3.0, 2.5, 0.0))
+    agent = SGoLAMAgent(load_config("default"))
+    agent.reset(task)
+    observations = episode.observe()
+    ahead = task.agent_radius + agent.occupancy.frame.cell_size / 2
+    cell = tuple(int(v) for v in agent.occupancy.frame.to_index(ahead, 0.0))  # the start's frame
+    marked = []
+    for _ in range(3):
+        agent.act(observations)
+        agent.applied(MOVE_FORWARD)  # the body did not move: the next step reads a collision
+        observations = {**observations, "collided": True}
+        marked.append(agent.occupancy.states()[cell] == OCCUPIED)
+    agent.act(observations)
+    marked.append(agent.occupancy.states()[cell] == OCCUPIED)
+    assert marked == [False, False, True, True]

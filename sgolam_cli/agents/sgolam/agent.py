@@ -58,6 +58,9 @@ SECTIONS = ("mapping", "goals", "costmap", "frontier", "planner", "policy")
 _GOAL_RETRY_STEPS = 20  # after an unreachable goal plan, explore this long before trying again
 _GOAL_SELF_CLEARANCE = 0.3  # [m] a cylinder's radius (0.15) plus a cell or so of its own points
 _SAME_PLACE = 0.01  # [m] blocked headings are forgotten once the agent has moved this far
+# [m] a collision this close to an earlier one marks the map: a single graze of a door jamb
+# (mapped already) must not close the door, while what the band misses stops the body again
+_BUMP_REPEAT = 0.3
 
 
 class SGoLAMAgent:
@@ -112,6 +115,7 @@ class SGoLAMAgent:
         self._look_left = 0
         self._blocked_headings: set[int] = set()  # headings a MOVE_FORWARD was blocked along, here
         self._blocked_at: tuple[float, float] | None = None
+        self._bumps: list[tuple[float, float]] = []  # where collisions happened (collision_marks_obstacle)
 
     def act(self, observations: dict[str, Any]) -> int:
         """Returns the action for one step's observations."""
@@ -126,8 +130,7 @@ class SGoLAMAgent:
         self.occupancy.integrate(observations["depth"], pose)
         self.occupancy.clear_disc(pose.x, pose.y, self._task.agent_radius - self.occupancy.frame.cell_size / 2)
         if bumped and self.config.policy.collision_marks_obstacle:
-            ahead = self._task.agent_radius + self.occupancy.frame.cell_size / 2
-            self.occupancy.mark_occupied(pose.x + ahead * math.cos(pose.yaw), pose.y + ahead * math.sin(pose.yaw))
+            self._mark_repeated_bump(pose)
         profiler.lap("mapping")
         self.goals.observe(observations["rgb"], observations["depth"], pose, goal_id)
         profiler.lap("goals")
@@ -139,6 +142,15 @@ class SGoLAMAgent:
         self._previous_action, self._previous_pose = action, pose
         self._step += 1
         return action
+
+    def _mark_repeated_bump(self, pose: Pose) -> None:
+        """Marks the map cell just ahead occupied when this collision happened within _BUMP_REPEAT
+        of an earlier one: something there keeps stopping the body that the map does not show."""
+        here = (pose.x, pose.y)
+        if any(math.dist(here, bump) <= _BUMP_REPEAT for bump in self._bumps):
+            ahead = self._task.agent_radius + self.occupancy.frame.cell_size / 2
+            self.occupancy.mark_occupied(pose.x + ahead * math.cos(pose.yaw), pose.y + ahead * math.sin(pose.yaw))
+        self._bumps.append(here)
 
     def applied(self, action: int) -> None:
         """The environment applied this action instead of the one act() returned (a student's,
