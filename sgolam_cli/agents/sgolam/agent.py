@@ -60,6 +60,7 @@ _GOAL_SELF_CLEARANCE = 0.3  # [m] a cylinder's radius (0.15) plus a cell or so o
 _SAME_PLACE = 0.01  # [m] blocked headings are forgotten once the agent has moved this far
 # [m] a collision this close to an earlier one marks the map: a single graze of a door jamb
 # (mapped already) must not close the door, while what the band misses stops the body again
+# and again
 _BUMP_REPEAT = 0.3
 
 

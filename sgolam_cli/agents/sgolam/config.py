@@ -233,7 +233,7 @@ class PolicyConfig:
         recovery_forwards: MOVE_FORWARD actions after those turns.
         collision_marks_obstacle: mark the map cell just ahead as occupied after a collision
             within 0.3 m of an earlier one (catches obstacles outside the height band; a single
-            graze of a mapped door jamb marks nothing, so it cannot close the door).
+            graze of a mapped door jamb marks nothing, though repeated ones still can).
         collision_memory: remember the headings that were blocked where the agent stands and
             steer along the nearest other one (not in the entry; as the oracle baseline does).
         frontier_rule: "largest" (medoid of the largest cluster, the entry), "nearest" (closest
