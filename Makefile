@@ -70,7 +70,7 @@ SEEDS_MINIVAL := 100
 SEEDS_VAL := 200
 HOUSEEXPO := data/houseexpo/house_expo_room_0000.json
 CLEAN := scenes/clean
-.PHONY: data realistic-data clean-data train-data test-data
+.PHONY: data realistic-data clean-data train-data test-data heldout-data
 data: realistic-data clean-data
 
 realistic-data:
@@ -103,6 +103,14 @@ train-data:
 test-data:
 	sgolam scenes generate --split test --count 20 --seed 300 --style realistic
 	sgolam episodes generate --split test --goals 3 --count 200 --seed 300 --out episodes/test.json
+
+# The held-out houses of the README's scores: made once after the world's last change, for
+# measuring only (never tune on them).
+HELDOUT := runs/heldout
+heldout-data:
+	rm -rf $(HELDOUT)
+	sgolam scenes generate --root $(HELDOUT) --split test --count 6 --seed 600 --style realistic
+	sgolam episodes generate --root $(HELDOUT) --split test --goals 3 --count 60 --seed 600 --out $(HELDOUT)/episodes.json
 
 # SGoLAM ablations: the default agent, then each config in sgolam_cli/agents/sgolam/configs/ablations
 # (one change each, over base = "default"), on ABLATION_EPISODES; runs go to runs/ablation-<name>
