@@ -28,10 +28,14 @@ UV := $(PYTHON) -m uv
 SYSTEM_FLAG := $(shell $(PYTHON) -c "import os, sys, sysconfig; print('--break-system-packages' if sys.prefix == sys.base_prefix and os.path.exists(os.path.join(sysconfig.get_path('stdlib'), 'EXTERNALLY-MANAGED')) else '')" 2>/dev/null)
 SGOLAM := $(PYTHON) -m sgolam_cli.cli  # the `sgolam` command of $(PYTHON)'s environment, on the PATH or not
 
+# Bytecode compiled at install (uv leaves it to the first import otherwise): every process an eval
+# starts (workers, sandboxed plug-ins, which cannot write it) would compile ~1,100 modules again,
+# about 3 s each, and more where PYTHONDONTWRITEBYTECODE is set.
 setup: system-packages
 	$(PYTHON) -m pip install -q --disable-pip-version-check $(SYSTEM_FLAG) "uv==$(UV_VERSION)"
-	$(UV) pip install -q --python $(PYTHON) $(SYSTEM_FLAG) --require-hashes -r $(LOCK)
+	$(UV) pip install -q --python $(PYTHON) $(SYSTEM_FLAG) --compile-bytecode --require-hashes -r $(LOCK)
 	$(UV) pip install -q --python $(PYTHON) $(SYSTEM_FLAG) --no-deps -e .
+	$(PYTHON) -m compileall -q sgolam_cli
 	@if command -v pyenv >/dev/null 2>&1; then pyenv rehash; fi  # pyenv's shims (pip's hook does it; uv has none)
 
 eval: setup
@@ -56,7 +60,7 @@ test-latest: PACKAGES = $(GL_PACKAGES) $(SANDBOX_PACKAGES) $(PYTHON_PACKAGES) $(
 test-latest: system-packages
 	rm -rf $(LATEST_VENV) && $(PYTHON) -m venv $(LATEST_VENV)
 	$(LATEST_VENV)/bin/python -m pip install -q --disable-pip-version-check "uv==$(UV_VERSION)"
-	$(LATEST_VENV)/bin/python -m uv pip install -q --python $(LATEST_VENV)/bin/python --upgrade -e ".[test]"
+	$(LATEST_VENV)/bin/python -m uv pip install -q --python $(LATEST_VENV)/bin/python --compile-bytecode --upgrade -e ".[test]"
 	$(LATEST_VENV)/bin/python -m uv pip list --python $(LATEST_VENV)/bin/python | grep -iE "^(mujoco(-core)?|pyopengl|numpy|pandas|opencv-python-headless|scipy) "
 	$(LATEST_VENV)/bin/python -m pytest -q
 

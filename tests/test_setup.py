@@ -32,3 +32,5 @@ def test_the_lock_pins_every_package_with_hashes_and_the_setup_installs_it():
     makefile = (REPO / "Makefile").read_text()
     setup = makefile[makefile.index("\nsetup:"):].split("\n\n")[0]
     assert "--require-hashes -r $(LOCK)" in setup and "--no-deps -e ." in setup
+    # every worker and sandboxed plug-in would otherwise compile the dependencies again at start
+    assert "--compile-bytecode --require-hashes" in setup and "compileall -q sgolam_cli" in setup
