@@ -28,9 +28,9 @@ UV := $(PYTHON) -m uv
 SYSTEM_FLAG := $(shell $(PYTHON) -c "import os, sys, sysconfig; print('--break-system-packages' if sys.prefix == sys.base_prefix and os.path.exists(os.path.join(sysconfig.get_path('stdlib'), 'EXTERNALLY-MANAGED')) else '')" 2>/dev/null)
 SGOLAM := $(PYTHON) -m sgolam_cli.cli  # the `sgolam` command of $(PYTHON)'s environment, on the PATH or not
 
-# Bytecode compiled at install (uv leaves it to the first import otherwise): every process an eval
-# starts (workers, sandboxed plug-ins, which cannot write it) would compile ~1,100 modules again,
-# about 3 s each, and more where PYTHONDONTWRITEBYTECODE is set.
+# Bytecode compiled at install (uv leaves it to the first import otherwise): a process that cannot
+# write __pycache__ (a sandboxed plug-in; any process under PYTHONDONTWRITEBYTECODE) would compile
+# ~1,100 modules again at every start, about 3 s a process here.
 setup: system-packages
 	$(PYTHON) -m pip install -q --disable-pip-version-check $(SYSTEM_FLAG) "uv==$(UV_VERSION)"
 	$(UV) pip install -q --python $(PYTHON) $(SYSTEM_FLAG) --compile-bytecode --require-hashes -r $(LOCK)
@@ -61,6 +61,7 @@ test-latest: system-packages
 	rm -rf $(LATEST_VENV) && $(PYTHON) -m venv $(LATEST_VENV)
 	$(LATEST_VENV)/bin/python -m pip install -q --disable-pip-version-check "uv==$(UV_VERSION)"
 	$(LATEST_VENV)/bin/python -m uv pip install -q --python $(LATEST_VENV)/bin/python --compile-bytecode --upgrade -e ".[test]"
+	$(LATEST_VENV)/bin/python -m compileall -q sgolam_cli
 	$(LATEST_VENV)/bin/python -m uv pip list --python $(LATEST_VENV)/bin/python | grep -iE "^(mujoco(-core)?|pyopengl|numpy|pandas|opencv-python-headless|scipy) "
 	$(LATEST_VENV)/bin/python -m pytest -q
 
@@ -112,7 +113,7 @@ test-data:
 # measuring only (never tune on them).
 HELDOUT := runs/heldout
 heldout-data:
-	rm -rf $(HELDOUT)
+	rm -rf $(HELDOUT)/test $(HELDOUT)/episodes.json   # its scenes and episodes, not the runs beside them
 	sgolam scenes generate --root $(HELDOUT) --split test --count 6 --seed 600 --style realistic
 	sgolam episodes generate --root $(HELDOUT) --split test --goals 3 --count 60 --seed 600 --out $(HELDOUT)/episodes.json
 
