@@ -15,6 +15,7 @@ from sgolam_cli.world.houses.furnish import furnish, furniture_color, is_muted, 
 from sgolam_cli.world.houses.furniture_parts import KINDS
 from sgolam_cli.world.houses.generate import generate_house
 from sgolam_cli.world.layout import BAND, Door, Layout, Room, Wall, rectangle
+from sgolam_cli.world.mjcf.builder import LAMP_RGB
 from sgolam_cli.world.scene_store import save_scene
 from sgolam_cli.world.style import REALISTIC
 
@@ -250,7 +251,7 @@ def test_foliage_is_a_typical_leaf_never_the_dark_green_goal():
     assert len(leaves) > 20
     saturation = 1 - leaves.min(axis=1) / leaves.max(axis=1)
     assert saturation.max() <= 0.505 and 0.3 < saturation.mean() < 0.45  # 0.505: colours kept to 3 decimals
-    tints = np.array([(1.0, 1.0, 1.0), (1.0, 0.95, 0.85)])  # daylight, and the warm ceiling lamps
+    tints = np.array([(1.0, 1.0, 1.0), LAMP_RGB])  # daylight, and the warm ceiling lamps
     light = np.linspace(0.05, 1.3, 126)[:, None, None, None] * tints[None, :, None, :]
     shaded = np.minimum(1.0, light * leaves[None, None])
     assert np.linalg.norm(shaded - (0.0, 0.1897, 0.0), axis=-1).min() >= 0.1

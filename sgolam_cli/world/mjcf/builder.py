@@ -136,7 +136,7 @@ _PHOTO_FIXTURES = (  # material, RGBA, emission
 _LAMP_HALF_SIDE, _LAMP_HALF_HEIGHT = 0.2, 0.025  # [m] a square flush ceiling lamp
 _LAMP_CUTOFF = 80.0  # [deg] of its spot light
 _LAMP_ATTENUATION = (1.0, 0.0, 0.15)  # 1 / (1 + 0.15 d^2): half as bright 2.6 m away
-_LAMP_RGB = (1.0, 0.95, 0.85)  # warm white
+LAMP_RGB = (1.0, 0.95, 0.85)  # warm white
 _SCREEN_HALF_DEPTH = 0.015  # [m]
 _SHADOW_Z = (0.001, 0.002)  # [m]
 _FLOOR_TEXTURES = {"wood": ("tex_wood", textures.PLANK_PERIOD_M), "tiles": ("tex_tiles", textures.TILE_PERIOD_M),
@@ -416,7 +416,7 @@ class _SceneBuilder:
                 ET.SubElement(self.world, "light", name=f"lamp_{i}", type="spot", castshadow="false",
                               pos=_vec(x, y, h - 2 * _LAMP_HALF_HEIGHT), dir="0 0 -1", cutoff=_num(_LAMP_CUTOFF),
                               attenuation=_vec(*_LAMP_ATTENUATION), ambient="0 0 0",
-                              diffuse=_vec(*(look.lamp * c for c in _LAMP_RGB)), specular="0 0 0")
+                              diffuse=_vec(*(look.lamp * c for c in LAMP_RGB)), specular="0 0 0")
 
     def _roll_off_highlights(self) -> None:
         """Scale each ordinary material's colour so that its brightest possible pixel sits on the
